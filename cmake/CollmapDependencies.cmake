@@ -1,0 +1,30 @@
+# SPDX-License-Identifier: MIT
+# Every third-party package, found once, with shims for the ones that lack a namespaced target.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(ccd REQUIRED)
+find_package(fcl 0.7 REQUIRED)
+find_package(assimp REQUIRED)
+find_package(Boost REQUIRED COMPONENTS serialization)
+set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
+find_package(CGAL REQUIRED)
+find_package(ompl REQUIRED)
+
+# FCL 0.7 exports a bare `fcl` target: wrap it under a namespace.
+if(NOT TARGET collmap_dep::fcl)
+  add_library(collmap_dep::fcl INTERFACE IMPORTED)
+  set_target_properties(collmap_dep::fcl PROPERTIES INTERFACE_LINK_LIBRARIES "fcl;ccd")
+endif()
+
+# OMPL 1.5.2 has no target, and its OMPL_LIBRARIES names boost libraries that may be absent:
+# wrap libompl itself in an imported target with the interface it needs.
+if(NOT TARGET collmap_dep::ompl)
+  list(GET OMPL_LIBRARIES 0 _collmap_ompl_lib)
+  add_library(collmap_dep::ompl SHARED IMPORTED)
+  set_target_properties(collmap_dep::ompl PROPERTIES
+    IMPORTED_LOCATION "${_collmap_ompl_lib}"
+    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIR}"
+    INTERFACE_LINK_LIBRARIES "Boost::headers;Boost::serialization;Eigen3::Eigen")
+endif()

@@ -1,0 +1,103 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <collmap/core/error.hpp>
+#include <collmap/core/types.hpp>
+
+#include <string>
+#include <vector>
+
+namespace collmap {
+
+/// A robot's or obstacle's body as written in a scenario file (version 1). Lengths in metres.
+struct ShapeSpec {
+  /// Kind of body.
+  enum class Type { Disc, Box, Sphere, Cylinder, Capsule, Polygon, Mesh };
+  Type type = Type::Disc;  //!< kind of body
+  double radius = 0.0;     //!< disc, sphere, cylinder, capsule
+  double height = 1.0;     //!< disc, cylinder, capsule, polygon prism (default 1 m)
+  Vec3 size = Vec3::Zero();           //!< box edge lengths
+  std::vector<Vec2> points;           //!< polygon vertices, counter-clockwise
+  std::string file;                   //!< mesh file, resolved against the scenario's folder
+  double scale = 1.0;                 //!< mesh scale factor
+  Vec3 offset = Vec3::Zero();         //!< mesh offset in the body frame, metres
+  Vec3 rpy_deg = Vec3::Zero();        //!< mesh roll, pitch, yaw, degrees
+  SourceRef where;                    //!< where the shape was written
+};
+
+/// A path as written in a scenario file. Points are [x, y] (z = 0) or [x, y, z].
+struct PathSpec {
+  /// Kind of path.
+  enum class Type { Line, Polyline, Spline, Bezier, Arc };
+  Type type = Type::Line;   //!< kind of path
+  std::vector<Vec3> points; //!< line (2), polyline / spline (>= 2), bezier (4)
+  Vec3 center = Vec3::Zero();  //!< arc center
+  double radius = 0.0;         //!< arc radius, m
+  double start_deg = 0.0;      //!< arc start angle, degrees
+  double end_deg = 0.0;        //!< arc end angle, degrees (counter-clockwise when larger)
+  SourceRef where;             //!< where the path was written
+};
+
+/// A velocity profile as written in a scenario file.
+struct ProfileSpec {
+  double vmax = 1.0;         //!< m/s, > 0
+  double accel = 1.0;        //!< m/s^2, > 0
+  double start_delay = 0.0;  //!< s, >= 0
+  SourceRef where;           //!< where the profile was written
+};
+
+/// How a robot's body is turned as it moves.
+struct HeadingSpec {
+  /// Fixed yaw, or the body's x axis along the path tangent.
+  enum class Mode { Fixed, Tangent };
+  Mode mode = Mode::Fixed;  //!< heading mode
+  double yaw_deg = 0.0;     //!< fixed yaw, degrees
+  SourceRef where;          //!< where the heading was written
+};
+
+/// One robot; robots are listed in priority order (first = highest).
+struct RobotSpec {
+  std::string name;     //!< unique name
+  ShapeSpec shape;      //!< body
+  PathSpec path;        //!< path
+  ProfileSpec profile;  //!< timing along the path
+  HeadingSpec heading;  //!< heading
+  SourceRef where;      //!< where the robot was written
+};
+
+/// A static obstacle: a shape at a fixed pose.
+struct ObstacleSpec {
+  std::string name;                //!< name (defaults to "obstacle<i>")
+  ShapeSpec shape;                 //!< body
+  Vec3 position = Vec3::Zero();    //!< frame origin, m
+  double yaw_deg = 0.0;            //!< yaw, degrees
+  SourceRef where;                 //!< where the obstacle was written
+};
+
+/// A whole scenario file (collmap: 1).
+struct Scenario {
+  int version = 1;                    //!< file format version
+  double servo_period = 0.01;         //!< s, > 0
+  double tolerance = 1.0e-6;          //!< region boundary tolerance, m, > 0
+  std::vector<RobotSpec> robots;      //!< priority order
+  std::vector<ObstacleSpec> obstacles;//!< static obstacles
+  std::string source;                 //!< file the scenario was read from ("" when built in code)
+};
+
+/// Reads a scenario file. Throws IoError when the file cannot be read and InvalidInput (naming
+/// file, line, key and value) for anything that is not a valid version-1 scenario.
+Scenario read_scenario(const std::string& file);
+
+/// Parses scenario text; `name` is used in messages and as the folder for relative mesh files
+/// (its parent directory). Throws InvalidInput like read_scenario.
+Scenario parse_scenario(const std::string& text, const std::string& name);
+
+/// Writes a scenario as version-1 YAML text that parse_scenario reads back to the same values.
+std::string format_scenario(const Scenario& scenario);
+
+/// Name of a shape type as written in files ("disc", "box", ...).
+const char* to_string(ShapeSpec::Type type);
+/// Name of a path type as written in files ("line", "polyline", ...).
+const char* to_string(PathSpec::Type type);
+
+}  // namespace collmap

@@ -1,0 +1,12 @@
+# SPDX-License-Identifier: MIT
+add_library(collmap_shapes
+  src/disc.cpp
+  src/library_versions.cpp
+)
+add_library(collmap::shapes ALIAS collmap_shapes)
+set_target_properties(collmap_shapes PROPERTIES EXPORT_NAME shapes OUTPUT_NAME collmap_shapes)
+target_include_directories(collmap_shapes PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(collmap_shapes PUBLIC collmap::core
+  PRIVATE collmap_dep::fcl assimp::assimp collmap_warnings)

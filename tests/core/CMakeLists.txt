@@ -1,0 +1,8 @@
+# SPDX-License-Identifier: MIT
+collmap_add_test_suite(collmap_core_tests
+  SOURCES
+    interval_set_test.cpp
+    time_grid_test.cpp
+    velocity_profile_test.cpp
+    scenario_test.cpp
+  LIBS collmap::core)
