@@ -4,6 +4,7 @@ add_library(collmap_core
   src/interval_set.cpp
   src/time_grid.cpp
   src/velocity_profile.cpp
+  src/servo_timing.cpp
   src/scenario_reader.cpp
   src/scenario_writer.cpp
 )

@@ -1,6 +1,11 @@
 # SPDX-License-Identifier: MIT
 add_library(collmap_paths
   src/line_path.cpp
+  src/polyline_path.cpp
+  src/arc_path.cpp
+  src/cubic_chain.cpp
+  src/bezier_path.cpp
+  src/spline_path.cpp
   src/translated_path.cpp
   src/trajectory.cpp
   src/path_factory.cpp

@@ -22,6 +22,9 @@ void IntervalSet::add(double lo, double hi) {
 }
 
 void IntervalSet::add(const IntervalSet& other) {
+  // A set united with itself is unchanged; iterating over our own vector while add() erases from
+  // and inserts into it would be undefined behaviour.
+  if (&other == this) return;
   for (const Interval& iv : other.intervals_) add(iv.lo, iv.hi);
 }
 
@@ -35,7 +38,7 @@ const Interval* IntervalSet::find(double x) const {
 bool IntervalSet::contains(double x) const { return find(x) != nullptr; }
 
 bool IntervalSet::intersects(double lo, double hi) const {
-  if (lo > hi) return false;
+  if (!(lo <= hi)) return false;  // reversed or NaN: the query interval is empty
   auto it = std::lower_bound(intervals_.begin(), intervals_.end(), lo,
                              [](const Interval& iv, double v) { return iv.hi < v; });
   return it != intervals_.end() && it->lo <= hi;

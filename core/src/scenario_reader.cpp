@@ -1,15 +1,644 @@
 // SPDX-License-Identifier: MIT
-// Placeholder: the YAML reader is being written (see the scenario-reader work).
+// Reads scenario files (version 1, see DESIGN.md "Scenario file"). Every value is checked here, so
+// later code can trust a Scenario; every error names the file, line, dotted key and bad value.
 #include <collmap/core/scenario.hpp>
 
-namespace collmap {
+#include <yaml-cpp/yaml.h>
 
-Scenario read_scenario(const std::string& file) {
-  throw IoError(file + ": the scenario reader is not built yet");
+#include <algorithm>
+#include <cerrno>
+#include <charconv>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <system_error>
+#include <utility>
+#include <vector>
+
+namespace collmap {
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kPi = 3.14159265358979323846;
+
+/// A node of the document with the dotted key that leads to it and its 1-based line.
+struct Value {
+  YAML::Node node;
+  std::string key;
+  int line = 0;
+};
+
+/// One entry of a YAML map.
+struct Entry {
+  std::string name;
+  int key_line = 0;
+  Value value;
+};
+
+int line_of(const YAML::Node& node, int fallback) {
+  const YAML::Mark mark = node.Mark();
+  return mark.is_null() ? fallback : mark.line + 1;
 }
 
-Scenario parse_scenario(const std::string&, const std::string& name) {
-  throw IoError(name + ": the scenario reader is not built yet");
+std::string child_key(const std::string& parent, const std::string& name) {
+  return parent.empty() ? name : parent + "." + name;
+}
+
+/// What a node holds, for "expected ..., got ..." messages.
+std::string describe_node(const YAML::Node& node) {
+  if (node.IsScalar()) return "'" + node.Scalar() + "'";
+  if (node.IsMap()) return "a map";
+  if (node.IsSequence()) return "a list";
+  return "null";
+}
+
+bool is_one_of(const std::string& text, std::initializer_list<const char*> spellings) {
+  return std::any_of(spellings.begin(), spellings.end(),
+                     [&](const char* s) { return text == s; });
+}
+
+/// Parses a YAML 1.2 core-schema number (int or float, .inf and .nan included), nothing else.
+std::optional<double> parse_number(const std::string& text) {
+  if (text.empty()) return std::nullopt;
+  std::size_t start = 0;
+  bool negative = false;
+  if (text[0] == '+' || text[0] == '-') {
+    negative = text[0] == '-';
+    start = 1;
+  }
+  const std::string rest = text.substr(start);
+  if (is_one_of(rest, {".inf", ".Inf", ".INF"})) return negative ? -kInf : kInf;
+  if (start == 0 && is_one_of(rest, {".nan", ".NaN", ".NAN"})) {
+    return std::numeric_limits<double>::quiet_NaN();
+  }
+  if (rest.empty() || !(rest[0] == '.' || (rest[0] >= '0' && rest[0] <= '9'))) return std::nullopt;
+  double value = 0.0;
+  const char* const first = rest.data();
+  const char* const last = first + rest.size();
+  const auto [end, error] = std::from_chars(first, last, value, std::chars_format::general);
+  if (end != last) return std::nullopt;
+  if (error == std::errc::result_out_of_range) {
+    // Too large is infinite; too small (a negative exponent) is zero.
+    const auto e = rest.find_first_of("eE");
+    const bool tiny = e != std::string::npos && e + 1 < rest.size() && rest[e + 1] == '-';
+    value = tiny ? 0.0 : kInf;
+  } else if (error != std::errc()) {
+    return std::nullopt;
+  }
+  return negative ? -value : value;
+}
+
+/// The text of a number for messages: as written, except that NaN and infinities read "nan",
+/// "inf" and "-inf".
+std::string number_text(double value, const std::string& written) {
+  if (std::isnan(value)) return "nan";
+  if (std::isinf(value) && written.find_first_of("eE") == std::string::npos) {
+    return value > 0 ? "inf" : "-inf";
+  }
+  return written;
+}
+
+const char* path_phrase(PathSpec::Type type) {
+  switch (type) {
+    case PathSpec::Type::Line: return "a line";
+    case PathSpec::Type::Polyline: return "a polyline";
+    case PathSpec::Type::Spline: return "a spline";
+    case PathSpec::Type::Bezier: return "a bezier";
+    case PathSpec::Type::Arc: return "an arc";
+  }
+  return "a path";
+}
+
+/// Reads one document; holds the file name for messages and mesh paths.
+class Reader {
+ public:
+  explicit Reader(std::string name) : name_(std::move(name)) {
+    folder_ = std::filesystem::path(name_).parent_path();
+  }
+
+  Scenario scenario(const YAML::Node& root) const;
+
+ private:
+  SourceRef ref(const Value& v) const { return SourceRef{name_, v.line, v.key}; }
+  SourceRef ref(int line, const std::string& key) const { return SourceRef{name_, line, key}; }
+  [[noreturn]] void fail(const Value& v, const std::string& what) const {
+    throw_invalid(ref(v), what);
+  }
+
+  // Maps: entries in document order, with unknown and duplicate keys refused.
+  std::vector<Entry> entries(const Value& map) const;
+  void check_keys(const Value& map, const std::vector<Entry>& found,
+                  std::initializer_list<const char*> allowed,
+                  std::initializer_list<const char*> known = {},
+                  const std::string& owner = {}) const;
+  const Entry* find(const std::vector<Entry>& found, const char* name) const;
+  const Value& require(const Value& map, const std::vector<Entry>& found,
+                       const char* name) const;
+
+  // Scalars.
+  std::string text(const Value& v) const;
+  double number(const Value& v) const;
+  double finite(const Value& v) const;
+  double positive(const Value& v, const char* unit) const;
+  double non_negative(const Value& v, const char* unit) const;
+
+  // Lists and points.
+  std::vector<Value> list(const Value& v) const;
+  Vec3 point(const Value& v) const;
+  Vec2 point2(const Value& v) const;
+  Vec3 triple(const Value& v) const;
+  std::vector<Vec3> points(const Value& v) const;
+
+  // Sections.
+  ShapeSpec shape(const Value& v) const;
+  void check_polygon(const Value& points_value, const std::vector<Vec2>& points) const;
+  PathSpec path(const Value& v) const;
+  ProfileSpec profile(const Value& v) const;
+  HeadingSpec heading(const Value& v) const;
+  RobotSpec robot(const Value& v) const;
+  ObstacleSpec obstacle(const Value& v) const;
+
+  std::string name_;
+  std::filesystem::path folder_;
+};
+
+std::vector<Entry> Reader::entries(const Value& map) const {
+  if (!map.node.IsMap()) fail(map, "expected a map, got " + describe_node(map.node));
+  std::vector<Entry> out;
+  for (auto it = map.node.begin(); it != map.node.end(); ++it) {
+    const YAML::Node key = it->first;
+    const int key_line = line_of(key, map.line);
+    if (!key.IsScalar()) {
+      throw_invalid(ref(key_line, map.key), "expected a key name, got " + describe_node(key));
+    }
+    const std::string name = key.Scalar();
+    for (const Entry& e : out) {
+      if (e.name == name) {
+        throw_invalid(ref(key_line, map.key), "duplicate key '" + name + "' (first at line " +
+                                                  std::to_string(e.key_line) + ")");
+      }
+    }
+    const YAML::Node value = it->second;
+    // An empty value ("radius:") is marked on the next line; cite the key's line instead.
+    const int value_line = value.IsNull() ? key_line : line_of(value, key_line);
+    out.push_back(Entry{name, key_line, Value{value, child_key(map.key, name), value_line}});
+  }
+  return out;
+}
+
+void Reader::check_keys(const Value& map, const std::vector<Entry>& found,
+                        std::initializer_list<const char*> allowed,
+                        std::initializer_list<const char*> known, const std::string& owner) const {
+  for (const Entry& e : found) {
+    if (is_one_of(e.name, allowed)) continue;
+    if (is_one_of(e.name, known)) {
+      throw_invalid(ref(e.key_line, map.key),
+                    "key '" + e.name + "' does not apply to " + owner);
+    }
+    throw_invalid(ref(e.key_line, map.key), "unknown key '" + e.name + "'");
+  }
+}
+
+const Entry* Reader::find(const std::vector<Entry>& found, const char* name) const {
+  for (const Entry& e : found) {
+    if (e.name == name) return &e;
+  }
+  return nullptr;
+}
+
+const Value& Reader::require(const Value& map, const std::vector<Entry>& found,
+                             const char* name) const {
+  const Entry* e = find(found, name);
+  if (e == nullptr) fail(map, std::string("missing required key '") + name + "'");
+  return e->value;
+}
+
+std::string Reader::text(const Value& v) const {
+  if (!v.node.IsScalar()) fail(v, "expected a string, got " + describe_node(v.node));
+  if (v.node.Scalar().empty()) fail(v, "must not be empty");
+  return v.node.Scalar();
+}
+
+double Reader::number(const Value& v) const {
+  if (!v.node.IsScalar()) fail(v, "expected a number, got " + describe_node(v.node));
+  const std::string& tag = v.node.Tag();
+  const bool plain = tag == "?" || tag == "tag:yaml.org,2002:float" ||
+                     tag == "tag:yaml.org,2002:int";
+  const std::optional<double> value = plain ? parse_number(v.node.Scalar()) : std::nullopt;
+  if (!value) {
+    fail(v, "expected a number, got " + describe_node(v.node) + (tag == "!" ? " (quoted)" : ""));
+  }
+  return *value;
+}
+
+double Reader::finite(const Value& v) const {
+  const double x = number(v);
+  if (!std::isfinite(x)) {
+    fail(v, "must be a finite number, got " + number_text(x, v.node.Scalar()));
+  }
+  return x;
+}
+
+double Reader::positive(const Value& v, const char* unit) const {
+  const double x = finite(v);
+  if (!(x > 0.0)) {
+    fail(v, std::string("must be a number > 0") + (*unit != '\0' ? " " : "") + unit + ", got " +
+                v.node.Scalar());
+  }
+  return x;
+}
+
+double Reader::non_negative(const Value& v, const char* unit) const {
+  const double x = finite(v);
+  if (!(x >= 0.0)) {
+    fail(v, std::string("must be a number >= 0") + (*unit != '\0' ? " " : "") + unit + ", got " +
+                v.node.Scalar());
+  }
+  return x;
+}
+
+std::vector<Value> Reader::list(const Value& v) const {
+  if (!v.node.IsSequence()) fail(v, "expected a list, got " + describe_node(v.node));
+  std::vector<Value> out;
+  std::size_t i = 0;
+  for (auto it = v.node.begin(); it != v.node.end(); ++it, ++i) {
+    const YAML::Node item = *it;
+    out.push_back(Value{item, v.key + "[" + std::to_string(i) + "]", line_of(item, v.line)});
+  }
+  return out;
+}
+
+Vec3 Reader::point(const Value& v) const {
+  if (!v.node.IsSequence()) {
+    fail(v, "expected a point [x, y] or [x, y, z], got " + describe_node(v.node));
+  }
+  const std::vector<Value> xs = list(v);
+  if (xs.size() != 2 && xs.size() != 3) {
+    fail(v, "expected a point [x, y] or [x, y, z], got " + std::to_string(xs.size()) +
+                " numbers");
+  }
+  Vec3 p = Vec3::Zero();
+  for (std::size_t i = 0; i < xs.size(); ++i) p[static_cast<Eigen::Index>(i)] = finite(xs[i]);
+  return p;
+}
+
+Vec2 Reader::point2(const Value& v) const {
+  if (!v.node.IsSequence()) fail(v, "expected a point [x, y], got " + describe_node(v.node));
+  const std::vector<Value> xs = list(v);
+  if (xs.size() != 2) {
+    fail(v, "expected a point [x, y], got " + std::to_string(xs.size()) + " numbers");
+  }
+  return Vec2(finite(xs[0]), finite(xs[1]));
+}
+
+Vec3 Reader::triple(const Value& v) const {
+  if (!v.node.IsSequence()) fail(v, "expected [x, y, z], got " + describe_node(v.node));
+  const std::vector<Value> xs = list(v);
+  if (xs.size() != 3) fail(v, "expected [x, y, z], got " + std::to_string(xs.size()) + " numbers");
+  return Vec3(finite(xs[0]), finite(xs[1]), finite(xs[2]));
+}
+
+std::vector<Vec3> Reader::points(const Value& v) const {
+  std::vector<Vec3> out;
+  for (const Value& item : list(v)) out.push_back(point(item));
+  return out;
+}
+
+ShapeSpec Reader::shape(const Value& v) const {
+  const std::vector<Entry> found = entries(v);
+  ShapeSpec s;
+  s.where = ref(v);
+  const Value& type_value = require(v, found, "type");
+  const std::string type = text(type_value);
+  const std::initializer_list<const char*> kKnown = {
+      "type", "radius", "height", "size", "points", "file", "scale", "offset", "rpy_deg"};
+  if (type == "disc") {
+    s.type = ShapeSpec::Type::Disc;
+    check_keys(v, found, {"type", "radius", "height"}, kKnown, "a disc");
+  } else if (type == "box") {
+    s.type = ShapeSpec::Type::Box;
+    check_keys(v, found, {"type", "size"}, kKnown, "a box");
+  } else if (type == "sphere") {
+    s.type = ShapeSpec::Type::Sphere;
+    check_keys(v, found, {"type", "radius"}, kKnown, "a sphere");
+  } else if (type == "cylinder") {
+    s.type = ShapeSpec::Type::Cylinder;
+    check_keys(v, found, {"type", "radius", "height"}, kKnown, "a cylinder");
+  } else if (type == "capsule") {
+    s.type = ShapeSpec::Type::Capsule;
+    check_keys(v, found, {"type", "radius", "height"}, kKnown, "a capsule");
+  } else if (type == "polygon") {
+    s.type = ShapeSpec::Type::Polygon;
+    check_keys(v, found, {"type", "points", "height"}, kKnown, "a polygon");
+  } else if (type == "mesh") {
+    s.type = ShapeSpec::Type::Mesh;
+    check_keys(v, found, {"type", "file", "scale", "offset", "rpy_deg"}, kKnown, "a mesh");
+  } else {
+    fail(type_value, "unknown shape type '" + type +
+                         "' (expected disc, box, sphere, cylinder, capsule, polygon or mesh)");
+  }
+
+  switch (s.type) {
+    case ShapeSpec::Type::Disc:
+    case ShapeSpec::Type::Sphere:
+    case ShapeSpec::Type::Cylinder:
+    case ShapeSpec::Type::Capsule:
+      s.radius = positive(require(v, found, "radius"), "m");
+      break;
+    case ShapeSpec::Type::Box: {
+      const Value& size = require(v, found, "size");
+      const std::vector<Value> xs = list(size);
+      if (xs.size() != 3) {
+        fail(size, "expected [x, y, z] edge lengths, got " + std::to_string(xs.size()) +
+                       " numbers");
+      }
+      for (Eigen::Index i = 0; i < 3; ++i) {
+        s.size[i] = positive(xs[static_cast<std::size_t>(i)], "m");
+      }
+      break;
+    }
+    case ShapeSpec::Type::Polygon: {
+      const Value& pts = require(v, found, "points");
+      for (const Value& item : list(pts)) s.points.push_back(point2(item));
+      check_polygon(pts, s.points);
+      break;
+    }
+    case ShapeSpec::Type::Mesh: {
+      const std::filesystem::path file(text(require(v, found, "file")));
+      s.file = file.is_absolute() ? file.string() : (folder_ / file).string();
+      if (const Entry* e = find(found, "scale")) s.scale = positive(e->value, "");
+      if (const Entry* e = find(found, "offset")) s.offset = triple(e->value);
+      if (const Entry* e = find(found, "rpy_deg")) s.rpy_deg = triple(e->value);
+      break;
+    }
+  }
+  if (const Entry* e = find(found, "height")) s.height = positive(e->value, "m");
+  return s;
+}
+
+void Reader::check_polygon(const Value& points_value, const std::vector<Vec2>& pts) const {
+  const std::size_t n = pts.size();
+  if (n < 3) {
+    fail(points_value, "a polygon needs at least 3 points, got " + std::to_string(n));
+  }
+  const auto cross = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
+  double area2 = 0.0;
+  double extent = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = pts[i];
+    const Vec2& b = pts[(i + 1) % n];
+    if (a == b) {
+      fail(points_value, "polygon points[" + std::to_string((i + 1) % n) + "] repeats points[" +
+                             std::to_string(i) + "]");
+    }
+    area2 += cross(a, b);
+    extent = std::max(extent, (b - a).norm());
+  }
+  const double eps = 1e-12 * extent * extent;
+  if (std::abs(area2) <= eps) fail(points_value, "polygon has zero area");
+  if (area2 < 0.0) {
+    fail(points_value, "polygon points are clockwise; list them counter-clockwise");
+  }
+  // Convex: every turn is to the left (straight allowed) and the turns add up to one revolution.
+  double turning = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = pts[(i + 1) % n] - pts[i];
+    const Vec2 e2 = pts[(i + 2) % n] - pts[(i + 1) % n];
+    const double c = cross(e1, e2);
+    if (c < -eps) {
+      fail(points_value, "polygon is not convex at points[" + std::to_string((i + 1) % n) + "]");
+    }
+    turning += std::atan2(c, e1.dot(e2));
+  }
+  if (turning > 3.0 * kPi) fail(points_value, "polygon is not simple: its edges cross");
+}
+
+PathSpec Reader::path(const Value& v) const {
+  const std::vector<Entry> found = entries(v);
+  PathSpec p;
+  p.where = ref(v);
+  const Value& type_value = require(v, found, "type");
+  const std::string type = text(type_value);
+  const std::initializer_list<const char*> kKnown = {"type",  "points",    "center",
+                                                         "radius", "start_deg", "end_deg"};
+  if (type == "line") {
+    p.type = PathSpec::Type::Line;
+  } else if (type == "polyline") {
+    p.type = PathSpec::Type::Polyline;
+  } else if (type == "spline") {
+    p.type = PathSpec::Type::Spline;
+  } else if (type == "bezier") {
+    p.type = PathSpec::Type::Bezier;
+  } else if (type == "arc") {
+    p.type = PathSpec::Type::Arc;
+  } else {
+    fail(type_value,
+         "unknown path type '" + type + "' (expected line, polyline, spline, bezier or arc)");
+  }
+
+  if (p.type == PathSpec::Type::Arc) {
+    check_keys(v, found, {"type", "center", "radius", "start_deg", "end_deg"}, kKnown, "an arc");
+    p.center = point(require(v, found, "center"));
+    p.radius = positive(require(v, found, "radius"), "m");
+    p.start_deg = finite(require(v, found, "start_deg"));
+    const Value& end = require(v, found, "end_deg");
+    p.end_deg = finite(end);
+    if (p.end_deg == p.start_deg) {
+      fail(end, "must differ from start_deg, got " + end.node.Scalar() + " for both");
+    }
+    return p;
+  }
+
+  check_keys(v, found, {"type", "points"}, kKnown, path_phrase(p.type));
+  const Value& pts = require(v, found, "points");
+  p.points = points(pts);
+  const std::size_t n = p.points.size();
+  const std::string got = ", got " + std::to_string(n);
+  switch (p.type) {
+    case PathSpec::Type::Line:
+      if (n != 2) fail(pts, "a line needs exactly 2 points" + got);
+      break;
+    case PathSpec::Type::Bezier:
+      if (n != 4) fail(pts, "a bezier needs exactly 4 points" + got);
+      break;
+    default:
+      if (n < 2) fail(pts, std::string(path_phrase(p.type)) + " needs at least 2 points" + got);
+      break;
+  }
+  const bool all_same = std::all_of(p.points.begin(), p.points.end(),
+                                    [&](const Vec3& q) { return q == p.points.front(); });
+  if (all_same) fail(pts, "path has zero length: all points coincide");
+  if (p.type == PathSpec::Type::Spline) {
+    for (std::size_t i = 1; i < n; ++i) {
+      if (p.points[i] == p.points[i - 1]) {
+        fail(pts, "spline points[" + std::to_string(i) + "] repeats points[" +
+                      std::to_string(i - 1) + "]; a spline needs distinct consecutive points");
+      }
+    }
+  }
+  return p;
+}
+
+ProfileSpec Reader::profile(const Value& v) const {
+  const std::vector<Entry> found = entries(v);
+  check_keys(v, found, {"type", "vmax", "accel", "start_delay"});
+  ProfileSpec p;
+  p.where = ref(v);
+  if (const Entry* e = find(found, "type")) {
+    const std::string type = text(e->value);
+    if (type != "trapezoidal") {
+      fail(e->value, "unknown profile type '" + type + "' (expected trapezoidal)");
+    }
+  }
+  p.vmax = positive(require(v, found, "vmax"), "m/s");
+  p.accel = positive(require(v, found, "accel"), "m/s^2");
+  if (const Entry* e = find(found, "start_delay")) p.start_delay = non_negative(e->value, "s");
+  return p;
+}
+
+HeadingSpec Reader::heading(const Value& v) const {
+  const std::vector<Entry> found = entries(v);
+  HeadingSpec h;
+  h.where = ref(v);
+  const Value& mode_value = require(v, found, "mode");
+  const std::string mode = text(mode_value);
+  if (mode == "fixed") {
+    h.mode = HeadingSpec::Mode::Fixed;
+    check_keys(v, found, {"mode", "yaw_deg"});
+    if (const Entry* e = find(found, "yaw_deg")) h.yaw_deg = finite(e->value);
+  } else if (mode == "tangent") {
+    h.mode = HeadingSpec::Mode::Tangent;
+    check_keys(v, found, {"mode"}, {"yaw_deg"}, "mode 'tangent'");
+  } else {
+    fail(mode_value, "unknown heading mode '" + mode + "' (expected fixed or tangent)");
+  }
+  return h;
+}
+
+RobotSpec Reader::robot(const Value& v) const {
+  const std::vector<Entry> found = entries(v);
+  check_keys(v, found, {"name", "shape", "path", "profile", "heading"});
+  RobotSpec r;
+  r.where = ref(v);
+  r.name = text(require(v, found, "name"));
+  r.shape = shape(require(v, found, "shape"));
+  r.path = path(require(v, found, "path"));
+  r.profile = profile(require(v, found, "profile"));
+  if (const Entry* e = find(found, "heading")) {
+    r.heading = heading(e->value);
+  } else {
+    r.heading.where = ref(v.line, child_key(v.key, "heading"));
+  }
+  return r;
+}
+
+ObstacleSpec Reader::obstacle(const Value& v) const {
+  const std::vector<Entry> found = entries(v);
+  check_keys(v, found, {"name", "shape", "position", "yaw_deg"});
+  ObstacleSpec o;
+  o.where = ref(v);
+  if (const Entry* e = find(found, "name")) o.name = text(e->value);
+  o.shape = shape(require(v, found, "shape"));
+  o.position = point(require(v, found, "position"));
+  if (const Entry* e = find(found, "yaw_deg")) o.yaw_deg = finite(e->value);
+  return o;
+}
+
+Scenario Reader::scenario(const YAML::Node& root) const {
+  const Value top{root, "", line_of(root, 1)};
+  const std::vector<Entry> found = entries(top);
+  check_keys(top, found, {"collmap", "servo_period", "tolerance", "robots", "obstacles"});
+  Scenario s;
+  s.source = name_;
+
+  const Value& version = require(top, found, "collmap");
+  const std::optional<double> number_value =
+      version.node.IsScalar() ? parse_number(version.node.Scalar()) : std::nullopt;
+  if (!number_value || *number_value != 1.0) {
+    const std::string got = version.node.IsScalar() ? version.node.Scalar()
+                                                    : describe_node(version.node);
+    fail(version, "unsupported version " + got + " (this reader reads version 1)");
+  }
+  s.version = 1;
+  if (const Entry* e = find(found, "servo_period")) s.servo_period = positive(e->value, "s");
+  if (const Entry* e = find(found, "tolerance")) s.tolerance = positive(e->value, "m");
+
+  // Names identify bodies in reports: unique over robots and obstacles.
+  std::map<std::string, std::string> used;  // name -> key of its first use
+  const auto claim = [&](const std::string& name, const Value& at, const std::string& owner,
+                         const char* what) {
+    const auto [it, fresh] = used.emplace(name, owner);
+    if (!fresh) fail(at, std::string(what) + " '" + name + "' is already used by " + it->second);
+  };
+
+  const Value& robots = require(top, found, "robots");
+  const std::vector<Value> robot_values = list(robots);
+  if (robot_values.empty()) fail(robots, "needs at least one robot");
+  for (const Value& rv : robot_values) {
+    s.robots.push_back(robot(rv));
+    const std::vector<Entry> robot_entries = entries(rv);
+    claim(s.robots.back().name, find(robot_entries, "name")->value, rv.key, "name");
+  }
+
+  if (const Entry* e = find(found, "obstacles"); e != nullptr && !e->value.node.IsNull()) {
+    const std::vector<Value> obstacle_values = list(e->value);
+    for (std::size_t i = 0; i < obstacle_values.size(); ++i) {
+      const Value& ov = obstacle_values[i];
+      ObstacleSpec o = obstacle(ov);
+      const std::vector<Entry> obstacle_entries = entries(ov);
+      const Entry* name_entry = find(obstacle_entries, "name");
+      if (name_entry != nullptr) {
+        claim(o.name, name_entry->value, ov.key, "name");
+      } else {
+        o.name = "obstacle" + std::to_string(i);
+        claim(o.name, ov, ov.key, "default name");
+      }
+      s.obstacles.push_back(std::move(o));
+    }
+  }
+  return s;
+}
+
+}  // namespace
+
+Scenario read_scenario(const std::string& file) {
+  const auto io_error = [&](int code) {
+    return IoError(file + ": cannot read the scenario file (" +
+                   std::generic_category().message(code) + ")");
+  };
+  std::FILE* f = std::fopen(file.c_str(), "rb");
+  if (f == nullptr) throw io_error(errno);
+  std::string text;
+  char buffer[65536];
+  std::size_t n = 0;
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  const int code = std::ferror(f) != 0 ? errno : 0;
+  std::fclose(f);
+  if (code != 0) throw io_error(code);
+  return parse_scenario(text, file);
+}
+
+Scenario parse_scenario(const std::string& text, const std::string& name) {
+  std::vector<YAML::Node> documents;
+  try {
+    documents = YAML::LoadAll(text);
+  } catch (const YAML::Exception& e) {
+    throw_invalid(SourceRef{name, e.mark.is_null() ? 0 : e.mark.line + 1, ""},
+                  "YAML syntax error: " + e.msg);
+  }
+  if (documents.empty() || documents.front().IsNull()) {
+    throw_invalid(SourceRef{name, 0, ""}, "the file is empty; a scenario starts with 'collmap: 1'");
+  }
+  if (documents.size() > 1) {
+    throw_invalid(SourceRef{name, line_of(documents[1], 0), ""},
+                  "the file holds " + std::to_string(documents.size()) +
+                      " YAML documents; a scenario is one document");
+  }
+  return Reader(name).scenario(documents.front());
 }
 
 const char* to_string(ShapeSpec::Type type) {

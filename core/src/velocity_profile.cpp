@@ -4,16 +4,25 @@
 #include <collmap/core/error.hpp>
 
 #include <algorithm>
+#include <charconv>
 #include <cmath>
 #include <string>
 
 namespace collmap {
 namespace {
 
+// Shortest text that reads back as the same double ("1.5", "1e-07", "nan"); std::to_string's
+// fixed six decimals would print an accel of -1e-7 as "-0.000000".
+std::string format(double value) {
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
+  return std::string(buffer, result.ptr);
+}
+
 void require(bool ok, const char* name, double value, const char* range) {
   if (!ok) {
     throw InvalidInput(std::string("velocity profile: ") + name + " must be " + range + ", got " +
-                       std::to_string(value));
+                       format(value));
   }
 }
 
@@ -31,7 +40,9 @@ VelocityProfile::VelocityProfile(double length, double vmax, double accel, doubl
     peak_speed_ = vmax_;
     accel_time_ = vmax_ / accel_;
     accel_length_ = 0.5 * vmax_ * accel_time_;
-    cruise_time_ = (length_ - 2.0 * accel_length_) / vmax_;
+    // At length == vmax^2 / accel the two roundings can leave this a few ulps below zero, which
+    // would put the end of cruising before its start.
+    cruise_time_ = std::max(0.0, (length_ - 2.0 * accel_length_) / vmax_);
   } else {
     shape_ = Shape::Triangular;
     accel_time_ = std::sqrt(length_ / accel_);
@@ -75,9 +86,9 @@ double VelocityProfile::time_at(double s) const {
 }
 
 double VelocityProfile::distance(double t1, double t2) const {
-  if (t1 > t2) {
-    throw InvalidInput("velocity profile: distance needs t1 <= t2, got t1 = " +
-                       std::to_string(t1) + " s, t2 = " + std::to_string(t2) + " s");
+  if (!(t1 <= t2)) {  // reversed, or NaN
+    throw InvalidInput("velocity profile: distance needs t1 <= t2, got t1 = " + format(t1) +
+                       " s, t2 = " + format(t2) + " s");
   }
   // Local times of the motion, clipped to it.
   const double k1 = std::clamp(t1 - start_delay_, 0.0, duration_);

@@ -1,0 +1,93 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <collmap/analysis/certificate.hpp>
+#include <collmap/analysis/collision_box.hpp>
+#include <collmap/analysis/collision_region.hpp>
+#include <collmap/analysis/robot.hpp>
+#include <collmap/analysis/speed_reduction.hpp>
+#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/analysis/translation.hpp>
+#include <collmap/core/scenario.hpp>
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace collmap::analysis {
+
+/// Options of a pair analysis.
+struct AnalysisOptions {
+  double max_translation = 10.0;  //!< m, largest translation searched
+  double max_delay = 3600.0;      //!< s, largest delay searched
+  double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance
+};
+
+/// Time delay results (the paper's Fig. 3).
+struct DelayAvoidance {
+  double paper = 0.0;                  //!< the paper's delay, s
+  std::optional<double> minimal;       //!< smallest servo-multiple delay, s
+  std::optional<double> arrival_time;  //!< arrival with the minimal delay, s
+  std::string reason;                  //!< why there is no minimal delay
+  std::optional<Certificate> certificate;  //!< continuous check of the minimal delay
+};
+
+/// One of the four translations.
+struct TranslationAvoidance {
+  TranslationCase which = TranslationCase::AlongHigh;  //!< the case
+  Vec2 direction = Vec2::Zero();        //!< unit xy direction
+  double paper_distance = 0.0;          //!< the paper's distance, m
+  std::optional<double> exact_distance; //!< smallest collision-free distance, m
+  std::string reason;                   //!< why there is no exact distance
+  std::optional<Certificate> certificate;  //!< continuous check at the exact distance
+};
+
+/// The shortest translation in any xy direction.
+struct OptimalTranslation {
+  bool found = false;              //!< false when none up to max_translation
+  Vec2 vector = Vec2::Zero();      //!< delta, m
+  double distance = 0.0;           //!< |delta|, m
+  std::string reason;              //!< why none was found
+  std::optional<Certificate> certificate;  //!< continuous check
+};
+
+/// Everything the collision map tells about one pair (high keeps its trajectory).
+struct PairAnalysis {
+  std::size_t high = 0, low = 0;    //!< robot indices (priority order)
+  std::string high_name, low_name;  //!< robot names
+  CollisionRegion region;           //!< the collision region
+  std::vector<TlvstcPoint> tlvstc;  //!< the low robot's TLVSTC on the grid
+  bool collides = false;            //!< the TLVSTC meets the region
+  std::optional<CollisionBox> box;  //!< the region's box
+  DelayAvoidance delay;             //!< time delay
+  SpeedReduction speed_reduction;   //!< speed reduction
+  std::optional<Certificate> speed_reduction_certificate;  //!< continuous check of it
+  std::array<TranslationAvoidance, 4> translations;  //!< cases 1..4
+  OptimalTranslation optimal;       //!< optimal translation
+  Certificate certificate;          //!< continuous check of the original pair
+};
+
+/// Analyses the pair (high, low) of built robots on grid.
+PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, std::size_t low,
+                          const TimeGrid& grid, const AnalysisOptions& options = {});
+
+/// Summary of one robot of a scenario.
+struct RobotSummary {
+  std::string name;        //!< name
+  double length = 0.0;     //!< path length, m
+  double duration = 0.0;   //!< time in motion, s
+  double arrival_time = 0.0;  //!< start delay + duration, s
+};
+
+/// A whole scenario's analysis: every pair (i, j), i < j, in priority order.
+struct ScenarioAnalysis {
+  double servo_period = 0.0;          //!< s
+  std::vector<RobotSummary> robots;   //!< in priority order
+  std::vector<PairAnalysis> pairs;    //!< (0,1), (0,2), ..., (1,2), ...
+};
+
+/// Builds the robots and analyses every pair. Throws InvalidInput for bad scenarios.
+ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options = {});
+
+}  // namespace collmap::analysis

@@ -1,0 +1,138 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/disc_collision_area.hpp>
+
+#include <collmap/core/error.hpp>
+#include <collmap/core/interval_set.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace collmap::analysis {
+namespace {
+
+constexpr double kPush = 1e-7;  // m, how far results are pushed off the boundary of A
+
+}  // namespace
+
+DiscCollisionArea::DiscCollisionArea(std::vector<Vec2> centers, double radius)
+    : radius_(radius), cell_(2.0 * radius) {
+  if (!(radius > 0.0)) throw InvalidInput("collision area: radius must be > 0");
+  // Consecutive samples at rest repeat the same center: keep one.
+  for (const Vec2& c : centers) {
+    if (centers_.empty() || (c - centers_.back()).squaredNorm() > 1e-24) centers_.push_back(c);
+  }
+  if (centers_.empty()) return;
+  Vec2 lo = centers_.front(), hi = centers_.front();
+  for (const Vec2& c : centers_) {
+    lo = lo.cwiseMin(c);
+    hi = hi.cwiseMax(c);
+  }
+  origin_ = lo;
+  nx_ = static_cast<long>(std::floor((hi.x() - lo.x()) / cell_)) + 1;
+  ny_ = static_cast<long>(std::floor((hi.y() - lo.y()) / cell_)) + 1;
+  cells_.assign(static_cast<std::size_t>(nx_ * ny_), {});
+  for (std::size_t i = 0; i < centers_.size(); ++i) {
+    const long cx = static_cast<long>(std::floor((centers_[i].x() - lo.x()) / cell_));
+    const long cy = static_cast<long>(std::floor((centers_[i].y() - lo.y()) / cell_));
+    cells_[static_cast<std::size_t>(cy * nx_ + cx)].push_back(i);
+  }
+}
+
+std::vector<std::size_t> DiscCollisionArea::near(const Vec2& p, double reach) const {
+  std::vector<std::size_t> out;
+  if (centers_.empty()) return out;
+  const long x0 = static_cast<long>(std::floor((p.x() - reach - origin_.x()) / cell_));
+  const long x1 = static_cast<long>(std::floor((p.x() + reach - origin_.x()) / cell_));
+  const long y0 = static_cast<long>(std::floor((p.y() - reach - origin_.y()) / cell_));
+  const long y1 = static_cast<long>(std::floor((p.y() + reach - origin_.y()) / cell_));
+  for (long y = std::max(0L, y0); y <= std::min(ny_ - 1, y1); ++y) {
+    for (long x = std::max(0L, x0); x <= std::min(nx_ - 1, x1); ++x) {
+      const auto& cell = cells_[static_cast<std::size_t>(y * nx_ + x)];
+      out.insert(out.end(), cell.begin(), cell.end());
+    }
+  }
+  return out;
+}
+
+bool DiscCollisionArea::strictly_inside_any(const Vec2& p, double slack) const {
+  const double r = radius_ - slack;
+  for (std::size_t i : near(p, radius_)) {
+    if ((centers_[i] - p).squaredNorm() < r * r) return true;
+  }
+  return false;
+}
+
+bool DiscCollisionArea::contains(const Vec2& delta) const {
+  const double r2 = radius_ * radius_;
+  for (std::size_t i : near(delta, radius_)) {
+    if ((centers_[i] - delta).squaredNorm() <= r2) return true;
+  }
+  return false;
+}
+
+std::optional<double> DiscCollisionArea::ray_exit(const Vec2& direction, double max_distance) const {
+  IntervalSet hits;
+  for (const Vec2& c : centers_) {
+    // |c - d e|^2 <= r^2  <=>  d^2 - 2 d (c.e) + |c|^2 - r^2 <= 0.
+    const double b = c.dot(direction);
+    const double disc = b * b - c.squaredNorm() + radius_ * radius_;
+    if (disc < 0.0) continue;
+    const double root = std::sqrt(disc);
+    hits.add(b - root, b + root);
+  }
+  const Interval* at_origin = hits.find(0.0);
+  if (!at_origin) return 0.0;
+  double d = at_origin->hi + kPush;
+  // The push must not land in the next disc interval.
+  while (const Interval* next = hits.find(d)) d = next->hi + kPush;
+  if (d > max_distance) return std::nullopt;
+  return d;
+}
+
+Vec2 DiscCollisionArea::nearest_free() const {
+  if (!contains(Vec2::Zero())) return Vec2::Zero();
+  const double r = radius_;
+  // Candidates: each circle's point nearest the origin, and every crossing of two circles.
+  struct Candidate {
+    double norm;
+    Vec2 p;
+    Vec2 normal;  // outward direction off the boundary at p
+  };
+  std::vector<Candidate> cands;
+  for (const Vec2& c : centers_) {
+    const double n = c.norm();
+    const Vec2 dir = n > 0.0 ? Vec2(-c / n) : Vec2(1.0, 0.0);
+    const Vec2 p = c + r * dir;
+    cands.push_back({p.norm(), p, dir});
+  }
+  for (std::size_t i = 0; i < centers_.size(); ++i) {
+    for (std::size_t j : near(centers_[i], 2.0 * r)) {
+      if (j <= i) continue;
+      const Vec2 d = centers_[j] - centers_[i];
+      const double dist2 = d.squaredNorm();
+      if (dist2 > 4.0 * r * r || dist2 == 0.0) continue;
+      const double dist = std::sqrt(dist2);
+      const double h = std::sqrt(std::max(0.0, r * r - 0.25 * dist2));
+      const Vec2 mid = centers_[i] + 0.5 * d;
+      const Vec2 perp(-d.y() / dist, d.x() / dist);
+      for (double sgn : {-1.0, 1.0}) {
+        const Vec2 p = mid + sgn * h * perp;
+        Vec2 normal = (p - centers_[i]).normalized() + (p - centers_[j]).normalized();
+        normal = normal.norm() > 0.0 ? Vec2(normal.normalized()) : Vec2(sgn * perp);
+        cands.push_back({p.norm(), p, normal});
+      }
+    }
+  }
+  std::sort(cands.begin(), cands.end(),
+            [](const Candidate& a, const Candidate& b) { return a.norm < b.norm; });
+  for (const Candidate& c : cands) {
+    if (strictly_inside_any(c.p, 1e-9)) continue;
+    const Vec2 pushed = c.p + kPush * c.normal;
+    if (!contains(pushed)) return pushed;
+  }
+  // Every candidate is covered: cannot happen for a finite union, but stay safe.
+  return cands.empty() ? Vec2::Zero() : cands.back().p;
+}
+
+}  // namespace collmap::analysis

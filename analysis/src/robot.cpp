@@ -1,0 +1,42 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/robot.hpp>
+
+#include <collmap/paths/path_factory.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace collmap::analysis {
+
+std::vector<Robot> make_robots(const Scenario& scenario) {
+  std::vector<Robot> robots;
+  robots.reserve(scenario.robots.size());
+  for (const RobotSpec& spec : scenario.robots) {
+    Robot r;
+    r.name = spec.name;
+    r.disc = shapes::make_disc(spec.shape);
+    r.path = paths::make_path(spec.path);
+    try {
+      r.profile = std::make_shared<VelocityProfile>(r.path->length(), spec.profile.vmax,
+                                                    spec.profile.accel, spec.profile.start_delay);
+    } catch (const InvalidInput& e) {
+      throw_invalid(spec.profile.where, e.what());
+    }
+    r.heading.along_tangent = spec.heading.mode == HeadingSpec::Mode::Tangent;
+    r.heading.yaw = spec.heading.yaw_deg * M_PI / 180.0;
+    robots.push_back(std::move(r));
+  }
+  return robots;
+}
+
+TimeGrid scenario_grid(const Scenario& scenario, const std::vector<Robot>& robots) {
+  double t_end = 0.0;
+  for (const Robot& r : robots) t_end = std::max(t_end, r.profile->arrival_time());
+  try {
+    return TimeGrid(scenario.servo_period, t_end);
+  } catch (const InvalidInput& e) {
+    throw_invalid(SourceRef{scenario.source, 0, "servo_period"}, e.what());
+  }
+}
+
+}  // namespace collmap::analysis

@@ -1,0 +1,243 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/speed_reduction.hpp>
+
+#include "convex_polygon_internal.hpp"
+
+#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/core/error.hpp>
+#include <collmap/core/servo_timing.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace collmap::analysis {
+
+const char* to_string(SpeedReductionMethod method) {
+  switch (method) {
+    case SpeedReductionMethod::Original: return "original";
+    case SpeedReductionMethod::ServoOptimal: return "servo_optimal";
+    case SpeedReductionMethod::MinimalDelay: return "minimal_delay";
+  }
+  return "?";
+}
+
+namespace {
+
+using internal::Polygon;
+using Pieces = std::vector<Polygon>;
+
+// The reachable set of (s, v) at one sample as a union of convex pieces.
+struct Chain {
+  bool outer = false;  // outer: contains every continuous-time state; inner: servo-rate states
+  double dt = 0.0, accel = 0.0, vmax = 0.0, length = 0.0, margin = 0.0;
+  std::size_t max_pieces = 64;
+
+  // One servo period of motion, then the box 0 <= s <= L, 0 <= v <= vmax.
+  Pieces step(const Pieces& in) const {
+    Pieces out;
+    const Vec2 chord(0.5 * accel * dt * dt, accel * dt);  // constant acceleration +-accel
+    const Vec2 lens(0.25 * accel * dt * dt, 0.0);          // switching inside the period
+    for (Polygon p : in) {
+      internal::shear(p, dt);
+      Polygon q = internal::minkowski_segment(p, chord);
+      if (outer) q = internal::minkowski_segment(q, lens);
+      q = internal::clip(q, Vec2(0, 1), vmax);
+      q = internal::clip(q, Vec2(0, -1), 0.0);
+      q = internal::clip(q, Vec2(1, 0), length);
+      q = internal::clip(q, Vec2(-1, 0), 0.0);
+      if (!q.empty()) out.push_back(std::move(q));
+    }
+    return out;
+  }
+
+  // Keeps the parts of the pieces whose s avoids the region's intervals.
+  Pieces avoid(const Pieces& in, const IntervalSet& region) const {
+    if (region.empty()) return in;
+    const double eps = outer ? 0.0 : margin;
+    Pieces out;
+    for (const Polygon& p : in) {
+      double gap_lo = -std::numeric_limits<double>::infinity();
+      const auto& ivs = region.intervals();
+      for (std::size_t i = 0; i <= ivs.size(); ++i) {
+        const double gap_hi = i < ivs.size() ? ivs[i].lo - eps : std::numeric_limits<double>::infinity();
+        if (gap_lo <= gap_hi) {
+          Polygon q = p;
+          if (std::isfinite(gap_hi)) q = internal::clip(q, Vec2(1, 0), gap_hi);
+          if (!q.empty() && std::isfinite(gap_lo)) q = internal::clip(q, Vec2(-1, 0), -gap_lo);
+          if (!q.empty()) out.push_back(std::move(q));
+        }
+        if (i < ivs.size()) gap_lo = ivs[i].hi + eps;
+      }
+    }
+    if (out.size() > max_pieces) {
+      if (outer) {
+        std::vector<Vec2> all;
+        for (const Polygon& p : out) all.insert(all.end(), p.begin(), p.end());
+        out = Pieces{internal::convex_hull(std::move(all))};
+      } else {
+        std::sort(out.begin(), out.end(), [](const Polygon& a, const Polygon& b) {
+          return internal::area(a) > internal::area(b);
+        });
+        out.resize(max_pieces);
+      }
+    }
+    return out;
+  }
+};
+
+constexpr double kTol = 1e-10;
+
+bool reaches_goal(const Pieces& pieces, double length) {
+  for (const Polygon& p : pieces) {
+    if (internal::contains(p, Vec2(length, 0.0), kTol)) return true;
+  }
+  return false;
+}
+
+}  // namespace
+
+SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile& low,
+                            const VelocityProfile* delay_candidate,
+                            const SpeedReductionOptions& options) {
+  SpeedReduction out;
+  const TimeGrid& grid = region.grid();
+  const double dt = grid.period();
+  const double length = low.length();
+  out.lower_bound = low.arrival_time();
+  if (!collides(region, low)) {
+    out.found = true;
+    out.method = SpeedReductionMethod::Original;
+    out.arrival_time = low.arrival_time();
+    out.timing = std::make_shared<VelocityProfile>(low);
+    return out;
+  }
+  // Samples from which the goal stays free of the region.
+  std::size_t goal_free_from = 0;
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    if (region.at(k).contains(length)) goal_free_from = k + 1;
+  }
+  const std::size_t horizon =
+      region.size() + static_cast<std::size_t>(std::ceil((low.duration() + 2.0 * low.vmax() /
+                                                          low.accel()) / dt)) + 2;
+  if (goal_free_from >= region.size()) {
+    out.reason = "the low robot's goal lies inside the high robot's final position";
+    return out;
+  }
+
+  Chain inner;
+  inner.dt = dt;
+  inner.accel = low.accel();
+  inner.vmax = low.vmax();
+  inner.length = length;
+  inner.margin = options.margin;
+  inner.max_pieces = options.max_pieces;
+  Chain outer = inner;
+  outer.outer = true;
+
+  // The inner chain may start moving at the first sample at or after the start delay; the outer
+  // one from the sample before it (rest until the delay is one continuous-time possibility).
+  const std::size_t k_inner = grid.first_at_or_after(low.start_time());
+  const std::size_t k_outer = static_cast<std::size_t>(std::floor(low.start_time() / dt + 1e-9));
+
+  // Outer chain: the lower bound.
+  {
+    Pieces r{Polygon{Vec2(0, 0)}};
+    bool done = false;
+    for (std::size_t k = 0; k <= horizon && !done; ++k) {
+      if (k > k_outer) r = outer.step(r);
+      r = outer.avoid(r, region.at(k));
+      if (r.empty()) break;
+      if (k >= goal_free_from && reaches_goal(r, length)) {
+        out.lower_bound = std::max(out.lower_bound, k > 0 ? grid.time(k - 1) : 0.0);
+        done = true;
+      }
+    }
+    if (!done) {
+      out.reason = r.empty() ? "no timing avoids the collision region (the high robot reaches "
+                               "the low robot before it can get away)"
+                             : "no timing reaches the goal: the high robot rests on the low "
+                               "robot's path";
+      out.lower_bound = std::numeric_limits<double>::infinity();
+      return out;
+    }
+  }
+
+  // Inner chain: a feasible servo-rate timing, kept per sample for the backtracking.
+  std::vector<Pieces> sets;
+  std::size_t arrival = 0;
+  {
+    Pieces r{Polygon{Vec2(0, 0)}};
+    for (std::size_t k = 0; k <= horizon; ++k) {
+      if (k > k_inner) r = inner.step(r);
+      r = inner.avoid(r, region.at(k));
+      sets.push_back(r);
+      if (r.empty()) break;
+      if (k >= goal_free_from && k > k_inner && reaches_goal(r, length)) {
+        arrival = k;
+        break;
+      }
+    }
+  }
+
+  std::shared_ptr<const Timing> servo;
+  if (arrival > 0) {
+    // Walk back from (L, 0): x_{k-1}(u) = (s_k - v_k dt + u dt^2 / 2, v_k - u dt).
+    std::vector<double> s(arrival + 1, 0.0), v(arrival + 1, 0.0);
+    s[arrival] = length;
+    bool ok = true;
+    const Vec2 w(0.5 * dt * dt, -dt);
+    for (std::size_t k = arrival; k > k_inner && ok; --k) {
+      const Vec2 x0(s[k] - v[k] * dt, v[k]);
+      double best_lo = 0.0, best_hi = -1.0;
+      for (const Polygon& p : sets[k - 1]) {
+        double lo, hi;
+        if (internal::segment_range(p, x0, w, -low.accel(), low.accel(), kTol, lo, hi) &&
+            hi - lo > best_hi - best_lo) {
+          best_lo = lo;
+          best_hi = hi;
+        }
+      }
+      if (best_hi < best_lo) {
+        ok = false;
+        break;
+      }
+      const double u = 0.5 * (best_lo + best_hi);
+      const Vec2 x = x0 + u * w;
+      s[k - 1] = std::clamp(x.x(), 0.0, length);
+      v[k - 1] = std::clamp(x.y(), 0.0, low.vmax());
+    }
+    if (ok) {
+      for (std::size_t k = 0; k <= k_inner; ++k) s[k] = v[k] = 0.0;
+      try {
+        auto timing = std::make_shared<ServoTiming>(dt, std::move(s), std::move(v), length);
+        if (!collides(region, *timing)) servo = timing;
+      } catch (const InvalidInput&) {
+        servo = nullptr;  // numerically inconsistent walk: fall back to the delay below
+      }
+    }
+  }
+
+  const double servo_arrival =
+      servo ? servo->arrival_time() : std::numeric_limits<double>::infinity();
+  const double delay_arrival =
+      delay_candidate ? delay_candidate->arrival_time() : std::numeric_limits<double>::infinity();
+  if (!servo && !delay_candidate) {
+    out.reason = "no servo-rate timing was found and no delay avoids the region";
+    return out;
+  }
+  out.found = true;
+  if (delay_arrival <= servo_arrival) {
+    out.method = SpeedReductionMethod::MinimalDelay;
+    out.arrival_time = delay_arrival;
+    out.timing = std::make_shared<VelocityProfile>(*delay_candidate);
+  } else {
+    out.method = SpeedReductionMethod::ServoOptimal;
+    out.arrival_time = servo_arrival;
+    out.timing = servo;
+  }
+  out.lower_bound = std::min(out.lower_bound, out.arrival_time);
+  return out;
+}
+
+}  // namespace collmap::analysis

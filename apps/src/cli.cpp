@@ -1,0 +1,44 @@
+// SPDX-License-Identifier: MIT
+#include "cli.hpp"
+
+#include "commands.hpp"
+
+#include <collmap/core/error.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <ostream>
+
+namespace collmap::cli {
+
+int run(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"collmap: collision maps for robots that share a workspace"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("collmap 0.1.0"));
+  Commands commands(out, err);
+  commands.add_to(app);
+  try {
+    std::vector<std::string> reversed(args.rbegin(), args.rend() - (args.empty() ? 0 : 1));
+    app.parse(reversed);
+  } catch (const CLI::ParseError& e) {
+    // Help and version requests are ParseErrors with exit code 0; app.exit prints them (the
+    // selected subcommand's help included).
+    const int code = app.exit(e, out, err);
+    return code == 0 ? kExitDone : kExitBadInput;
+  }
+  try {
+    return commands.run_selected();
+  } catch (const InvalidInput& e) {
+    err << "collmap: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const IoError& e) {
+    err << "collmap: " << e.what() << "\n";
+    return kExitBadInput;
+  } catch (const std::exception& e) {
+    err << "collmap: analysis failed: " << e.what() << "\n";
+    return kExitFailed;
+  }
+}
+
+}  // namespace collmap::cli

@@ -1,0 +1,164 @@
+// SPDX-License-Identifier: MIT
+#include "commands.hpp"
+
+#include "cli.hpp"
+#include "report_json.hpp"
+#include "summary.hpp"
+
+#include <collmap/analysis/library_versions.hpp>
+#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/velocity_study.hpp>
+#include <collmap/core/error.hpp>
+#include <collmap/core/scenario.hpp>
+#include <collmap/shapes/library_versions.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <cerrno>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
+#include <ostream>
+#include <sstream>
+
+namespace collmap::cli {
+namespace {
+
+// "a,b" -> the robot indices; "" -> (0, 1).
+std::pair<std::size_t, std::size_t> pick_pair(const Scenario& s, const std::string& pair) {
+  if (s.robots.size() < 2) {
+    throw InvalidInput(s.source + ": robots: a study needs at least 2 robots, got " +
+                       std::to_string(s.robots.size()));
+  }
+  if (pair.empty()) return {0, 1};
+  const auto comma = pair.find(',');
+  if (comma == std::string::npos) {
+    throw InvalidInput("--pair: expected HIGH,LOW (two robot names), got '" + pair + "'");
+  }
+  const std::string names[2] = {pair.substr(0, comma), pair.substr(comma + 1)};
+  std::size_t idx[2];
+  for (int i = 0; i < 2; ++i) {
+    idx[i] = s.robots.size();
+    for (std::size_t r = 0; r < s.robots.size(); ++r) {
+      if (s.robots[r].name == names[i]) idx[i] = r;
+    }
+    if (idx[i] == s.robots.size()) {
+      throw InvalidInput("--pair: no robot named '" + names[i] + "' in " + s.source);
+    }
+  }
+  if (idx[0] >= idx[1]) {
+    throw InvalidInput("--pair: '" + names[0] + "' must come before '" + names[1] +
+                       "' in priority order");
+  }
+  return {idx[0], idx[1]};
+}
+
+std::vector<double> parse_factors(const std::string& text) {
+  std::vector<double> out;
+  std::stringstream ss(text);
+  std::string item;
+  while (std::getline(ss, item, ',')) {
+    std::size_t used = 0;
+    double f = 0.0;
+    try {
+      f = std::stod(item, &used);
+    } catch (const std::exception&) {
+      used = 0;
+    }
+    if (used == 0 || used != item.size() || !std::isfinite(f) || f <= 0.0) {
+      throw InvalidInput("--factors: expected numbers > 0 separated by commas, got '" + item + "'");
+    }
+    out.push_back(f);
+  }
+  if (out.empty()) throw InvalidInput("--factors: expected at least one factor");
+  return out;
+}
+
+}  // namespace
+
+std::string write_output(const std::string& dir, const std::string& name, const std::string& text) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  fs::create_directories(dir, ec);
+  if (ec) throw IoError(dir + ": cannot create the output folder (" + ec.message() + ")");
+  const std::string path = (fs::path(dir) / name).string();
+  std::ofstream f(path, std::ios::binary);
+  f << text;
+  f.close();
+  if (!f) throw IoError(path + ": cannot write (" + std::strerror(errno) + ")");
+  return path;
+}
+
+void Commands::add_to(CLI::App& app) {
+  auto* analyze = app.add_subcommand("analyze", "Analyse every pair of a scenario file");
+  analyze->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
+  analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();
+  analyze->add_flag("--json", json_, "Print the report as JSON instead of the summary");
+  analyze->callback([this] { selected_ = [this] { return this->analyze(); }; });
+
+  auto* demo = app.add_subcommand("demo", "Analyse the paper's simulation (embedded scenario)");
+  demo->add_option("--out", demo_out_, "Folder for the outputs")->capture_default_str();
+  demo->callback([this] { selected_ = [this] { return this->demo(); }; });
+
+  auto* study = app.add_subcommand("study", "Parameter studies");
+  study->require_subcommand(1);
+  auto* velocity = study->add_subcommand(
+      "velocity", "Scale the high robot's speed by factors f and compare the four translations");
+  velocity->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
+  velocity->add_option("--factors", factors_, "Speed factors f, comma separated")->capture_default_str();
+  velocity->add_option("--pair", pair_, "HIGH,LOW robot names (default: the first two)");
+  velocity->add_option("--out", study_out_, "Folder for study.csv and study.json")->capture_default_str();
+  velocity->callback([this] { selected_ = [this] { return this->study_velocity(); }; });
+
+  auto* version = app.add_subcommand("version", "Print the versions of collmap and its libraries");
+  version->callback([this] { selected_ = [this] { return this->version(); }; });
+}
+
+int Commands::run_selected() { return selected_ ? selected_() : kExitBadInput; }
+
+int Commands::analyze() {
+  const Scenario scenario = read_scenario(scenario_);
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  const std::string report = report_json(scenario, result);
+  const std::string path = write_output(analyze_out_, "report.json", report);
+  if (json_) {
+    out_ << report;
+  } else {
+    out_ << summary_text(scenario, result) << "\nreport: " << path << "\n";
+  }
+  return kExitDone;
+}
+
+int Commands::demo() {
+  const Scenario scenario = parse_scenario(default_scenario_text(), "paper_table1.yaml");
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  const std::string path = write_output(demo_out_, "report.json", report_json(scenario, result));
+  write_output(demo_out_, "scenario.yaml", default_scenario_text());
+  out_ << "collmap demo: the paper's simulation (Table 1), built in\n\n"
+       << summary_text(scenario, result) << "\nreport: " << path << "\n";
+  return kExitDone;
+}
+
+int Commands::study_velocity() {
+  const Scenario scenario = read_scenario(scenario_);
+  const std::vector<double> factors = parse_factors(factors_);
+  const auto [high, low] = pick_pair(scenario, pair_);
+  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  const auto rows = analysis::velocity_study(robots, high, low, scenario.servo_period, factors);
+  const std::string& hn = robots[high].name;
+  const std::string& ln = robots[low].name;
+  const std::string csv = write_output(study_out_, "study.csv", study_csv(rows));
+  write_output(study_out_, "study.json", study_json(scenario, hn, ln, rows));
+  out_ << study_text(hn, ln, rows) << "\nstudy: " << csv << "\n";
+  return kExitDone;
+}
+
+int Commands::version() {
+  out_ << "collmap 0.1.0\n"
+       << shapes::geometry_library_versions() << ", " << analysis::analysis_library_versions()
+       << "\n";
+  return kExitDone;
+}
+
+}  // namespace collmap::cli

@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <functional>
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace collmap::cli {
+
+/// The subcommands of collmap: their options, and what runs once parsing is done.
+class Commands {
+ public:
+  /// Output goes to out, diagnostics to err.
+  Commands(std::ostream& out, std::ostream& err) : out_(out), err_(err) {}
+
+  /// Adds every subcommand to app.
+  void add_to(CLI::App& app);
+  /// Runs the subcommand that was parsed; returns the exit code.
+  int run_selected();
+
+ private:
+  int analyze();
+  int demo();
+  int study_velocity();
+  int version();
+
+  std::ostream& out_;
+  std::ostream& err_;
+  std::function<int()> selected_;
+  std::string scenario_;
+  std::string analyze_out_ = "collmap-out";
+  std::string demo_out_ = "collmap-demo";
+  std::string study_out_ = "collmap-out";
+  bool json_ = false;
+  std::string factors_ = "0.5,0.75,1,1.25,1.5";
+  std::string pair_;
+};
+
+/// Writes text to dir/name (creating dir); throws IoError on failure. Returns the path written.
+std::string write_output(const std::string& dir, const std::string& name, const std::string& text);
+
+}  // namespace collmap::cli

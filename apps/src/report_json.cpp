@@ -1,0 +1,177 @@
+// SPDX-License-Identifier: MIT
+#include "report_json.hpp"
+
+#include <collmap/core/servo_timing.hpp>
+
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iomanip>
+#include <sstream>
+
+namespace collmap::cli {
+namespace {
+
+using nlohmann::json;
+using namespace collmap::analysis;
+
+json number_or_null(const std::optional<double>& v) {
+  return v && std::isfinite(*v) ? json(*v) : json(nullptr);
+}
+
+json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
+
+json box_json(const std::optional<CollisionBox>& box) {
+  if (!box) return nullptr;
+  return {{"t_start", box->t_start}, {"t_end", box->t_end}, {"s_min", box->s_min},
+          {"s_max", box->s_max}};
+}
+
+void add_certificate(json& j, const std::optional<Certificate>& c) {
+  j["certified"] = c ? json(c->certified) : json(false);
+  j["min_clearance"] = c ? json(c->min_clearance) : json(nullptr);
+}
+
+json region_json(const CollisionRegion& region) {
+  json samples = json::array();
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    const IntervalSet& at = region.at(k);
+    if (at.empty()) continue;
+    json s = json::array();
+    for (const Interval& iv : at.intervals()) s.push_back(json::array({iv.lo, iv.hi}));
+    samples.push_back({{"t", region.grid().time(k)}, {"s", std::move(s)}});
+  }
+  return {{"samples", std::move(samples)}};
+}
+
+json profile_json(const Timing& timing, const TimeGrid& grid) {
+  json rows = json::array();
+  const std::size_t n =
+      std::max(grid.size(), grid.first_at_or_after(timing.arrival_time()) + 1);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = grid.time(k);
+    rows.push_back(json::array({t, timing.position(t), timing.velocity(t)}));
+  }
+  return rows;
+}
+
+json pair_json(const PairAnalysis& p) {
+  json j;
+  j["high"] = p.high_name;
+  j["low"] = p.low_name;
+  j["collides"] = p.collides;
+  j["box"] = box_json(p.box);
+  j["region"] = region_json(p.region);
+  json curve = json::array();
+  for (const TlvstcPoint& q : p.tlvstc) curve.push_back(json::array({q.t, q.s}));
+  j["tlvstc"] = std::move(curve);
+
+  json delay = {{"paper", p.delay.paper},
+                {"minimal", number_or_null(p.delay.minimal)},
+                {"arrival_time", number_or_null(p.delay.arrival_time)}};
+  if (!p.delay.reason.empty()) delay["reason"] = p.delay.reason;
+  add_certificate(delay, p.delay.certificate);
+
+  const SpeedReduction& sr = p.speed_reduction;
+  json speed = {{"arrival_time", sr.found ? json(sr.arrival_time) : json(nullptr)},
+                {"lower_bound", std::isfinite(sr.lower_bound) ? json(sr.lower_bound) : json(nullptr)},
+                {"method", sr.found ? json(to_string(sr.method)) : json(nullptr)},
+                {"profile", sr.timing ? profile_json(*sr.timing, p.region.grid()) : json::array()}};
+  if (!sr.reason.empty()) speed["reason"] = sr.reason;
+  add_certificate(speed, p.speed_reduction_certificate);
+
+  json translations = json::array();
+  for (const TranslationAvoidance& t : p.translations) {
+    json tj = {{"case", case_number(t.which)},
+               {"direction", vec(t.direction)},
+               {"paper_distance", t.paper_distance},
+               {"exact_distance", number_or_null(t.exact_distance)}};
+    if (!t.reason.empty()) tj["reason"] = t.reason;
+    add_certificate(tj, t.certificate);
+    translations.push_back(std::move(tj));
+  }
+  json optimal = {{"vector", p.optimal.found ? vec(p.optimal.vector) : json(nullptr)},
+                  {"distance", p.optimal.found ? json(p.optimal.distance) : json(nullptr)}};
+  if (!p.optimal.reason.empty()) optimal["reason"] = p.optimal.reason;
+  add_certificate(optimal, p.optimal.certificate);
+
+  j["avoidance"] = {{"time_delay", std::move(delay)},
+                    {"speed_reduction", std::move(speed)},
+                    {"translations", std::move(translations)},
+                    {"optimal_translation", std::move(optimal)}};
+  j["certified"] = p.certificate.certified;
+  j["min_clearance"] = p.certificate.min_clearance;
+  return j;
+}
+
+}  // namespace
+
+std::string report_json(const Scenario& scenario, const ScenarioAnalysis& result) {
+  json j;
+  j["schema"] = "collmap.report/1";
+  j["scenario"] = scenario.source;
+  j["servo_period"] = result.servo_period;
+  json robots = json::array();
+  for (const RobotSummary& r : result.robots) {
+    robots.push_back({{"name", r.name}, {"length", r.length}, {"duration", r.duration},
+                      {"arrival_time", r.arrival_time}});
+  }
+  j["robots"] = std::move(robots);
+  json pairs = json::array();
+  for (const PairAnalysis& p : result.pairs) pairs.push_back(pair_json(p));
+  j["pairs"] = std::move(pairs);
+  return j.dump(1) + "\n";
+}
+
+std::string study_json(const Scenario& scenario, const std::string& high, const std::string& low,
+                       const std::vector<VelocityStudyRow>& rows) {
+  json j;
+  j["schema"] = "collmap.study/1";
+  j["scenario"] = scenario.source;
+  j["high"] = high;
+  j["low"] = low;
+  json out = json::array();
+  for (const VelocityStudyRow& r : rows) {
+    json paper = json::array(), exact = json::array();
+    for (std::size_t i = 0; i < 4; ++i) {
+      paper.push_back(r.paper[i]);
+      exact.push_back(number_or_null(r.exact[i]));
+    }
+    out.push_back({{"factor", r.factor},
+                   {"collides", r.collides},
+                   {"box", box_json(r.box)},
+                   {"paper_distances", std::move(paper)},
+                   {"exact_distances", std::move(exact)},
+                   {"preferred_case", r.preferred_case == 0 ? json(nullptr) : json(r.preferred_case)}});
+  }
+  j["rows"] = std::move(out);
+  return j.dump(1) + "\n";
+}
+
+std::string study_csv(const std::vector<VelocityStudyRow>& rows) {
+  std::ostringstream os;
+  os << std::setprecision(10);
+  os << "factor,collides,t_start,t_end,s_min,s_max,paper_d1,paper_d2,paper_d3,paper_d4,"
+        "exact_d1,exact_d2,exact_d3,exact_d4,preferred_case\n";
+  for (const VelocityStudyRow& r : rows) {
+    os << r.factor << ',' << (r.collides ? "true" : "false");
+    if (r.box) {
+      os << ',' << r.box->t_start << ',' << r.box->t_end << ',' << r.box->s_min << ','
+         << r.box->s_max;
+    } else {
+      os << ",,,,";
+    }
+    for (double d : r.paper) os << ',' << d;
+    for (const auto& d : r.exact) {
+      os << ',';
+      if (d) os << *d;
+    }
+    os << ',';
+    if (r.preferred_case != 0) os << r.preferred_case;
+    os << '\n';
+  }
+  return os.str();
+}
+
+}  // namespace collmap::cli
