@@ -21,4 +21,4 @@ target_include_directories(collmap_analysis PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(collmap_analysis PUBLIC collmap::core collmap::paths collmap::shapes
-  PRIVATE CGAL::CGAL collmap_dep::ompl collmap_warnings)
+  PRIVATE CGAL::CGAL collmap_dep::ompl Threads::Threads collmap_warnings)

@@ -1,5 +1,6 @@
 # SPDX-License-Identifier: MIT
 # Every third-party package, found once, with shims for the ones that lack a namespaced target.
+find_package(Threads REQUIRED)
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)

@@ -41,27 +41,29 @@ Polygon minkowski_segment(const Polygon& p, const Vec2& g) {
     return convex_hull(std::move(pts));
   }
   // Edges whose outward normal points along g move by +g, the others by -g; where the sign
-  // changes the vertex is emitted twice, which inserts the two edges of length 2g.
-  std::vector<int> sign(n);
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 e = p[(i + 1) % n] - p[i];
+  // changes the vertex is emitted twice, which inserts the two edges of length 2g. Edges parallel
+  // to g take their predecessor's sign.
+  auto edge_sign = [&](std::size_t i) {
+    const Vec2 e = p[i + 1 < n ? i + 1 : 0] - p[i];
     const double c = cross(e, g);
-    sign[i] = c < 0.0 ? 1 : (c > 0.0 ? -1 : 0);
-  }
-  // Edges parallel to g take their predecessor's sign.
-  for (std::size_t pass = 0; pass < 2; ++pass) {
-    for (std::size_t i = 0; i < n; ++i) {
-      if (sign[i] == 0) sign[i] = sign[(i + n - 1) % n];
-    }
-  }
+    return c < 0.0 ? 1 : (c > 0.0 ? -1 : 0);
+  };
+  std::size_t first = 0;
+  int sign = edge_sign(0);
+  while (sign == 0 && first + 1 < n) sign = edge_sign(++first);
+  if (sign == 0) return convex_hull({p[0] - g, p[0] + g, p[n - 1] - g, p[n - 1] + g});
   Polygon out;
   out.reserve(n + 2);
-  for (std::size_t i = 0; i < n; ++i) {
-    const int in = sign[(i + n - 1) % n];
-    const int outs = sign[i];
-    if (in == 0 && outs == 0) return convex_hull({p[i] - g, p[i] + g});
-    out.push_back(p[i] + static_cast<double>(in) * g);
+  // Walk the vertices starting after the first edge with a sign.
+  int in = sign;
+  for (std::size_t step = 1, i = first + 1; step <= n; ++step, ++i) {
+    if (i == n) i = 0;
+    int outs = edge_sign(i);
+    if (outs == 0) outs = in;
+    const Vec2 a = p[i] + static_cast<double>(in) * g;
+    if (out.empty() || (a - out.back()).squaredNorm() > 0.0) out.push_back(a);
     if (outs != in) out.push_back(p[i] + static_cast<double>(outs) * g);
+    in = outs;
   }
   simplify(out);
   return out;
@@ -71,6 +73,14 @@ Polygon clip(const Polygon& p, const Vec2& n, double c) {
   const std::size_t m = p.size();
   Polygon out;
   if (m == 0) return out;
+  bool all_inside = true;
+  for (const Vec2& v : p) {
+    if (n.dot(v) > c) {
+      all_inside = false;
+      break;
+    }
+  }
+  if (all_inside) return p;
   if (m == 1) {
     if (n.dot(p[0]) <= c) out.push_back(p[0]);
     return out;
@@ -102,39 +112,63 @@ Polygon clip(const Polygon& p, const Vec2& n, double c) {
 
 void simplify(Polygon& p) {
   if (p.size() < 2) return;
-  // Repeated vertices.
-  Polygon q;
-  q.reserve(p.size());
-  for (const Vec2& v : p) {
-    if (q.empty() || (v - q.back()).squaredNorm() > 0.0) q.push_back(v);
+  // Repeated vertices, compacted in place.
+  std::size_t m = 0;
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    if (m == 0 || (p[i] - p[m - 1]).squaredNorm() > 0.0) p[m++] = p[i];
   }
-  while (q.size() > 1 && (q.front() - q.back()).squaredNorm() == 0.0) q.pop_back();
-  // Collinear vertices.
-  bool changed = true;
-  while (changed && q.size() > 2) {
-    changed = false;
-    for (std::size_t i = 0; i < q.size() && q.size() > 2; ++i) {
-      const Vec2& a = q[(i + q.size() - 1) % q.size()];
-      const Vec2& b = q[i];
-      const Vec2& c = q[(i + 1) % q.size()];
-      const double scale = (b - a).norm() * (c - b).norm();
-      if (std::abs(cross(b - a, c - b)) <= 1e-14 * scale) {
-        // Keep b only when it is an end of a degenerate (segment-like) polygon.
-        if ((c - a).dot(b - a) >= 0.0 && (a - c).dot(b - c) >= 0.0) {
-          q.erase(q.begin() + static_cast<std::ptrdiff_t>(i));
-          changed = true;
-        }
-      }
+  while (m > 1 && (p[0] - p[m - 1]).squaredNorm() == 0.0) --m;
+  p.resize(m);
+  if (m < 3) return;
+  // Collinear vertices, in one pass over the ring (a vertex between its neighbours on a line
+  // adds nothing to a convex polygon).
+  // In place: p[k - 1] is the last kept vertex, p[i] and p[i + 1] are not yet overwritten.
+  std::size_t k = 0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2 a = k == 0 ? p[m - 1] : p[k - 1];
+    const Vec2 b = p[i];
+    const Vec2 c = p[i + 1 < m ? i + 1 : 0];
+    const double x = cross(b - a, c - b);
+    const bool collinear = x * x <= 1e-28 * (b - a).squaredNorm() * (c - b).squaredNorm();
+    if (collinear && (c - a).dot(b - a) >= 0.0 && (a - c).dot(b - c) >= 0.0) continue;
+    p[k++] = b;
+  }
+  p.resize(k);
+}
+
+double thin(Polygon& p, double tol) {
+  const std::size_t n = p.size();
+  if (n <= 4) return 0.0;
+  Polygon out;
+  out.reserve(n);
+  out.push_back(p[0]);
+  double worst = 0.0;
+  std::size_t run_start = 0;  // index of the last kept vertex
+  for (std::size_t i = 1; i < n; ++i) {
+    const std::size_t next = i + 1 < n ? i + 1 : 0;
+    // Would dropping p[i] keep every vertex dropped since the last kept one within tol of the
+    // chord from the last kept vertex to p[next]?
+    const Vec2& a = p[run_start];
+    const Vec2& c = p[next];
+    const Vec2 ac = c - a;
+    const double len2 = ac.squaredNorm();
+    bool ok = len2 > 0.0 && i - run_start < 16;
+    double run_worst = 0.0;
+    for (std::size_t j = run_start + 1; ok && j <= i; ++j) {
+      const double x = cross(ac, p[j] - a);
+      const double d2 = x * x / len2;
+      if (d2 > tol * tol) ok = false;
+      run_worst = std::max(run_worst, d2);
     }
-  }
-  if (q.size() == 3) {
-    // Three collinear points that survived: keep the two ends.
-    if (std::abs(cross(q[1] - q[0], q[2] - q[0])) <=
-        1e-14 * (q[1] - q[0]).norm() * (q[2] - q[0]).norm()) {
-      q = convex_hull(q);
+    if (ok && next != 0) {
+      worst = std::max(worst, std::sqrt(run_worst));
+      continue;
     }
+    out.push_back(p[i]);
+    run_start = i;
   }
-  p = std::move(q);
+  if (out.size() >= 3) p = std::move(out);
+  return worst;
 }
 
 namespace {

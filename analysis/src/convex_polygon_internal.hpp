@@ -31,6 +31,11 @@ Polygon clip(const Polygon& p, const Vec2& n, double c);
 /// Removes repeated and collinear vertices (within a relative 1e-14).
 void simplify(Polygon& p);
 
+/// Drops vertices that lie within tol of the chord that replaces them (the polygon shrinks by at
+/// most tol: the result is contained in p, and p in the result grown by tol). Returns the largest
+/// distance of a dropped vertex from its chord.
+double thin(Polygon& p, double tol);
+
 /// Range [lo, hi] of u in [u_min, u_max] for which x0 + u w lies in p within distance tol;
 /// returns false when it is empty.
 bool segment_range(const Polygon& p, const Vec2& x0, const Vec2& w, double u_min, double u_max,

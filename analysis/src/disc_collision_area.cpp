@@ -39,36 +39,40 @@ DiscCollisionArea::DiscCollisionArea(std::vector<Vec2> centers, double radius)
   }
 }
 
-std::vector<std::size_t> DiscCollisionArea::near(const Vec2& p, double reach) const {
-  std::vector<std::size_t> out;
-  if (centers_.empty()) return out;
+template <class F>
+void DiscCollisionArea::for_each_near(const Vec2& p, double reach, F&& f) const {
+  if (centers_.empty()) return;
   const long x0 = static_cast<long>(std::floor((p.x() - reach - origin_.x()) / cell_));
   const long x1 = static_cast<long>(std::floor((p.x() + reach - origin_.x()) / cell_));
   const long y0 = static_cast<long>(std::floor((p.y() - reach - origin_.y()) / cell_));
   const long y1 = static_cast<long>(std::floor((p.y() + reach - origin_.y()) / cell_));
   for (long y = std::max(0L, y0); y <= std::min(ny_ - 1, y1); ++y) {
     for (long x = std::max(0L, x0); x <= std::min(nx_ - 1, x1); ++x) {
-      const auto& cell = cells_[static_cast<std::size_t>(y * nx_ + x)];
-      out.insert(out.end(), cell.begin(), cell.end());
+      for (std::size_t i : cells_[static_cast<std::size_t>(y * nx_ + x)]) {
+        if (f(i)) return;
+      }
     }
   }
-  return out;
 }
 
 bool DiscCollisionArea::strictly_inside_any(const Vec2& p, double slack) const {
   const double r = radius_ - slack;
-  for (std::size_t i : near(p, radius_)) {
-    if ((centers_[i] - p).squaredNorm() < r * r) return true;
-  }
-  return false;
+  bool inside = false;
+  for_each_near(p, radius_, [&](std::size_t i) {
+    inside = (centers_[i] - p).squaredNorm() < r * r;
+    return inside;
+  });
+  return inside;
 }
 
 bool DiscCollisionArea::contains(const Vec2& delta) const {
   const double r2 = radius_ * radius_;
-  for (std::size_t i : near(delta, radius_)) {
-    if ((centers_[i] - delta).squaredNorm() <= r2) return true;
-  }
-  return false;
+  bool inside = false;
+  for_each_near(delta, radius_, [&](std::size_t i) {
+    inside = (centers_[i] - delta).squaredNorm() <= r2;
+    return inside;
+  });
+  return inside;
 }
 
 std::optional<double> DiscCollisionArea::ray_exit(const Vec2& direction, double max_distance) const {
@@ -99,19 +103,33 @@ Vec2 DiscCollisionArea::nearest_free() const {
     Vec2 p;
     Vec2 normal;  // outward direction off the boundary at p
   };
+  // An upper bound from exits along many rays: only circles within bound + r of the origin can
+  // carry the answer.
+  double bound = std::numeric_limits<double>::infinity();
+  constexpr int kRays = 64;
+  for (int i = 0; i < kRays; ++i) {
+    const double a = 2.0 * M_PI * i / kRays;
+    if (const auto d = ray_exit(Vec2(std::cos(a), std::sin(a)), bound)) bound = std::min(bound, *d);
+  }
+  const double reach = bound + r;
+  std::vector<std::size_t> relevant;
+  for (std::size_t i = 0; i < centers_.size(); ++i) {
+    if (centers_[i].norm() <= reach) relevant.push_back(i);
+  }
   std::vector<Candidate> cands;
-  for (const Vec2& c : centers_) {
+  for (std::size_t i : relevant) {
+    const Vec2& c = centers_[i];
     const double n = c.norm();
     const Vec2 dir = n > 0.0 ? Vec2(-c / n) : Vec2(1.0, 0.0);
     const Vec2 p = c + r * dir;
-    cands.push_back({p.norm(), p, dir});
+    if (p.norm() <= bound) cands.push_back({p.norm(), p, dir});
   }
-  for (std::size_t i = 0; i < centers_.size(); ++i) {
-    for (std::size_t j : near(centers_[i], 2.0 * r)) {
-      if (j <= i) continue;
+  for (std::size_t i : relevant) {
+    for_each_near(centers_[i], 2.0 * r, [&](std::size_t j) {
+      if (j <= i || centers_[j].norm() > reach) return false;
       const Vec2 d = centers_[j] - centers_[i];
       const double dist2 = d.squaredNorm();
-      if (dist2 > 4.0 * r * r || dist2 == 0.0) continue;
+      if (dist2 > 4.0 * r * r || dist2 == 0.0) return false;
       const double dist = std::sqrt(dist2);
       const double h = std::sqrt(std::max(0.0, r * r - 0.25 * dist2));
       const Vec2 mid = centers_[i] + 0.5 * d;
@@ -120,9 +138,10 @@ Vec2 DiscCollisionArea::nearest_free() const {
         const Vec2 p = mid + sgn * h * perp;
         Vec2 normal = (p - centers_[i]).normalized() + (p - centers_[j]).normalized();
         normal = normal.norm() > 0.0 ? Vec2(normal.normalized()) : Vec2(sgn * perp);
-        cands.push_back({p.norm(), p, normal});
+        if (p.norm() <= bound) cands.push_back({p.norm(), p, normal});
       }
-    }
+      return false;
+    });
   }
   std::sort(cands.begin(), cands.end(),
             [](const Candidate& a, const Candidate& b) { return a.norm < b.norm; });

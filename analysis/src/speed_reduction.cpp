@@ -8,6 +8,7 @@
 #include <collmap/core/servo_timing.hpp>
 
 #include <algorithm>
+#include <future>
 #include <cmath>
 #include <limits>
 
@@ -25,6 +26,8 @@ const char* to_string(SpeedReductionMethod method) {
 namespace {
 
 using internal::Polygon;
+
+constexpr double kThin = 1e-6;  // m and m/s: how far thinning may move a reachable set
 using Pieces = std::vector<Polygon>;
 
 // The reachable set of (s, v) at one sample as a union of convex pieces.
@@ -42,11 +45,25 @@ struct Chain {
       internal::shear(p, dt);
       Polygon q = internal::minkowski_segment(p, chord);
       if (outer) q = internal::minkowski_segment(q, lens);
-      q = internal::clip(q, Vec2(0, 1), vmax);
-      q = internal::clip(q, Vec2(0, -1), 0.0);
-      q = internal::clip(q, Vec2(1, 0), length);
-      q = internal::clip(q, Vec2(-1, 0), 0.0);
-      if (!q.empty()) out.push_back(std::move(q));
+      // The box 0 <= s <= L, 0 <= v <= vmax, clipping only the sides the polygon crosses.
+      Vec2 lo = q.front(), hi = q.front();
+      for (const Vec2& x : q) {
+        lo = lo.cwiseMin(x);
+        hi = hi.cwiseMax(x);
+      }
+      if (hi.y() > vmax) q = internal::clip(q, Vec2(0, 1), vmax);
+      if (!q.empty() && lo.y() < 0.0) q = internal::clip(q, Vec2(0, -1), 0.0);
+      if (!q.empty() && hi.x() > length) q = internal::clip(q, Vec2(1, 0), length);
+      if (!q.empty() && lo.x() < 0.0) q = internal::clip(q, Vec2(-1, 0), 0.0);
+      if (q.empty()) continue;
+      // Keep the vertex count small: the inner set may only shrink, the outer one is grown
+      // back by what thinning took off, so each stays on its side of the true set.
+      const double lost = internal::thin(q, kThin);
+      if (outer && lost > 0.0) {
+        q = internal::minkowski_segment(q, Vec2(lost, 0.0));
+        q = internal::minkowski_segment(q, Vec2(0.0, lost));
+      }
+      out.push_back(std::move(q));
     }
     return out;
   }
@@ -90,6 +107,9 @@ constexpr double kTol = 1e-10;
 
 bool reaches_goal(const Pieces& pieces, double length) {
   for (const Polygon& p : pieces) {
+    double s_max = -std::numeric_limits<double>::infinity();
+    for (const Vec2& v : p) s_max = std::max(s_max, v.x());
+    if (s_max < length - kTol) continue;
     if (internal::contains(p, Vec2(length, 0.0), kTol)) return true;
   }
   return false;
@@ -140,28 +160,31 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
   const std::size_t k_inner = grid.first_at_or_after(low.start_time());
   const std::size_t k_outer = static_cast<std::size_t>(std::floor(low.start_time() / dt + 1e-9));
 
-  // Outer chain: the lower bound.
-  {
+  // Outer chain (the lower bound) on a second thread while the inner one runs here.
+  struct OuterResult {
+    bool reached = false;
+    bool emptied = false;
+    std::size_t sample = 0;
+  };
+  auto run_outer = [&]() {
+    OuterResult res;
     Pieces r{Polygon{Vec2(0, 0)}};
-    bool done = false;
-    for (std::size_t k = 0; k <= horizon && !done; ++k) {
+    for (std::size_t k = 0; k <= horizon; ++k) {
       if (k > k_outer) r = outer.step(r);
       r = outer.avoid(r, region.at(k));
-      if (r.empty()) break;
+      if (r.empty()) {
+        res.emptied = true;
+        break;
+      }
       if (k >= goal_free_from && reaches_goal(r, length)) {
-        out.lower_bound = std::max(out.lower_bound, k > 0 ? grid.time(k - 1) : 0.0);
-        done = true;
+        res.reached = true;
+        res.sample = k;
+        break;
       }
     }
-    if (!done) {
-      out.reason = r.empty() ? "no timing avoids the collision region (the high robot reaches "
-                               "the low robot before it can get away)"
-                             : "no timing reaches the goal: the high robot rests on the low "
-                               "robot's path";
-      out.lower_bound = std::numeric_limits<double>::infinity();
-      return out;
-    }
-  }
+    return res;
+  };
+  std::future<OuterResult> outer_future = std::async(std::launch::async, run_outer);
 
   // Inner chain: a feasible servo-rate timing, kept per sample for the backtracking.
   std::vector<Pieces> sets;
@@ -179,6 +202,18 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
       }
     }
   }
+
+  const OuterResult outer_result = outer_future.get();
+  if (!outer_result.reached) {
+    out.reason = outer_result.emptied
+                     ? "no timing avoids the collision region (the high robot reaches the low "
+                       "robot before it can get away)"
+                     : "no timing reaches the goal: the high robot rests on the low robot's path";
+    out.lower_bound = std::numeric_limits<double>::infinity();
+    return out;
+  }
+  out.lower_bound = std::max(out.lower_bound,
+                             outer_result.sample > 0 ? grid.time(outer_result.sample - 1) : 0.0);
 
   std::shared_ptr<const Timing> servo;
   if (arrival > 0) {

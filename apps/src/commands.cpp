@@ -14,6 +14,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <cerrno>
 #include <cmath>
 #include <cstring>
@@ -55,10 +56,14 @@ std::pair<std::size_t, std::size_t> pick_pair(const Scenario& s, const std::stri
 }
 
 std::vector<double> parse_factors(const std::string& text) {
+  if (text.empty()) throw InvalidInput("--factors: expected at least one factor");
   std::vector<double> out;
-  std::stringstream ss(text);
-  std::string item;
-  while (std::getline(ss, item, ',')) {
+  // Every comma separates two items: "1," and "1,,2" hold an empty item, which is refused.
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    begin = comma + 1;
     std::size_t used = 0;
     double f = 0.0;
     try {
@@ -71,7 +76,6 @@ std::vector<double> parse_factors(const std::string& text) {
     }
     out.push_back(f);
   }
-  if (out.empty()) throw InvalidInput("--factors: expected at least one factor");
   return out;
 }
 

@@ -33,7 +33,8 @@ class DiscCollisionArea {
 
  private:
   bool strictly_inside_any(const Vec2& p, double slack) const;
-  std::vector<std::size_t> near(const Vec2& p, double reach) const;
+  template <class F>
+  void for_each_near(const Vec2& p, double reach, F&& f) const;
 
   std::vector<Vec2> centers_;
   double radius_;
