@@ -14,20 +14,25 @@ namespace collmap::analysis {
 namespace internal {
 
 DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const Timing& high_timing,
-                                      const TimeGrid& grid) {
+                                      const TimeGrid& grid, int substeps) {
   std::vector<Vec2> centers;
-  centers.reserve(grid.size());
+  const std::size_t n = (grid.size() - 1) * static_cast<std::size_t>(substeps) + 1;
+  centers.reserve(n);
+  const double h = grid.period() / substeps;
   const paths::Trajectory th(high.path, std::shared_ptr<const Timing>(&high_timing, [](const Timing*) {}),
                              high.heading);
   const paths::Trajectory tl = low.trajectory();
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    const double t = grid.time(k);
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) * h;
     const Vec3 ph = th.position(t);
     const Vec3 pl = tl.position(t);
     const bool heights_meet = ph.z() - low.disc.height <= pl.z() && pl.z() <= ph.z() + high.disc.height;
-    if (heights_meet) centers.emplace_back(ph.x() - pl.x(), ph.y() - pl.y());
+    if (heights_meet || substeps > 1) centers.emplace_back(ph.x() - pl.x(), ph.y() - pl.y());
   }
-  return DiscCollisionArea(std::move(centers), high.disc.radius + low.disc.radius);
+  // Between two centers the relative position moves at most (v_H + v_L) h.
+  const double grow =
+      substeps > 1 ? 0.5 * h * (high_timing.max_speed() + low.profile->max_speed()) : 0.0;
+  return DiscCollisionArea(std::move(centers), high.disc.radius + low.disc.radius + grow);
 }
 
 std::array<std::optional<double>, 4> exact_distances(const DiscCollisionArea& area,
@@ -95,9 +100,11 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
     for (auto& t : out.translations) {
       t.exact_distance = 0.0;
       t.certificate = out.certificate;
+      if (out.certificate.certified) t.certified_distance = 0.0;
     }
     out.optimal.found = true;
     out.optimal.certificate = out.certificate;
+    if (out.certificate.certified) out.optimal.certified_vector = Vec2::Zero();
     return out;
   }
 
@@ -123,6 +130,14 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
 
   // Translations, from the exact collision area of the disc pair.
   const DiscCollisionArea area = internal::disc_collision_area(h, l, *h.profile, grid);
+  const DiscCollisionArea continuous =
+      internal::disc_collision_area(h, l, *h.profile, grid, options.certified_substeps);
+  auto moved_by = [&](const Vec2& d) {
+    return tl.with_path(paths::translate(l.path, Vec3(d.x(), d.y(), 0.0)));
+  };
+  auto proven_free = [&](const Vec2& d) {
+    return certify_discs(th, h.disc, moved_by(d), l.disc, dt, tol).certified;
+  };
   const std::array<double, 4> paper = paper_distances(*out.box, *h.profile, *l.profile);
   const auto exact = internal::exact_distances(area, directions, options.max_translation);
   for (std::size_t i = 0; i < 4; ++i) {
@@ -133,9 +148,9 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
       t.reason = no_translation_reason(options.max_translation);
       continue;
     }
-    const Vec2 d = *exact[i] * directions[i];
-    const paths::Trajectory moved = tl.with_path(paths::translate(l.path, Vec3(d.x(), d.y(), 0.0)));
-    t.certificate = certify_discs(th, h.disc, moved, l.disc, dt, tol);
+    t.certificate = certify_discs(th, h.disc, moved_by(*exact[i] * directions[i]), l.disc, dt, tol);
+    const auto safe = continuous.ray_exit(directions[i], options.max_translation);
+    if (safe && proven_free(*safe * directions[i])) t.certified_distance = safe;
   }
 
   // Optimal translation.
@@ -144,9 +159,9 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
     out.optimal.found = true;
     out.optimal.vector = best;
     out.optimal.distance = best.norm();
-    const paths::Trajectory moved =
-        tl.with_path(paths::translate(l.path, Vec3(best.x(), best.y(), 0.0)));
-    out.optimal.certificate = certify_discs(th, h.disc, moved, l.disc, dt, tol);
+    out.optimal.certificate = certify_discs(th, h.disc, moved_by(best), l.disc, dt, tol);
+    const Vec2 safe = continuous.nearest_free();
+    if (safe.norm() <= options.max_translation && proven_free(safe)) out.optimal.certified_vector = safe;
   } else {
     out.optimal.reason = no_translation_reason(options.max_translation);
   }

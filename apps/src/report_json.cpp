@@ -89,12 +89,17 @@ json pair_json(const PairAnalysis& p) {
                {"exact_distance", number_or_null(t.exact_distance)}};
     if (!t.reason.empty()) tj["reason"] = t.reason;
     add_certificate(tj, t.certificate);
+    tj["certified_distance"] = number_or_null(t.certified_distance);
     translations.push_back(std::move(tj));
   }
   json optimal = {{"vector", p.optimal.found ? vec(p.optimal.vector) : json(nullptr)},
                   {"distance", p.optimal.found ? json(p.optimal.distance) : json(nullptr)}};
   if (!p.optimal.reason.empty()) optimal["reason"] = p.optimal.reason;
   add_certificate(optimal, p.optimal.certificate);
+  optimal["certified_vector"] = p.optimal.certified_vector ? vec(*p.optimal.certified_vector)
+                                                           : json(nullptr);
+  optimal["certified_distance"] =
+      p.optimal.certified_vector ? json(p.optimal.certified_vector->norm()) : json(nullptr);
 
   j["avoidance"] = {{"time_delay", std::move(delay)},
                     {"speed_reduction", std::move(speed)},

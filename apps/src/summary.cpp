@@ -19,11 +19,11 @@ std::string opt(const std::optional<double>& v, const char* f = "%.3f") {
   return v ? fmt(f, *v) : std::string("none");
 }
 
+// What the continuous-time check says of a result that is collision-free at the samples.
 std::string check(const std::optional<Certificate>& c) {
-  if (!c) return "";
-  return c->certified ? "certified, clearance >= " + fmt("%.4f", c->min_clearance) + " m"
-                      : "not certified between samples, min clearance " +
-                            fmt("%.4f", c->min_clearance) + " m";
+  if (!c) return "-";
+  if (c->certified) return "certified (clearance " + fmt("%.4f", c->min_clearance) + " m)";
+  return "touches between samples (clearance " + fmt("%.2g", c->min_clearance) + " m)";
 }
 
 const char* case_label(int c) {
@@ -56,34 +56,42 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
     } else {
       os << "  collision box        none (the region is empty)\n";
     }
-    os << "  original pair        " << check(p.certificate) << "\n";
-    if (!p.collides) continue;
+    if (!p.collides) {
+      os << "  between samples      " << check(p.certificate) << "\n";
+      continue;
+    }
     os << "  time delay           paper " << fmt("%.2f", p.delay.paper) << " s, minimal "
        << opt(p.delay.minimal, "%.2f") << " s";
     if (p.delay.arrival_time) os << " -> arrival " << fmt("%.2f", *p.delay.arrival_time) << " s";
     if (!p.delay.reason.empty()) os << " (" << p.delay.reason << ")";
-    os << "\n";
+    os << ", " << check(p.delay.certificate) << "\n";
     const SpeedReduction& sr = p.speed_reduction;
     if (sr.found) {
       os << "  speed reduction      arrival " << fmt("%.2f", sr.arrival_time) << " s ("
          << to_string(sr.method) << "; no timing arrives before " << fmt("%.2f", sr.lower_bound)
-         << " s)\n";
+         << " s), " << check(p.speed_reduction_certificate) << "\n";
     } else {
       os << "  speed reduction      none (" << sr.reason << ")\n";
     }
-    os << "  translations         case  direction           paper      exact\n";
+    os << "  translations         case  direction           paper      exact  certified\n";
     for (const TranslationAvoidance& t : p.translations) {
       const int c = case_number(t.which);
       char line[160];
-      std::snprintf(line, sizeof line, "                       %d %s (%6.3f, %6.3f) %8.3f m %8s m\n",
+      std::snprintf(line, sizeof line, "                       %d %s (%6.3f, %6.3f) %8.3f m %8s m %8s m\n",
                     c, case_label(c), t.direction.x(), t.direction.y(), t.paper_distance,
-                    opt(t.exact_distance).c_str());
+                    opt(t.exact_distance).c_str(), opt(t.certified_distance).c_str());
       os << line;
     }
     if (p.optimal.found) {
       os << "  optimal translation  (" << fmt("%.3f", p.optimal.vector.x()) << ", "
          << fmt("%.3f", p.optimal.vector.y()) << ") m, " << fmt("%.3f", p.optimal.distance)
-         << " m\n";
+         << " m at the samples";
+      if (p.optimal.certified_vector) {
+        os << "; (" << fmt("%.3f", p.optimal.certified_vector->x()) << ", "
+           << fmt("%.3f", p.optimal.certified_vector->y()) << ") m, "
+           << fmt("%.3f", p.optimal.certified_vector->norm()) << " m certified";
+      }
+      os << "\n";
     } else {
       os << "  optimal translation  none (" << p.optimal.reason << ")\n";
     }

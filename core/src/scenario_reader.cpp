@@ -315,7 +315,8 @@ ShapeSpec Reader::shape(const Value& v) const {
   const Value& type_value = require(v, found, "type");
   const std::string type = text(type_value);
   const std::initializer_list<const char*> kKnown = {
-      "type", "radius", "height", "size", "points", "file", "scale", "offset", "rpy_deg"};
+      "type", "radius", "height", "size", "points", "file", "scale", "offset", "rpy_deg",
+      "collision"};
   if (type == "disc") {
     s.type = ShapeSpec::Type::Disc;
     check_keys(v, found, {"type", "radius", "height"}, kKnown, "a disc");
@@ -336,7 +337,8 @@ ShapeSpec Reader::shape(const Value& v) const {
     check_keys(v, found, {"type", "points", "height"}, kKnown, "a polygon");
   } else if (type == "mesh") {
     s.type = ShapeSpec::Type::Mesh;
-    check_keys(v, found, {"type", "file", "scale", "offset", "rpy_deg"}, kKnown, "a mesh");
+    check_keys(v, found, {"type", "file", "scale", "offset", "rpy_deg", "collision"}, kKnown,
+               "a mesh");
   } else {
     fail(type_value, "unknown shape type '" + type +
                          "' (expected disc, box, sphere, cylinder, capsule, polygon or mesh)");
@@ -373,6 +375,13 @@ ShapeSpec Reader::shape(const Value& v) const {
       if (const Entry* e = find(found, "scale")) s.scale = positive(e->value, "");
       if (const Entry* e = find(found, "offset")) s.offset = triple(e->value);
       if (const Entry* e = find(found, "rpy_deg")) s.rpy_deg = triple(e->value);
+      if (const Entry* e = find(found, "collision")) {
+        const std::string model = text(e->value);
+        if (model != "mesh" && model != "convex_hull") {
+          fail(e->value, "unknown collision model '" + model + "' (expected mesh or convex_hull)");
+        }
+        s.convex_hull_model = model == "convex_hull";
+      }
       break;
     }
   }

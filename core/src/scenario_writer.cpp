@@ -119,6 +119,7 @@ std::string shape(const ShapeSpec& s) {
     case ShapeSpec::Type::Mesh:
       out += ", file: " + quoted(s.file) + ", scale: " + number(s.scale) +
              ", offset: " + xyz(s.offset) + ", rpy_deg: " + xyz(s.rpy_deg);
+      if (s.convex_hull_model) out += ", collision: convex_hull";
       break;
   }
   return out + "}";

@@ -22,6 +22,7 @@ struct AnalysisOptions {
   double max_translation = 10.0;  //!< m, largest translation searched
   double max_delay = 3600.0;      //!< s, largest delay searched
   double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance
+  int certified_substeps = 8;  //!< sub-samples per period for the certified translations
 };
 
 /// Time delay results (the paper's Fig. 3).
@@ -41,6 +42,9 @@ struct TranslationAvoidance {
   std::optional<double> exact_distance; //!< smallest collision-free distance, m
   std::string reason;                   //!< why there is no exact distance
   std::optional<Certificate> certificate;  //!< continuous check at the exact distance
+  /// Smallest distance found collision-free at every time, not only at samples (m): the exit
+  /// from a superset of the continuous-time collision area, confirmed by the certificate.
+  std::optional<double> certified_distance;
 };
 
 /// The shortest translation in any xy direction.
@@ -50,6 +54,7 @@ struct OptimalTranslation {
   double distance = 0.0;           //!< |delta|, m
   std::string reason;              //!< why none was found
   std::optional<Certificate> certificate;  //!< continuous check
+  std::optional<Vec2> certified_vector;  //!< shortest delta found free at every time, m
 };
 
 /// Everything the collision map tells about one pair (high keeps its trajectory).

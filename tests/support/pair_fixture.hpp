@@ -1,0 +1,47 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+// A built high/low pair of a scenario with its grid and the positions of both robots sampled on
+// the grid (until both rest), for the direct oracles of disc_oracle.hpp.
+
+#include "support/disc_oracle.hpp"
+
+#include <collmap/analysis/robot.hpp>
+#include <collmap/core/scenario.hpp>
+#include <collmap/core/time_grid.hpp>
+#include <collmap/paths/trajectory.hpp>
+
+#include <algorithm>
+#include <vector>
+
+namespace collmap::test_support {
+
+/// Robots 0 (high) and 1 (low) of a scenario, built, with sampled positions.
+struct PairFixture {
+  std::vector<analysis::Robot> robots;  //!< all robots, priority order
+  TimeGrid grid;                        //!< the scenario's grid
+  paths::Trajectory high;               //!< robot 0
+  paths::Trajectory low;                //!< robot 1
+  std::vector<Vec3> high_positions;     //!< robot 0 at every sample until it rests
+  std::vector<Vec3> low_positions;      //!< robot 1 at every sample until it rests
+
+  const shapes::Disc& high_disc() const { return robots[0].disc; }
+  const shapes::Disc& low_disc() const { return robots[1].disc; }
+  double dt() const { return grid.period(); }
+};
+
+inline PairFixture make_pair_fixture(const Scenario& scenario) {
+  std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  const TimeGrid grid = analysis::scenario_grid(scenario, robots);
+  paths::Trajectory high = robots[0].trajectory();
+  paths::Trajectory low = robots[1].trajectory();
+  const double dt = grid.period();
+  const std::size_t n = std::max(grid.size(), std::max(samples_until(high.timing()->arrival_time(), dt),
+                                                       samples_until(low.timing()->arrival_time(), dt)));
+  std::vector<Vec3> hp = sample_positions(high, dt, n);
+  std::vector<Vec3> lp = sample_positions(low, dt, n);
+  return PairFixture{std::move(robots), grid, std::move(high), std::move(low), std::move(hp),
+                     std::move(lp)};
+}
+
+}  // namespace collmap::test_support
