@@ -6,6 +6,7 @@ add_library(collmap_analysis
   src/convex_polygon.cpp
   src/disc_collision_area.cpp
   src/disc_region.cpp
+  src/general_region.cpp
   src/library_versions.cpp
   src/pair_analysis.cpp
   src/robot.cpp

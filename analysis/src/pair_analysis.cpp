@@ -4,9 +4,13 @@
 #include "pair_geometry_internal.hpp"
 
 #include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/general_region.hpp>
 #include <collmap/analysis/time_delay.hpp>
 #include <collmap/paths/translated_path.hpp>
+#include <collmap/shapes/proximity_query.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <sstream>
 
 namespace collmap::analysis {
@@ -26,13 +30,14 @@ DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const
     const double t = static_cast<double>(k) * h;
     const Vec3 ph = th.position(t);
     const Vec3 pl = tl.position(t);
-    const bool heights_meet = ph.z() - low.disc.height <= pl.z() && pl.z() <= ph.z() + high.disc.height;
+    const bool heights_meet =
+        ph.z() - low.disc->height <= pl.z() && pl.z() <= ph.z() + high.disc->height;
     if (heights_meet || substeps > 1) centers.emplace_back(ph.x() - pl.x(), ph.y() - pl.y());
   }
   // Between two centers the relative position moves at most (v_H + v_L) h.
   const double grow =
       substeps > 1 ? 0.5 * h * (high_timing.max_speed() + low.profile->max_speed()) : 0.0;
-  return DiscCollisionArea(std::move(centers), high.disc.radius + low.disc.radius + grow);
+  return DiscCollisionArea(std::move(centers), high.disc->radius + low.disc->radius + grow);
 }
 
 std::array<std::optional<double>, 4> exact_distances(const DiscCollisionArea& area,
@@ -53,39 +58,182 @@ std::string no_translation_reason(double max_translation) {
   return os.str();
 }
 
+Vec3 lift(const Vec2& d) { return Vec3(d.x(), d.y(), 0.0); }
+
+// Everything the analysis of one pair needs, built once.
+class PairContext {
+ public:
+  PairContext(const Robot& high, const Robot& low, const std::vector<Obstacle>& obstacles,
+              const TimeGrid& grid, const AnalysisOptions& options)
+      : h(high),
+        l(low),
+        obstacles(obstacles),
+        grid(grid),
+        options(options),
+        th(high.trajectory()),
+        tl(low.trajectory()),
+        discs(high.disc && low.disc && low.path->linear_vertices().size() >= 2),
+        high_speed(high.profile->max_speed() *
+                   point_speed_per_length(*high.path, high.heading, high.body)),
+        low_kappa(point_speed_per_length(*low.path, low.heading, low.body)) {}
+
+  // Time-invariant intervals of a low path from the obstacles.
+  IntervalSet obstacle_intervals(const paths::Path& low_path, RegionStats* stats) const {
+    IntervalSet out;
+    for (const Obstacle& o : obstacles) {
+      out.add(static_overlap(o.body, o.placement, PathBody{&low_path, l.heading, &l.body},
+                             options.region, stats));
+    }
+    return out;
+  }
+
+  CollisionRegion region(const paths::Path& low_path, RegionStats* stats) const {
+    const IntervalSet fixed = obstacle_intervals(low_path, stats);
+    if (discs) {
+      CollisionRegion r = build_disc_region(th, *h.disc, low_path, *l.disc, grid);
+      if (fixed.empty()) return r;
+      std::vector<IntervalSet> samples = r.samples();
+      for (IntervalSet& s : samples) s.add(fixed);
+      return CollisionRegion(grid, low_path.length(), std::move(samples));
+    }
+    return build_general_region(th, h.body, PathBody{&low_path, l.heading, &l.body}, grid,
+                                options.region, stats, fixed);
+  }
+
+  // Continuous-time check of the low trajectory against the high one and the obstacles.
+  Certificate certify(const paths::Trajectory& low) const {
+    const double dt = grid.period();
+    const double tol = options.certificate_tolerance;
+    if (discs && obstacles.empty()) return certify_discs(th, *h.disc, low, *l.disc, dt, tol);
+    shapes::ProximityQuery pair(h.body, l.body);
+    std::vector<shapes::ProximityQuery> fixed;
+    for (const Obstacle& o : obstacles) fixed.emplace_back(o.body, l.body);
+    const double t1 = std::max(th.timing()->arrival_time(), low.timing()->arrival_time());
+    const double lipschitz = high_speed + low.timing()->max_speed() * low_kappa;
+    auto place = [](const paths::Trajectory& tr, double t) {
+      const paths::Pose p = tr.pose(t);
+      return shapes::placement(p.position, p.yaw);
+    };
+    return certify_clearance(
+        [&](double t) {
+          const shapes::Placement pl = place(low, t);
+          double c = discs ? disc_clearance(th.position(t), *h.disc, low.position(t), *l.disc)
+                           : pair.clearance(place(th, t), pl);
+          for (std::size_t i = 0; i < fixed.size(); ++i) {
+            c = std::min(c, fixed[i].clearance(obstacles[i].placement, pl));
+          }
+          return c;
+        },
+        lipschitz, 0.0, t1, dt, tol);
+  }
+
+  paths::Trajectory moved(const Vec2& d) const { return tl.with_path(paths::translate(l.path, lift(d))); }
+
+  const Robot& h;
+  const Robot& l;
+  const std::vector<Obstacle>& obstacles;
+  const TimeGrid& grid;
+  const AnalysisOptions& options;
+  const paths::Trajectory th, tl;
+  const bool discs;
+  const double high_speed, low_kappa;
+};
+
+// "Does the low robot, its path translated by delta, touch the high robot or an obstacle at a
+// sample?" by direct queries, the sample that collided last time first.
+class TranslationOracle {
+ public:
+  explicit TranslationOracle(const PairContext& c) : c_(c), pair_(c.h.body, c.l.body) {
+    for (const Obstacle& o : c.obstacles) fixed_.emplace_back(o.body, c.l.body);
+    const std::size_t n =
+        std::max(c.grid.size(), c.grid.first_at_or_after(c.l.profile->arrival_time()) + 1);
+    for (std::size_t k = 0; k < n; ++k) {
+      const double t = c.grid.time(k);
+      const paths::Pose ph = c.th.pose(t);
+      const paths::Pose pl = c.tl.pose(t);
+      high_.push_back(shapes::placement(ph.position, ph.yaw));
+      low_.push_back(shapes::placement(pl.position, pl.yaw));
+    }
+  }
+
+  bool collides(const Vec2& delta) {
+    const Vec3 d = lift(delta);
+    auto hit = [&](std::size_t k) {
+      shapes::Placement pl = low_[k];
+      pl.translation() += d;
+      if (pair_.overlaps(high_[k], pl)) return true;
+      for (std::size_t i = 0; i < fixed_.size(); ++i) {
+        if (fixed_[i].overlaps(c_.obstacles[i].placement, pl)) return true;
+      }
+      return false;
+    };
+    if (last_hit_ < low_.size() && hit(last_hit_)) return true;
+    for (std::size_t k = 0; k < low_.size(); ++k) {
+      if (k != last_hit_ && hit(k)) {
+        last_hit_ = k;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Smallest d >= 0 (refined to 1e-4 m) with d * dir free, scanning at `step`.
+  std::optional<double> ray_exit(const Vec2& dir, double max_distance, double step) {
+    if (!collides(Vec2::Zero())) return 0.0;
+    for (double d = 0.0; d < max_distance;) {
+      const double next = std::min(max_distance, d + step);
+      if (!collides(next * dir)) {
+        double a = d, b = next;
+        while (b - a > 1e-4) {
+          const double m = 0.5 * (a + b);
+          (collides(m * dir) ? a : b) = m;
+        }
+        return b;
+      }
+      d = next;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const PairContext& c_;
+  shapes::ProximityQuery pair_;
+  std::vector<shapes::ProximityQuery> fixed_;
+  std::vector<shapes::Placement> high_, low_;
+  std::size_t last_hit_ = static_cast<std::size_t>(-1);
+};
+
+// The smallest distance along dir from `from` on that the certificate proves free (1 mm steps,
+// up to 5 cm beyond).
+std::optional<double> certified_along(const PairContext& c, const Vec2& dir, double from) {
+  for (int i = 0; i <= 50; ++i) {
+    const double d = from + 1e-3 * i;
+    if (d > c.options.max_translation) break;
+    if (c.certify(c.moved(d * dir)).certified) return d;
+  }
+  return std::nullopt;
+}
+
 }  // namespace
 
-PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, std::size_t low,
-                          const TimeGrid& grid, const AnalysisOptions& options) {
-  const Robot& h = robots.at(high);
-  const Robot& l = robots.at(low);
-  const paths::Trajectory th = h.trajectory();
-  const paths::Trajectory tl = l.trajectory();
-  const double dt = grid.period();
-  const double tol = options.certificate_tolerance;
+PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Obstacle>& obstacles,
+                          std::size_t high, std::size_t low, const TimeGrid& grid,
+                          const AnalysisOptions& options) {
+  const PairContext c(robots.at(high), robots.at(low), obstacles, grid, options);
+  const Robot& l = c.l;
 
-  PairAnalysis out{high,
-                   low,
-                   h.name,
-                   l.name,
-                   build_disc_region(th, h.disc, *l.path, l.disc, grid),
-                   {},
-                   false,
-                   std::nullopt,
-                   {},
-                   {},
-                   std::nullopt,
-                   {},
-                   {},
-                   {}};
+  RegionStats stats;
+  PairAnalysis out{high,        low, c.h.name, l.name, c.region(*l.path, &stats), {}, false,
+                   std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, stats};
+  out.region_stats = stats;
   out.tlvstc = tlvstc(*l.profile, grid);
   out.collides = collides(out.region, *l.profile);
   out.box = collision_box(out.region);
-  out.certificate = certify_discs(th, h.disc, tl, l.disc, dt, tol);
+  out.certificate = c.certify(c.tl);
 
   const CollisionBox box_or_start =
       out.box ? *out.box : CollisionBox{0.0, 0.0, 0.0, l.path->length()};
-  const std::array<Vec2, 4> directions = translation_directions(th, *l.path, box_or_start);
+  const std::array<Vec2, 4> directions = translation_directions(c.th, *l.path, box_or_start);
   for (std::size_t i = 0; i < 4; ++i) {
     out.translations[i].which = kTranslationCases[i];
     out.translations[i].direction = directions[i];
@@ -116,7 +264,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
     delayed = std::make_shared<VelocityProfile>(l.profile->delayed(*md.delay));
     out.delay.minimal = md.delay;
     out.delay.arrival_time = delayed->arrival_time();
-    out.delay.certificate = certify_discs(th, h.disc, tl.with_timing(delayed), l.disc, dt, tol);
+    out.delay.certificate = c.certify(c.tl.with_timing(delayed));
   } else {
     out.delay.reason = md.reason;
   }
@@ -124,44 +272,85 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
   // Speed reduction.
   out.speed_reduction = reduce_speed(out.region, *l.profile, delayed.get());
   if (out.speed_reduction.found) {
-    out.speed_reduction_certificate =
-        certify_discs(th, h.disc, tl.with_timing(out.speed_reduction.timing), l.disc, dt, tol);
+    out.speed_reduction_certificate = c.certify(c.tl.with_timing(out.speed_reduction.timing));
   }
 
-  // Translations, from the exact collision area of the disc pair.
-  const DiscCollisionArea area = internal::disc_collision_area(h, l, *h.profile, grid);
-  const DiscCollisionArea continuous =
-      internal::disc_collision_area(h, l, *h.profile, grid, options.certified_substeps);
-  auto moved_by = [&](const Vec2& d) {
-    return tl.with_path(paths::translate(l.path, Vec3(d.x(), d.y(), 0.0)));
-  };
-  auto proven_free = [&](const Vec2& d) {
-    return certify_discs(th, h.disc, moved_by(d), l.disc, dt, tol).certified;
-  };
-  const std::array<double, 4> paper = paper_distances(*out.box, *h.profile, *l.profile);
-  const auto exact = internal::exact_distances(area, directions, options.max_translation);
+  // Translations.
+  const std::array<double, 4> paper = paper_distances(*out.box, *c.h.profile, *l.profile);
+  for (std::size_t i = 0; i < 4; ++i) out.translations[i].paper_distance = paper[i];
+  if (c.discs && obstacles.empty()) {
+    // Exact, from the union of discs in the translation plane.
+    const DiscCollisionArea area = internal::disc_collision_area(c.h, l, *c.h.profile, grid);
+    const DiscCollisionArea continuous =
+        internal::disc_collision_area(c.h, l, *c.h.profile, grid, options.certified_substeps);
+    const auto exact = internal::exact_distances(area, directions, options.max_translation);
+    for (std::size_t i = 0; i < 4; ++i) {
+      TranslationAvoidance& t = out.translations[i];
+      t.exact_distance = exact[i];
+      if (!exact[i]) {
+        t.reason = no_translation_reason(options.max_translation);
+        continue;
+      }
+      t.certificate = c.certify(c.moved(*exact[i] * directions[i]));
+      const auto safe = continuous.ray_exit(directions[i], options.max_translation);
+      if (safe && c.certify(c.moved(*safe * directions[i])).certified) t.certified_distance = safe;
+    }
+    const Vec2 best = area.nearest_free();
+    if (best.norm() <= options.max_translation) {
+      out.optimal.found = true;
+      out.optimal.vector = best;
+      out.optimal.distance = best.norm();
+      out.optimal.certificate = c.certify(c.moved(best));
+      const Vec2 safe = continuous.nearest_free();
+      if (safe.norm() <= options.max_translation && c.certify(c.moved(safe)).certified) {
+        out.optimal.certified_vector = safe;
+      }
+    } else {
+      out.optimal.reason = no_translation_reason(options.max_translation);
+    }
+    return out;
+  }
+
+  // Any shapes: searches along rays with direct queries at the samples.
+  TranslationOracle oracle(c);
+  const double step = options.translation_step;
   for (std::size_t i = 0; i < 4; ++i) {
     TranslationAvoidance& t = out.translations[i];
-    t.paper_distance = paper[i];
-    t.exact_distance = exact[i];
-    if (!exact[i]) {
+    t.exact_distance = oracle.ray_exit(directions[i], options.max_translation, step);
+    if (!t.exact_distance) {
       t.reason = no_translation_reason(options.max_translation);
       continue;
     }
-    t.certificate = certify_discs(th, h.disc, moved_by(*exact[i] * directions[i]), l.disc, dt, tol);
-    const auto safe = continuous.ray_exit(directions[i], options.max_translation);
-    if (safe && proven_free(*safe * directions[i])) t.certified_distance = safe;
+    t.certificate = c.certify(c.moved(*t.exact_distance * directions[i]));
+    t.certified_distance = t.certificate->certified
+                               ? t.exact_distance
+                               : certified_along(c, directions[i], *t.exact_distance);
   }
-
-  // Optimal translation.
-  const Vec2 best = area.nearest_free();
-  if (best.norm() <= options.max_translation) {
+  // Optimal: every 5 degrees, then refined twice around the best direction.
+  double best_d = std::numeric_limits<double>::infinity();
+  double best_a = 0.0;
+  auto try_angle = [&](double a) {
+    const Vec2 dir(std::cos(a), std::sin(a));
+    const auto d = oracle.ray_exit(dir, std::min(best_d, options.max_translation), step);
+    if (d && *d < best_d) {
+      best_d = *d;
+      best_a = a;
+    }
+  };
+  for (int i = 0; i < 72; ++i) try_angle(2.0 * M_PI * i / 72);
+  for (double span : {5.0, 0.5}) {
+    const double center = best_a;
+    for (int i = -10; i <= 10; ++i) try_angle(center + span * M_PI / 180.0 * i / 10.0);
+  }
+  if (std::isfinite(best_d)) {
+    const Vec2 dir(std::cos(best_a), std::sin(best_a));
     out.optimal.found = true;
-    out.optimal.vector = best;
-    out.optimal.distance = best.norm();
-    out.optimal.certificate = certify_discs(th, h.disc, moved_by(best), l.disc, dt, tol);
-    const Vec2 safe = continuous.nearest_free();
-    if (safe.norm() <= options.max_translation && proven_free(safe)) out.optimal.certified_vector = safe;
+    out.optimal.vector = best_d * dir;
+    out.optimal.distance = best_d;
+    out.optimal.certificate = c.certify(c.moved(out.optimal.vector));
+    const auto safe = out.optimal.certificate->certified ? std::optional<double>(best_d)
+                                                          : certified_along(c, dir, best_d);
+    if (safe) out.optimal.certified_vector = *safe * dir;
   } else {
     out.optimal.reason = no_translation_reason(options.max_translation);
   }
@@ -170,7 +359,10 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, st
 
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options) {
   const std::vector<Robot> robots = make_robots(scenario);
+  const std::vector<Obstacle> obstacles = make_obstacles(scenario);
   const TimeGrid grid = scenario_grid(scenario, robots);
+  AnalysisOptions opts = options;
+  opts.region.tolerance = scenario.tolerance;
   ScenarioAnalysis out;
   out.servo_period = scenario.servo_period;
   for (const Robot& r : robots) {
@@ -179,7 +371,7 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
   }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (std::size_t j = i + 1; j < robots.size(); ++j) {
-      out.pairs.push_back(analyze_pair(robots, i, j, grid, options));
+      out.pairs.push_back(analyze_pair(robots, obstacles, i, j, grid, opts));
     }
   }
   return out;

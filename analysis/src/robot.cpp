@@ -12,9 +12,8 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
   std::vector<Robot> robots;
   robots.reserve(scenario.robots.size());
   for (const RobotSpec& spec : scenario.robots) {
-    Robot r;
-    r.name = spec.name;
-    r.disc = shapes::make_disc(spec.shape);
+    Robot r{spec.name, std::nullopt, shapes::Body::from_spec(spec.shape), nullptr, nullptr, {}};
+    if (spec.shape.type == ShapeSpec::Type::Disc) r.disc = shapes::make_disc(spec.shape);
     r.path = paths::make_path(spec.path);
     try {
       r.profile = std::make_shared<VelocityProfile>(r.path->length(), spec.profile.vmax,
@@ -27,6 +26,15 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
     robots.push_back(std::move(r));
   }
   return robots;
+}
+
+std::vector<Obstacle> make_obstacles(const Scenario& scenario) {
+  std::vector<Obstacle> out;
+  for (const ObstacleSpec& spec : scenario.obstacles) {
+    out.push_back(Obstacle{spec.name, shapes::Body::from_spec(spec.shape),
+                           shapes::placement(spec.position, spec.yaw_deg * M_PI / 180.0)});
+  }
+  return out;
 }
 
 TimeGrid scenario_grid(const Scenario& scenario, const std::vector<Robot>& robots) {

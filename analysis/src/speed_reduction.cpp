@@ -11,6 +11,7 @@
 #include <future>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace collmap::analysis {
 
@@ -104,15 +105,64 @@ struct Chain {
 };
 
 constexpr double kTol = 1e-10;
+// The inner chain accepts (L, 0) only this close to its set: the walk back follows the boundary
+// of the sets (a time-optimal timing does) and needs the room up to kTol for rounding.
+constexpr double kGoalTol = 1e-12;
 
-bool reaches_goal(const Pieces& pieces, double length) {
+bool reaches_goal(const Pieces& pieces, double length, double tol) {
   for (const Polygon& p : pieces) {
     double s_max = -std::numeric_limits<double>::infinity();
     for (const Vec2& v : p) s_max = std::max(s_max, v.x());
-    if (s_max < length - kTol) continue;
-    if (internal::contains(p, Vec2(length, 0.0), kTol)) return true;
+    if (s_max < length - tol) continue;
+    if (internal::contains(p, Vec2(length, 0.0), tol)) return true;
   }
   return false;
+}
+
+// The u in [lo, hi] at which x0 + u w lies deepest in the convex polygon p (>= 3 vertices,
+// counter-clockwise), and that depth: the smallest signed distance to an edge's line, negative
+// outside. The depth min_i (alpha_i + beta_i u) is concave in u, so a ternary search finds it.
+// Points and segments (no depth) give the middle of the range and a depth of -kTol, which ranks
+// them below any polygon that holds the point.
+double deepest(const Polygon& p, const Vec2& x0, const Vec2& w, double lo, double hi,
+               double& best_depth) {
+  const double mid = 0.5 * (lo + hi);
+  if (p.size() < 3) {
+    best_depth = -kTol;
+    return mid;
+  }
+  std::vector<double> alpha, beta;
+  alpha.reserve(p.size());
+  beta.reserve(p.size());
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    const Vec2 e = p[i + 1 < p.size() ? i + 1 : 0] - p[i];
+    const double len = e.norm();
+    if (len == 0.0) continue;
+    alpha.push_back(internal::cross(e, x0 - p[i]) / len);
+    beta.push_back(internal::cross(e, w) / len);
+  }
+  auto depth = [&](double u) {
+    double d = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < alpha.size(); ++i) d = std::min(d, alpha[i] + beta[i] * u);
+    return d;
+  };
+  // Well inside already: the middle will do.
+  best_depth = depth(mid);
+  if (best_depth >= 1e3 * kTol) return mid;
+  const double scale = w.norm();
+  for (int i = 0; i < 80 && (hi - lo) * scale > 1e-15; ++i) {
+    const double a = lo + (hi - lo) / 3.0, b = hi - (hi - lo) / 3.0;
+    if (depth(a) < depth(b)) {
+      lo = a;
+    } else {
+      hi = b;
+    }
+  }
+  const double u = 0.5 * (lo + hi);
+  const double d = depth(u);
+  if (d < best_depth) return mid;
+  best_depth = d;
+  return u;
 }
 
 }  // namespace
@@ -176,7 +226,7 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
         res.emptied = true;
         break;
       }
-      if (k >= goal_free_from && reaches_goal(r, length)) {
+      if (k >= goal_free_from && reaches_goal(r, length, kTol)) {
         res.reached = true;
         res.sample = k;
         break;
@@ -196,7 +246,7 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
       r = inner.avoid(r, region.at(k));
       sets.push_back(r);
       if (r.empty()) break;
-      if (k >= goal_free_from && k > k_inner && reaches_goal(r, length)) {
+      if (k >= goal_free_from && k > k_inner && reaches_goal(r, length, kGoalTol)) {
         arrival = k;
         break;
       }
@@ -217,27 +267,34 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
 
   std::shared_ptr<const Timing> servo;
   if (arrival > 0) {
-    // Walk back from (L, 0): x_{k-1}(u) = (s_k - v_k dt + u dt^2 / 2, v_k - u dt).
+    // Walk back from (L, 0): x_{k-1}(u) = (s_k - v_k dt + u dt^2 / 2, v_k - u dt). A
+    // time-optimal timing runs along the boundary of the sets, where the feasible range of u is
+    // a sliver: take the u that puts x_{k-1} deepest inside its piece, so that rounding never
+    // accumulates past kTol (the middle of the kTol-widened range can lie almost kTol outside,
+    // and then the next step has no predecessor at all).
     std::vector<double> s(arrival + 1, 0.0), v(arrival + 1, 0.0);
     s[arrival] = length;
     bool ok = true;
     const Vec2 w(0.5 * dt * dt, -dt);
     for (std::size_t k = arrival; k > k_inner && ok; --k) {
       const Vec2 x0(s[k] - v[k] * dt, v[k]);
-      double best_lo = 0.0, best_hi = -1.0;
+      bool found = false;
+      double u = 0.0, best_depth = -std::numeric_limits<double>::infinity();
       for (const Polygon& p : sets[k - 1]) {
         double lo, hi;
-        if (internal::segment_range(p, x0, w, -low.accel(), low.accel(), kTol, lo, hi) &&
-            hi - lo > best_hi - best_lo) {
-          best_lo = lo;
-          best_hi = hi;
+        if (!internal::segment_range(p, x0, w, -low.accel(), low.accel(), kTol, lo, hi)) continue;
+        double d;
+        const double candidate = deepest(p, x0, w, lo, hi, d);
+        if (!found || d > best_depth) {
+          found = true;
+          best_depth = d;
+          u = candidate;
         }
       }
-      if (best_hi < best_lo) {
+      if (!found) {
         ok = false;
         break;
       }
-      const double u = 0.5 * (best_lo + best_hi);
       const Vec2 x = x0 + u * w;
       s[k - 1] = std::clamp(x.x(), 0.0, length);
       v[k - 1] = std::clamp(x.y(), 0.0, low.vmax());

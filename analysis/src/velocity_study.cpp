@@ -1,11 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/velocity_study.hpp>
 
-#include "pair_geometry_internal.hpp"
-
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/tlvstc.hpp>
-#include <collmap/analysis/translation.hpp>
+#include <collmap/analysis/pair_analysis.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -16,34 +12,29 @@ namespace collmap::analysis {
 std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, std::size_t high,
                                              std::size_t low, double servo_period,
                                              const std::vector<double>& factors,
-                                             double max_translation) {
-  const Robot& h = robots.at(high);
-  const Robot& l = robots.at(low);
+                                             double max_translation,
+                                             const std::vector<Obstacle>& obstacles) {
   std::vector<VelocityStudyRow> rows;
   for (double f : factors) {
     if (!(std::isfinite(f) && f > 0.0)) {
       throw InvalidInput("velocity study: factor must be a number > 0, got " + std::to_string(f));
     }
-    const auto scaled = std::make_shared<VelocityProfile>(h.profile->scaled(f));
-    const TimeGrid grid(servo_period, std::max(scaled->arrival_time(), l.profile->arrival_time()));
-    const paths::Trajectory th(h.path, scaled, h.heading);
-    const CollisionRegion region = build_disc_region(th, h.disc, *l.path, l.disc, grid);
+    std::vector<Robot> scaled = robots;
+    scaled.at(high).profile = std::make_shared<VelocityProfile>(robots.at(high).profile->scaled(f));
+    const TimeGrid grid(servo_period, std::max(scaled[high].profile->arrival_time(),
+                                               scaled.at(low).profile->arrival_time()));
+    AnalysisOptions options;
+    options.max_translation = max_translation;
+    const PairAnalysis pair = analyze_pair(scaled, obstacles, high, low, grid, options);
     VelocityStudyRow row;
     row.factor = f;
-    row.box = collision_box(region);
-    row.collides = collides(region, *l.profile);
-    if (!row.collides) {
-      for (auto& e : row.exact) e = 0.0;
-      rows.push_back(row);
-      continue;
-    }
-    row.paper = paper_distances(*row.box, *scaled, *l.profile);
-    const auto directions = translation_directions(th, *l.path, *row.box);
-    const DiscCollisionArea area = internal::disc_collision_area(h, l, *scaled, grid);
-    row.exact = internal::exact_distances(area, directions, max_translation);
+    row.box = pair.box;
+    row.collides = pair.collides;
     double best = 0.0;
     for (std::size_t i = 0; i < 4; ++i) {
-      if (row.exact[i] && (row.preferred_case == 0 || *row.exact[i] < best)) {
+      row.paper[i] = pair.translations[i].paper_distance;
+      row.exact[i] = pair.translations[i].exact_distance;
+      if (row.collides && row.exact[i] && (row.preferred_case == 0 || *row.exact[i] < best)) {
         best = *row.exact[i];
         row.preferred_case = static_cast<int>(i) + 1;
       }

@@ -43,8 +43,8 @@ void region_disc(benchmark::State& state, const std::string& name, double dt) {
   const TimeGrid grid = analysis::scenario_grid(s, robots);
   const auto high = robots[0].trajectory();
   for (auto _ : state) {
-    auto region = analysis::build_disc_region(high, robots[0].disc, *robots[1].path,
-                                              robots[1].disc, grid);
+    auto region = analysis::build_disc_region(high, *robots[0].disc, *robots[1].path,
+                                              *robots[1].disc, grid);
     benchmark::DoNotOptimize(region);
   }
   state.counters["samples"] = static_cast<double>(grid.size());

@@ -149,7 +149,8 @@ int Commands::study_velocity() {
   const std::vector<double> factors = parse_factors(factors_);
   const auto [high, low] = pick_pair(scenario, pair_);
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-  const auto rows = analysis::velocity_study(robots, high, low, scenario.servo_period, factors);
+  const auto rows = analysis::velocity_study(robots, high, low, scenario.servo_period, factors,
+                                             10.0, analysis::make_obstacles(scenario));
   const std::string& hn = robots[high].name;
   const std::string& ln = robots[low].name;
   const std::string csv = write_output(study_out_, "study.csv", study_csv(rows));

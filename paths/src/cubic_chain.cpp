@@ -9,9 +9,9 @@
 namespace collmap::paths::internal {
 namespace {
 
-constexpr int kGaussPoints = 16;        // points of the Gauss-Legendre rule
-constexpr int kInitialIntervals = 32;    // uniform intervals per segment before refinement
-constexpr int kMaxDepth = 40;           // bisections of one initial interval at most
+constexpr int kGaussPoints = 16;            // points of the Gauss-Legendre rule
+constexpr int kInitialIntervals = 32;       // uniform intervals per segment before refinement
+constexpr int kMaxDepth = 40;               // bisections of one initial interval at most
 constexpr double kTableTolerance = 1e-14;   // quadrature error allowed, relative to the length
 constexpr double kIntervalFloor = 1e-16;    // per-interval error always accepted, relative
 constexpr double kNewtonTolerance = 1e-15;  // error in s accepted by lambda_at, relative
@@ -29,8 +29,8 @@ GaussRule make_gauss_rule() {
   constexpr int n = kGaussPoints;
   const long double pi = 3.141592653589793238462643383279502884L;
   for (int i = 0; i < n / 2; ++i) {
-    long double x = std::cos(pi * (static_cast<long double>(i) + 0.75L) /
-                             (static_cast<long double>(n) + 0.5L));
+    long double x =
+        std::cos(pi * (static_cast<long double>(i) + 0.75L) / (static_cast<long double>(n) + 0.5L));
     long double dp = 1.0L;
     for (int iter = 0; iter < 100; ++iter) {
       long double p0 = 1.0L;
@@ -113,8 +113,8 @@ CubicChain::CubicChain(const std::vector<Controls>& segments, const std::vector<
   newton_tol_ = kNewtonTolerance * s_.back();
 }
 
-void CubicChain::refine(std::uint32_t k, double u_a, double u_b, double coarse,
-                        double tol_per_u, double abs_floor, int depth) {
+void CubicChain::refine(std::uint32_t k, double u_a, double u_b, double coarse, double tol_per_u,
+                        double abs_floor, int depth) {
   const Segment& seg = segments_[k];
   const double u_m = 0.5 * (u_a + u_b);
   const double left = integrate(seg, u_a, u_m);
@@ -138,7 +138,8 @@ void CubicChain::refine(std::uint32_t k, double u_a, double u_b, double coarse,
     iv.v_a = speed(seg, iv.u_a);
     iv.v_b = speed(seg, iv.u_b);
     const double lambda_a = lambda_.back();
-    const double lambda_b = iv.u_b >= 1.0 ? seg.lambda1 : seg.lambda0 + iv.u_b * (seg.lambda1 - seg.lambda0);
+    const double lambda_b =
+        iv.u_b >= 1.0 ? seg.lambda1 : seg.lambda0 + iv.u_b * (seg.lambda1 - seg.lambda0);
     iv.du_dlambda = (iv.u_b - iv.u_a) / (lambda_b - lambda_a);
     iv.dlambda_du = (lambda_b - lambda_a) / (iv.u_b - iv.u_a);
     intervals_.push_back(iv);
@@ -251,37 +252,42 @@ double CubicChain::lambda_at(double s) const {
       if (!(next > lo && next < hi)) next = 0.5 * (lo + hi);
       const double step = next - t;
       t = next;
-      if (std::abs(step) < 1e-14) break;
+      if (std::abs(step) < 1e-10) break;
     }
   }
 
-  // Polish: Newton on the exact quadrature, bracketed by the interval.
+  // Polish: Newton on the exact quadrature, bracketed by the interval. Converged when the residual
+  // in s is below newton_tol_ and the lambda correction it implies is below kNewtonTolerance (the
+  // second matters where the speed is small).
   double lo = iv.u_a;
   double hi = iv.u_b;
   double u = iv.u_a + t * du;
   const double offset = s_[i] - s;  // exact when s is close to s_[i]
+  const double u_tol = kNewtonTolerance * iv.du_dlambda;
   for (int iter = 0; iter < 64; ++iter) {
     const double g = offset + integrate(seg, iv.u_a, u);
-    if (std::abs(g) <= newton_tol_) break;
+    const Vec3 d1 = first_derivative(seg.d, u);
+    const double v = d1.norm();
+    const double residual = std::abs(g);
+    if (residual <= newton_tol_ && residual <= u_tol * v) break;
     if (g > 0.0) {
       hi = u;
     } else {
       lo = u;
     }
-    const Vec3 d1 = first_derivative(seg.d, u);
-    const double v = d1.norm();
     double next = 0.5 * (lo + hi);
     bool done = false;
     if (v > 0.0) {
       const double step = -g / v;
       if (u + step > lo && u + step < hi) {
         next = u + step;
-        // The error left after the step is about |v'| step^2 / 2 (v' = c'.c'' / |c'|).
+        // A small step leaves a residual of about |v'| step^2 / 2 (v' = c'.c'' / |c'|).
         const double dv = std::abs(d1.dot(second_derivative(seg.d, u))) / v;
-        done = 0.5 * dv * step * step <= newton_tol_ && std::abs(step) <= 1e-3 * du;
+        const double left = 0.5 * dv * step * step;
+        done = std::abs(step) <= 1e-6 * du && left <= newton_tol_ && left <= u_tol * v;
       }
     }
-    if (next == u) break;
+    if (std::abs(next - u) <= 2.0 * kEps * std::abs(u)) done = true;  // at rounding level
     u = next;
     if (done || hi - lo <= 4.0 * kEps * std::max(1.0, std::abs(u))) break;
   }

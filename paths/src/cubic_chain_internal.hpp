@@ -13,11 +13,11 @@ namespace collmap::paths::internal {
 /// (segment k covers [breaks[k], breaks[k + 1]], its own curve parameter u in [0, 1] linear in
 /// lambda), with an arc-length table built once by adaptive 16-point Gauss-Legendre quadrature.
 ///
-/// The table splits every segment into 32 or more intervals in u on which the quadrature error estimate
-/// (one 16-point rule against the two halves) is below 1e-14 of the length, weighted by the
-/// interval's share of lambda; each accepted interval is stored as its two halves with their own
-/// 16-point values. s_at() adds one 16-point rule from the start of its table interval, so it is
-/// continuous across intervals; lambda_at() starts from the inverse of a cubic Hermite model of
+/// The table splits every segment into 32 or more intervals in u on which the quadrature error
+/// estimate (one 16-point rule against the two halves) is below 1e-14 of the length, weighted by
+/// the interval's share of lambda; each accepted interval is stored as its two halves with their
+/// own 16-point values. s_at() adds one 16-point rule from the start of its table interval, so it
+/// is continuous across intervals; lambda_at() starts from the inverse of a cubic Hermite model of
 /// s(u) on the interval and polishes it by Newton steps on the exact quadrature, safeguarded by
 /// bisection (speed can vanish at cusps). Both agree to about 1e-14 of the length.
 ///
@@ -48,12 +48,12 @@ class CubicChain {
 
  private:
   struct Segment {
-    Controls b;                  // control points
-    std::array<Vec3, 3> d;       // control points of the derivative (a quadratic Bezier)
-    double lambda0 = 0.0;        // lambda at u = 0
-    double lambda1 = 1.0;        // lambda at u = 1
-    double inv_width = 1.0;      // du / dlambda
-    double d_scale = 0.0;        // size of the derivative's control points, m
+    Controls b;              // control points
+    std::array<Vec3, 3> d;   // control points of the derivative (a quadratic Bezier)
+    double lambda0 = 0.0;    // lambda at u = 0
+    double lambda1 = 1.0;    // lambda at u = 1
+    double inv_width = 1.0;  // du / dlambda
+    double d_scale = 0.0;    // size of the derivative's control points, m
   };
   struct Interval {
     double u_a = 0.0, u_b = 0.0;  // range of the segment parameter
@@ -74,11 +74,11 @@ class CubicChain {
               double abs_floor, int depth);
 
   std::vector<Segment> segments_;
-  std::vector<double> breaks_;      // lambda at each segment start, then 1
-  std::vector<double> lambda_;      // lambda at each table knot (intervals_.size() + 1 values)
-  std::vector<double> s_;           // arc length at each table knot, m
+  std::vector<double> breaks_;  // lambda at each segment start, then 1
+  std::vector<double> lambda_;  // lambda at each table knot (intervals_.size() + 1 values)
+  std::vector<double> s_;       // arc length at each table knot, m
   std::vector<Interval> intervals_;
-  double newton_tol_ = 0.0;         // accepted error in s of lambda_at's root, m
+  double newton_tol_ = 0.0;  // accepted error in s of lambda_at's root, m
 };
 
 }  // namespace collmap::paths::internal

@@ -24,12 +24,11 @@ SourceRef sub_key(const PathSpec& spec, const std::string& key) {
 }
 
 /// Checks the point count, that every coordinate is finite and that not all points coincide.
-void check_points(const PathSpec& spec, const char* article_name, std::size_t count,
-                  bool exact) {
+void check_points(const PathSpec& spec, const char* article_name, std::size_t count, bool exact) {
   const std::size_t n = spec.points.size();
   if (exact ? n != count : n < count) {
-    throw_invalid(spec.where, std::string(article_name) + (exact ? " needs exactly " :
-                                                                   " needs at least ") +
+    throw_invalid(spec.where, std::string(article_name) +
+                                  (exact ? " needs exactly " : " needs at least ") +
                                   std::to_string(count) + " points, got " + std::to_string(n));
   }
   for (std::size_t i = 0; i < n; ++i) {

@@ -70,6 +70,7 @@ void expect_same(const ShapeSpec& a, const ShapeSpec& b) {
   EXPECT_EQ(a.scale, b.scale);
   EXPECT_EQ(a.offset, b.offset);
   EXPECT_EQ(a.rpy_deg, b.rpy_deg);
+  EXPECT_EQ(a.convex_hull_model, b.convex_hull_model);
 }
 
 /// Every value of two scenarios is the same (where a value was written is not compared).
@@ -255,6 +256,27 @@ TEST(ScenarioTest, ResolvesRelativeMeshFilesAgainstTheScenarioFolder) {
   EXPECT_EQ(mesh_file("a.stl", "/home/u/x.yaml"), "/home/u/a.stl");
   EXPECT_EQ(mesh_file("meshes/a.stl", "x.yaml"), "meshes/a.stl");
   EXPECT_EQ(mesh_file("/abs/a.stl", "data/scenarios/x.yaml"), "/abs/a.stl");
+}
+
+TEST(ScenarioTest, ReadsAndWritesTheMeshCollisionModel) {
+  const auto parse = [](const std::string& shape) {
+    return parse_scenario(with_shape(shape), "x.yaml");
+  };
+  EXPECT_FALSE(parse("{type: mesh, file: a.stl}").robots[0].shape.convex_hull_model);
+  EXPECT_FALSE(
+      parse("{type: mesh, file: a.stl, collision: mesh}").robots[0].shape.convex_hull_model);
+  const Scenario hull = parse("{type: mesh, file: a.stl, collision: convex_hull}");
+  EXPECT_TRUE(hull.robots[0].shape.convex_hull_model);
+  const std::string text = format_scenario(hull);
+  EXPECT_NE(text.find("rpy_deg: [0, 0, 0], collision: convex_hull}"), std::string::npos) << text;
+  EXPECT_TRUE(parse_scenario(text, "x.yaml").robots[0].shape.convex_hull_model);
+  EXPECT_EQ(format_scenario(parse("{type: mesh, file: a.stl}")).find("collision"),
+            std::string::npos);
+  EXPECT_EQ(invalid_message(with_shape("{type: mesh, file: a.stl, collision: hull}")),
+            "tests/x.yaml:4: robots[0].shape.collision: unknown collision model 'hull' "
+            "(expected mesh or convex_hull)");
+  EXPECT_EQ(invalid_message(with_shape("{type: box, size: [1, 1, 1], collision: mesh}")),
+            "tests/x.yaml:4: robots[0].shape: key 'collision' does not apply to a box");
 }
 
 TEST(ScenarioTest, AcceptsPolylineRepeatsWhenTheLengthIsPositive) {

@@ -31,9 +31,9 @@ TEST(ArcPathTest, ArcLengthMatchesDenseChordSum) {
   // An independent check of the closed form: chords of the circle, extrapolated.
   const ArcPath arc(Vec3(0.5, -1, 2), 1.5, 0.3, 2.2);
   const auto circle = [](long double a) {
-    return testing::Vec3L(0.5L + 1.5L * std::cos(a), -1.0L + 1.5L * std::sin(a), 2.0L);
+    return checks::Vec3L(0.5L + 1.5L * std::cos(a), -1.0L + 1.5L * std::sin(a), 2.0L);
   };
-  const auto oracle = testing::chord_length(circle, 0.3L, 2.2L);
+  const auto oracle = checks::chord_length(circle, 0.3L, 2.2L);
   ASSERT_LT(oracle.error, 1e-12 * oracle.value);
   EXPECT_NEAR(arc.length(), oracle.value, 1e-12 * oracle.value);
 }
@@ -51,7 +51,7 @@ TEST(ArcPathTest, LambdaIsProportionalToAngle) {
 TEST(ArcPathTest, TurnsClockwiseWhenEndIsBelowStart) {
   const ArcPath arc(Vec3(0, 0, 0), 1.0, kPi / 2, 0.0);
   EXPECT_TRUE(arc.point(0.5).isApprox(Vec3(std::sqrt(0.5), std::sqrt(0.5), 0)));
-  EXPECT_TRUE(arc.tangent(0.0).isApprox(Vec3(1, 0, 0)));   // from (0, 1) towards (1, 0)
+  EXPECT_TRUE(arc.tangent(0.0).isApprox(Vec3(1, 0, 0)));  // from (0, 1) towards (1, 0)
   const ArcPath ccw(Vec3(0, 0, 0), 1.0, 0.0, kPi / 2);
   EXPECT_TRUE(ccw.tangent(0.0).isApprox(Vec3(0, 1, 0)));
 }
@@ -68,27 +68,28 @@ TEST(ArcPathTest, StaysOnTheCircleInThePlaneOfTheCenter) {
 }
 
 TEST(ArcPathTest, ArcLengthRoundTripsAtRandomPoints) {
-  for (const ArcPath& arc : {ArcPath(Vec3(0, 0, 0), 3.0, 0.5, 2.0), ArcPath(Vec3(1, 1, 1), 0.2, 1.0, -7.0)}) {
-    const auto e = testing::round_trip_errors(arc);
+  for (const ArcPath& arc :
+       {ArcPath(Vec3(0, 0, 0), 3.0, 0.5, 2.0), ArcPath(Vec3(1, 1, 1), 0.2, 1.0, -7.0)}) {
+    const auto e = checks::round_trip_errors(arc);
     EXPECT_LE(e.s, 1e-15);
     EXPECT_LE(e.lambda, 1e-15);
   }
 }
 
 TEST(ArcPathTest, PointAtMovesAlongTheArcAtUnitSpeed) {
-  EXPECT_LE(testing::unit_speed_error(ArcPath(Vec3(0, 0, 0), 3.0, 0.5, 2.0)), 1e-6);
-  EXPECT_LE(testing::unit_speed_error(ArcPath(Vec3(1, 1, 1), 0.2, 1.0, -7.0)), 1e-6);
+  EXPECT_LE(checks::unit_speed_error(ArcPath(Vec3(0, 0, 0), 3.0, 0.5, 2.0)), 1e-6);
+  EXPECT_LE(checks::unit_speed_error(ArcPath(Vec3(1, 1, 1), 0.2, 1.0, -7.0)), 1e-6);
 }
 
 TEST(ArcPathTest, TangentIsNormalizedDerivative) {
-  EXPECT_LE(testing::tangent_error(ArcPath(Vec3(0, 0, 0), 3.0, 0.5, 2.0)), 1e-6);
-  EXPECT_LE(testing::tangent_error(ArcPath(Vec3(1, 1, 1), 0.2, 1.0, -7.0)), 1e-6);
+  EXPECT_LE(checks::tangent_error(ArcPath(Vec3(0, 0, 0), 3.0, 0.5, 2.0)), 1e-6);
+  EXPECT_LE(checks::tangent_error(ArcPath(Vec3(1, 1, 1), 0.2, 1.0, -7.0)), 1e-6);
 }
 
 TEST(ArcPathTest, TranslatesLikeAnyPath) {
   const auto arc = std::make_shared<ArcPath>(Vec3(1, -1, 0), 2.0, 0.0, 3.0);
   EXPECT_TRUE(arc->linear_vertices().empty());
-  testing::expect_translates(arc, Vec3(0.5, 0.5, 1.0));
+  checks::expect_translates(arc, Vec3(0.5, 0.5, 1.0));
 }
 
 TEST(ArcPathTest, RefusesNonPositiveRadius) {

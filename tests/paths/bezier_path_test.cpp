@@ -18,9 +18,9 @@
 namespace collmap::paths {
 namespace {
 
-using testing::chord_length;
-using testing::Vec3L;
-using testing::widen;
+using checks::chord_length;
+using checks::Vec3L;
+using checks::widen;
 
 /// De Casteljau evaluation in long double: the oracle's own curve, independent of the library.
 struct DeCasteljau {
@@ -86,7 +86,7 @@ TEST(BezierPathTest, StraightBezierHasTheChordLength) {
 
 TEST(BezierPathTest, ArcLengthRoundTripsAtRandomPoints) {
   for (const BezierPath& path : sample_curves()) {
-    const auto e = testing::round_trip_errors(path);
+    const auto e = checks::round_trip_errors(path);
     EXPECT_LE(e.s, 1e-9);
     EXPECT_LE(e.lambda, 1e-9);
     EXPECT_LE(e.s, 1e-13);  // what the implementation achieves
@@ -95,13 +95,13 @@ TEST(BezierPathTest, ArcLengthRoundTripsAtRandomPoints) {
 
 TEST(BezierPathTest, PointAtMovesAlongTheCurveAtUnitSpeed) {
   for (const BezierPath& path : sample_curves()) {
-    EXPECT_LE(testing::unit_speed_error(path), 1e-6);
+    EXPECT_LE(checks::unit_speed_error(path), 1e-6);
   }
 }
 
 TEST(BezierPathTest, TangentIsNormalizedDerivative) {
   for (const BezierPath& path : sample_curves()) {
-    EXPECT_LE(testing::tangent_error(path), 1e-6);
+    EXPECT_LE(checks::tangent_error(path), 1e-6);
   }
 }
 
@@ -131,9 +131,9 @@ TEST(BezierPathTest, CoincidentControlPointsFallBackToTheNextDerivative) {
   // p2 == p3: the curve arrives along p3 - p1.
   const BezierPath end(Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0), Vec3(2, 0, 0));
   EXPECT_TRUE(end.tangent(1.0).isApprox(Vec3(1, -1, 0).normalized(), 1e-12));
-  EXPECT_LE(testing::tangent_error(start), 1e-6);
-  EXPECT_LE(testing::tangent_error(end), 1e-6);
-  const auto e = testing::round_trip_errors(end);
+  EXPECT_LE(checks::tangent_error(start), 1e-6);
+  EXPECT_LE(checks::tangent_error(end), 1e-6);
+  const auto e = checks::round_trip_errors(end);
   EXPECT_LE(e.s, 1e-9);
   EXPECT_LE(e.lambda, 1e-9);
 }
@@ -156,22 +156,38 @@ TEST(BezierPathTest, TripleControlPointMatchesClosedForm) {
   }
 }
 
-TEST(BezierPathTest, CuspHasAUnitTangentAndExactLength) {
-  // B'(1/2) = 0 for this curve; the direction there is that of B''(1/2) = (0, -3) * 2.
+TEST(BezierPathTest, CuspMatchesClosedForm) {
+  // For p = (0,0), (1,1), (0,1), (1,0): B'(u) = 3 w (w, 1) with w = 1 - 2u, a cusp at u = 1/2.
+  // |B'| = 3 |w| sqrt(w^2 + 1), so s(u) = ((2^(3/2) - (w^2 + 1)^(3/2)) / 2 before the cusp,
+  // L / 2 + ((w^2 + 1)^(3/2) - 1) / 2 after it, and L = 2^(3/2) - 1.
   const BezierPath path(Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(0, 1, 0), Vec3(1, 0, 0));
+  const double length = std::pow(2.0, 1.5) - 1.0;
+  EXPECT_NEAR(path.length(), length, 1e-14);
+  const auto s_exact = [&](double u) {
+    const double w = 1.0 - 2.0 * u;
+    const double q = std::pow(w * w + 1.0, 1.5);
+    return u <= 0.5 ? 0.5 * (std::pow(2.0, 1.5) - q) : 0.5 * length + 0.5 * (q - 1.0);
+  };
+  std::mt19937 rng(42);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  for (int i = 0; i < 2000; ++i) {
+    const double u = unit(rng);
+    EXPECT_NEAR(path.s_at(u), s_exact(u), 1e-14);
+    EXPECT_NEAR(path.lambda_at(s_exact(u)), u, 1e-9);
+  }
+  // At the cusp the tangent is still a unit vector: the direction of B''(1/2) = (0, -6).
   const Vec3 t = path.tangent(0.5);
   EXPECT_NEAR(t.norm(), 1.0, 1e-15);
   EXPECT_TRUE(t.isApprox(Vec3(0, -1, 0), 1e-12)) << t.transpose();
-  const double s_cusp = path.s_at(0.5);
-  EXPECT_NEAR(path.lambda_at(s_cusp), 0.5, 1e-7);  // speed vanishes: lambda is ill-conditioned
-  EXPECT_NEAR(s_cusp, 0.5 * path.length(), 1e-12);  // the curve is symmetric about u = 1/2
+  EXPECT_NEAR(path.s_at(0.5), 0.5 * length, 1e-14);
+  EXPECT_NEAR(path.lambda_at(0.5 * length), 0.5, 1e-7);  // speed vanishes: lambda ill-conditioned
 }
 
 TEST(BezierPathTest, TranslatesLikeAnyPath) {
   const auto path =
       std::make_shared<BezierPath>(Vec3(0, 0, 0), Vec3(1, 0, 2), Vec3(1, 3, -1), Vec3(-2, 1, 4));
   EXPECT_TRUE(path->linear_vertices().empty());
-  testing::expect_translates(path, Vec3(0.5, -2.0, 1.0));
+  checks::expect_translates(path, Vec3(0.5, -2.0, 1.0));
 }
 
 TEST(BezierPathTest, RefusesCoincidentControlPoints) {

@@ -86,8 +86,10 @@ TEST(PathFactoryTest, NamesTheWrongPointCount) {
 
 TEST(PathFactoryTest, RefusesZeroLength) {
   const Vec3 p(1, 1, 0);
-  for (const auto& [type, count] : {std::pair{PathSpec::Type::Line, 2}, {PathSpec::Type::Polyline, 3},
-                                     {PathSpec::Type::Spline, 2}, {PathSpec::Type::Bezier, 4}}) {
+  for (const auto& [type, count] : {std::pair{PathSpec::Type::Line, 2},
+                                    {PathSpec::Type::Polyline, 3},
+                                    {PathSpec::Type::Spline, 2},
+                                    {PathSpec::Type::Bezier, 4}}) {
     EXPECT_EQ(error_of(spec_of(type, std::vector<Vec3>(static_cast<std::size_t>(count), p))),
               "s.yaml:7: robots[0].path: path has zero length: all points coincide")
         << to_string(type);

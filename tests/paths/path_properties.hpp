@@ -16,7 +16,7 @@
 #include <random>
 #include <vector>
 
-namespace collmap::paths::testing {
+namespace collmap::paths::checks {
 
 /// A point in extended precision for the oracles.
 using Vec3L = Eigen::Matrix<long double, 3, 1>;
@@ -138,4 +138,4 @@ OracleLength chord_length(const Curve& curve, long double a, long double b, int 
   return out;
 }
 
-}  // namespace collmap::paths::testing
+}  // namespace collmap::paths::checks

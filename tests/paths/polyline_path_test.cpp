@@ -32,7 +32,8 @@ TEST(PolylinePathTest, ArcLengthIsTheSumOfSegmentLengths) {
   long double expected = 0.0L;
   for (int i = 0; i < 50; ++i) {
     points.emplace_back(coord(rng), coord(rng), coord(rng));
-    if (i > 0) expected += testing::widen(points[points.size() - 1] - points[points.size() - 2]).norm();
+    if (i > 0)
+      expected += checks::widen(points[points.size() - 1] - points[points.size() - 2]).norm();
   }
   EXPECT_NEAR(PolylinePath(points).length(), static_cast<double>(expected), 1e-13 * 50 * 20);
 }
@@ -51,7 +52,7 @@ TEST(PolylinePathTest, LambdaIsProportionalToArcLength) {
 }
 
 TEST(PolylinePathTest, ArcLengthRoundTripsAtRandomPoints) {
-  const auto e = testing::round_trip_errors(PolylinePath(kPoints));
+  const auto e = checks::round_trip_errors(PolylinePath(kPoints));
   EXPECT_LE(e.s, 1e-15);
   EXPECT_LE(e.lambda, 1e-15);
 }
@@ -59,20 +60,20 @@ TEST(PolylinePathTest, ArcLengthRoundTripsAtRandomPoints) {
 TEST(PolylinePathTest, PointAtMovesAlongThePathAtUnitSpeed) {
   // Chords across a corner are shorter than ds; those are the only misses allowed.
   const PolylinePath path(kPoints);
-  EXPECT_LE(testing::unit_speed_error(path), 1e-6);
+  EXPECT_LE(checks::unit_speed_error(path), 1e-6);
 }
 
 TEST(PolylinePathTest, TangentIsTheSegmentDirection) {
   const PolylinePath path(kPoints);
-  EXPECT_LE(testing::tangent_error(path), 1e-9);
+  EXPECT_LE(checks::tangent_error(path), 1e-9);
   EXPECT_TRUE(path.tangent(0.0).isApprox(Vec3(0.6, 0.8, 0)));
   EXPECT_TRUE(path.tangent_at(5.0).isApprox(Vec3(5, 12, 0) / 13.0));  // the segment that starts
   EXPECT_TRUE(path.tangent(1.0).isApprox(Vec3(0, 0, 1)));
 }
 
 TEST(PolylinePathTest, LinearVerticesSkipConsecutiveDuplicates) {
-  const PolylinePath path({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0, 0),
-                           Vec3(1, 2, 0), Vec3(0, 0, 0)});
+  const PolylinePath path(
+      {Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 0, 0), Vec3(1, 2, 0), Vec3(0, 0, 0)});
   const std::vector<Vec3> expected = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(1, 2, 0), Vec3(0, 0, 0)};
   EXPECT_EQ(path.linear_vertices(), expected);
   EXPECT_EQ(path.vertices(), expected);
@@ -80,7 +81,7 @@ TEST(PolylinePathTest, LinearVerticesSkipConsecutiveDuplicates) {
 }
 
 TEST(PolylinePathTest, TranslatesLikeAnyPath) {
-  testing::expect_translates(std::make_shared<PolylinePath>(kPoints), Vec3(1.0, -2.0, 0.5));
+  checks::expect_translates(std::make_shared<PolylinePath>(kPoints), Vec3(1.0, -2.0, 0.5));
 }
 
 TEST(PolylinePathTest, RefusesTooFewPoints) {

@@ -16,9 +16,9 @@
 namespace collmap::paths {
 namespace {
 
-using testing::chord_length;
-using testing::Vec3L;
-using testing::widen;
+using checks::chord_length;
+using checks::Vec3L;
+using checks::widen;
 
 /// One centripetal Catmull-Rom segment evaluated by the Barry-Goldman pyramid in long double, in
 /// its own knot parameter t in [t1, t2]: the oracle, independent of the library's Bezier form.
@@ -61,7 +61,7 @@ std::vector<std::vector<Vec3>> sample_point_sets() {
       {Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0), Vec3(4, 2, 0), Vec3(5, 0, 0)},
       {Vec3(0, 0, 0), Vec3(1, 0, 1), Vec3(1, 2, 2), Vec3(-1, 1, 0.5), Vec3(0, -1, 3)},  // 3-D
       {Vec3(0, 0, 0), Vec3(10, 0, 0), Vec3(10.1, 0.1, 0), Vec3(10.1, 5, 0)},  // uneven spacing
-      {Vec3(0, 0, 0), Vec3(1, 2, 0), Vec3(0, 0, 0)},  // goes there and back
+      {Vec3(0, 0, 0), Vec3(1, 2, 0), Vec3(0, 0, 0)},                          // goes there and back
       {Vec3(-1, 2, 0), Vec3(3, 5, 0)},
   };
 }
@@ -136,7 +136,7 @@ TEST(SplinePathTest, TwoPointsGiveTheStraightSegment) {
 TEST(SplinePathTest, ArcLengthRoundTripsAtRandomPoints) {
   for (const auto& points : sample_point_sets()) {
     const SplinePath path(points);
-    const auto e = testing::round_trip_errors(path);
+    const auto e = checks::round_trip_errors(path);
     EXPECT_LE(e.s, 1e-9);
     EXPECT_LE(e.lambda, 1e-9);
     EXPECT_LE(e.s, 1e-13);  // what the implementation achieves
@@ -145,13 +145,13 @@ TEST(SplinePathTest, ArcLengthRoundTripsAtRandomPoints) {
 
 TEST(SplinePathTest, PointAtMovesAlongTheCurveAtUnitSpeed) {
   for (const auto& points : sample_point_sets()) {
-    EXPECT_LE(testing::unit_speed_error(SplinePath(points)), 1e-6);
+    EXPECT_LE(checks::unit_speed_error(SplinePath(points)), 1e-6);
   }
 }
 
 TEST(SplinePathTest, TangentIsNormalizedDerivative) {
   for (const auto& points : sample_point_sets()) {
-    EXPECT_LE(testing::tangent_error(SplinePath(points)), 1e-6);
+    EXPECT_LE(checks::tangent_error(SplinePath(points)), 1e-6);
   }
 }
 
@@ -165,7 +165,8 @@ TEST(SplinePathTest, TangentIsContinuousAcrossPoints) {
 }
 
 TEST(SplinePathTest, SkipsConsecutiveDuplicates) {
-  const SplinePath path({Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(1, 1, 0), Vec3(2, 0, 0)});
+  const SplinePath path(
+      {Vec3(0, 0, 0), Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(1, 1, 0), Vec3(2, 0, 0)});
   ASSERT_EQ(path.points().size(), 3u);
   const SplinePath clean({Vec3(0, 0, 0), Vec3(1, 1, 0), Vec3(2, 0, 0)});
   EXPECT_DOUBLE_EQ(path.length(), clean.length());
@@ -175,7 +176,7 @@ TEST(SplinePathTest, SkipsConsecutiveDuplicates) {
 TEST(SplinePathTest, TranslatesLikeAnyPath) {
   const auto path = std::make_shared<SplinePath>(sample_point_sets()[1]);
   EXPECT_TRUE(path->linear_vertices().empty());
-  testing::expect_translates(path, Vec3(-3.0, 0.25, 2.0));
+  checks::expect_translates(path, Vec3(-3.0, 0.25, 2.0));
 }
 
 TEST(SplinePathTest, RefusesTooFewPoints) {

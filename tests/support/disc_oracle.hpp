@@ -105,6 +105,33 @@ inline DirectCheck direct_collision(const std::vector<Vec3>& high, const shapes:
   return out;
 }
 
+/// The brute-force minimal delay: the smallest m for which the low robot delayed by m samples
+/// does not collide at any sample (direct distances, past the grid until both rest); nullopt
+/// when none up to m_max. `tie` is set when a decision rested on a margin below 1e-9 m.
+struct BruteDelay {
+  std::optional<long> m;  //!< delay in samples
+  bool tie = false;       //!< a decision was within rounding of the other outcome
+};
+
+inline BruteDelay brute_force_delay(const std::vector<Vec3>& high, const shapes::Disc& high_disc,
+                                    const std::vector<Vec3>& low, const shapes::Disc& low_disc,
+                                    long m_max) {
+  BruteDelay out;
+  for (long m = 0; m <= m_max; ++m) {
+    const SampledMotion moved{&low, m, Vec2::Zero()};
+    const DirectCheck check = direct_collision(high, high_disc, moved, low_disc, true);
+    if (check.first) {
+      const Vec3& ph = at_or_last(high, *check.first);
+      if (tie_margin(ph, high_disc, moved.at(*check.first), low_disc) < 1e-9) out.tie = true;
+      continue;
+    }
+    if (check.min_tie < 1e-9) out.tie = true;
+    out.m = m;
+    return out;
+  }
+  return out;
+}
+
 /// Convenience: does the undelayed, untranslated pair collide at some sample?
 inline bool direct_collides(const std::vector<Vec3>& high, const shapes::Disc& high_disc,
                             const std::vector<Vec3>& low, const shapes::Disc& low_disc) {

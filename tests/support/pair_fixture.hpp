@@ -12,9 +12,14 @@
 #include <collmap/paths/trajectory.hpp>
 
 #include <algorithm>
+#include <optional>
 #include <vector>
 
 namespace collmap::test_support {
+
+/// A robot's disc, whether Robot::disc holds it directly or as an optional.
+inline const shapes::Disc& disc_of(const shapes::Disc& disc) { return disc; }
+inline const shapes::Disc& disc_of(const std::optional<shapes::Disc>& disc) { return disc.value(); }
 
 /// Robots 0 (high) and 1 (low) of a scenario, built, with sampled positions.
 struct PairFixture {
@@ -25,8 +30,8 @@ struct PairFixture {
   std::vector<Vec3> high_positions;     //!< robot 0 at every sample until it rests
   std::vector<Vec3> low_positions;      //!< robot 1 at every sample until it rests
 
-  const shapes::Disc& high_disc() const { return robots[0].disc; }
-  const shapes::Disc& low_disc() const { return robots[1].disc; }
+  const shapes::Disc& high_disc() const { return disc_of(robots[0].disc); }
+  const shapes::Disc& low_disc() const { return disc_of(robots[1].disc); }
   double dt() const { return grid.period(); }
 };
 

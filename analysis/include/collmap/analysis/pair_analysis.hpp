@@ -4,6 +4,7 @@
 #include <collmap/analysis/certificate.hpp>
 #include <collmap/analysis/collision_box.hpp>
 #include <collmap/analysis/collision_region.hpp>
+#include <collmap/analysis/general_region.hpp>
 #include <collmap/analysis/robot.hpp>
 #include <collmap/analysis/speed_reduction.hpp>
 #include <collmap/analysis/tlvstc.hpp>
@@ -23,6 +24,10 @@ struct AnalysisOptions {
   double max_delay = 3600.0;      //!< s, largest delay searched
   double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance
   int certified_substeps = 8;  //!< sub-samples per period for the certified translations
+  GeneralRegionOptions region;  //!< the general region builder's options (non-disc pairs)
+  /// m: step of the translation searches of non-disc pairs (a free pocket of A narrower than
+  /// this along a search ray may be missed; the ends found are refined to 1e-4 m).
+  double translation_step = 5e-3;
 };
 
 /// Time delay results (the paper's Fig. 3).
@@ -71,11 +76,15 @@ struct PairAnalysis {
   std::array<TranslationAvoidance, 4> translations;  //!< cases 1..4
   OptimalTranslation optimal;       //!< optimal translation
   Certificate certificate;          //!< continuous check of the original pair
+  bool closed_form = false;         //!< the region came from the disc closed form
+  RegionStats region_stats;         //!< queries made for the original region
 };
 
-/// Analyses the pair (high, low) of built robots on grid.
-PairAnalysis analyze_pair(const std::vector<Robot>& robots, std::size_t high, std::size_t low,
-                          const TimeGrid& grid, const AnalysisOptions& options = {});
+/// Analyses the pair (high, low) of built robots on grid; the low robot must also avoid the
+/// static obstacles (their intervals join the region).
+PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Obstacle>& obstacles,
+                          std::size_t high, std::size_t low, const TimeGrid& grid,
+                          const AnalysisOptions& options = {});
 
 /// Summary of one robot of a scenario.
 struct RobotSummary {

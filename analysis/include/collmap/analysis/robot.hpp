@@ -6,7 +6,10 @@
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/path.hpp>
 #include <collmap/paths/trajectory.hpp>
+#include <collmap/shapes/body.hpp>
 #include <collmap/shapes/disc.hpp>
+
+#include <optional>
 
 #include <memory>
 #include <string>
@@ -17,7 +20,8 @@ namespace collmap::analysis {
 /// A robot of a scenario, built: its body, path, rest-to-rest profile and heading.
 struct Robot {
   std::string name;                                //!< unique name
-  shapes::Disc disc;                               //!< body (discs only, for now)
+  std::optional<shapes::Disc> disc;                //!< the body as a disc, when it is one
+  shapes::Body body;                               //!< the collision body (any shape)
   paths::PathPtr path;                             //!< path
   std::shared_ptr<const VelocityProfile> profile;  //!< timing along the path
   paths::Heading heading;                          //!< heading
@@ -25,6 +29,16 @@ struct Robot {
   /// Path, profile and heading as one trajectory.
   paths::Trajectory trajectory() const { return paths::Trajectory(path, profile, heading); }
 };
+
+/// A static obstacle of a scenario, built.
+struct Obstacle {
+  std::string name;              //!< name
+  shapes::Body body;             //!< collision body
+  shapes::Placement placement;   //!< where it stands
+};
+
+/// Builds every obstacle of a scenario. Throws InvalidInput like make_robots.
+std::vector<Obstacle> make_obstacles(const Scenario& scenario);
 
 /// Builds every robot of a scenario in priority order. Throws InvalidInput (naming file, line,
 /// key) for a shape or path that cannot be built.

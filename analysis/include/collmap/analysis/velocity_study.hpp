@@ -20,11 +20,13 @@ struct VelocityStudyRow {
   int preferred_case = 0;  //!< 1..4: smallest exact distance; 0 when none is needed or found
 };
 
-/// Runs the study for pair (high, low) at each factor (> 0; InvalidInput otherwise). The grid
-/// spans the latest arrival of the scaled pair at servo_period.
+/// Runs the study for pair (high, low) at each factor (> 0; InvalidInput otherwise): a full pair
+/// analysis with the high robot's profile scaled, on a grid that spans the latest arrival of the
+/// scaled pair at servo_period.
 std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, std::size_t high,
                                              std::size_t low, double servo_period,
                                              const std::vector<double>& factors,
-                                             double max_translation = 10.0);
+                                             double max_translation = 10.0,
+                                             const std::vector<Obstacle>& obstacles = {});
 
 }  // namespace collmap::analysis

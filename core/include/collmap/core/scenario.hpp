@@ -22,7 +22,7 @@ struct ShapeSpec {
   double scale = 1.0;                 //!< mesh scale factor
   Vec3 offset = Vec3::Zero();         //!< mesh offset in the body frame, metres
   Vec3 rpy_deg = Vec3::Zero();        //!< mesh roll, pitch, yaw, degrees
-  bool convex_hull_model = false;     //!< mesh `collision: convex_hull`: collide with its convex hull
+  bool convex_hull_model = false;     //!< mesh `collision: convex_hull`: use its convex hull
   SourceRef where;                    //!< where the shape was written
 };
 

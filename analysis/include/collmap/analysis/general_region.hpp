@@ -1,0 +1,59 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <collmap/analysis/collision_region.hpp>
+#include <collmap/paths/trajectory.hpp>
+#include <collmap/shapes/body.hpp>
+
+namespace collmap::analysis {
+
+/// Counters of a region build (deterministic for a given input).
+struct RegionStats {
+  long distance_queries = 0;   //!< FCL distance queries
+  long collision_queries = 0;  //!< FCL boolean collision queries
+  std::size_t samples = 0;     //!< servo samples solved
+};
+
+/// Options of the general region builder.
+struct GeneralRegionOptions {
+  double tolerance = 1e-6;      //!< m: every interval end lies within this of the true one
+  /// m: inside an interval, overlap is checked this often; a free gap narrower than this inside
+  /// an interval may be missed (the region then errs on the side of collision).
+  double interior_step = 5e-3;
+};
+
+/// A body moving along a path with a heading: where it is at each traveled length s.
+struct PathBody {
+  const paths::Path* path = nullptr;  //!< the path (not owned)
+  paths::Heading heading;             //!< heading along it
+  const shapes::Body* body = nullptr; //!< the body (not owned)
+};
+
+/// The collision region of any two bodies, from FCL distance queries: at every sample, all
+/// intervals of s where the low body placed at s overlaps the high body, ends within
+/// options.tolerance. Free stretches are proven by conservative advancement (a clearance d means
+/// no contact within d / kappa of s, kappa bounding how fast the low body's points move per unit
+/// s, turning included) and the proofs are reused at later samples, shrunk by how far the high
+/// body can have moved; ends are found by bisection. `obstacles` holds time-invariant intervals
+/// (from static obstacles) that are added to every sample.
+CollisionRegion build_general_region(const paths::Trajectory& high, const shapes::Body& high_body,
+                                     const PathBody& low, const TimeGrid& grid,
+                                     const GeneralRegionOptions& options = {},
+                                     RegionStats* stats = nullptr,
+                                     const IntervalSet& obstacles = {});
+
+/// The time-invariant intervals of s where the low body overlaps a static body at a placement.
+IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& placement,
+                           const PathBody& low, const GeneralRegionOptions& options = {},
+                           RegionStats* stats = nullptr);
+
+/// How fast the points of a body on a path move per unit traveled length (>= 1): 1 for a fixed
+/// heading, 1 + r * curvature under tangent heading (curvature bounded by sampling the path's
+/// tangents, with a 1.5 safety factor), r = the body's radius about z.
+double point_speed_per_length(const paths::Path& path, const paths::Heading& heading,
+                              const shapes::Body& body);
+
+/// Placement of a body on a path at traveled length s.
+shapes::Placement placement_at(const paths::Path& path, const paths::Heading& heading, double s);
+
+}  // namespace collmap::analysis

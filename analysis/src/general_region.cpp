@@ -1,0 +1,290 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/general_region.hpp>
+
+#include <collmap/core/error.hpp>
+#include <collmap/shapes/proximity_query.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <vector>
+
+namespace collmap::analysis {
+
+shapes::Placement placement_at(const paths::Path& path, const paths::Heading& heading, double s) {
+  const double lambda = path.lambda_at(s);
+  double yaw = heading.yaw;
+  if (heading.along_tangent) {
+    const Vec3 t = path.tangent(lambda);
+    yaw = std::atan2(t.y(), t.x());
+  }
+  return shapes::placement(path.point(lambda), yaw);
+}
+
+double point_speed_per_length(const paths::Path& path, const paths::Heading& heading,
+                              const shapes::Body& body) {
+  if (!heading.along_tangent) return 1.0;
+  // Largest turn rate of the xy tangent per unit length, sampled, with a safety factor. Corners
+  // of piecewise-linear paths are handled as breakpoints by the builder, not here.
+  const std::vector<Vec3> vertices = path.linear_vertices();
+  if (!vertices.empty()) return 1.0;
+  constexpr int kSamples = 4096;
+  const double length = path.length();
+  double worst = 0.0;
+  Vec3 prev = path.tangent_at(0.0);
+  for (int i = 1; i <= kSamples; ++i) {
+    const double s = length * i / kSamples;
+    const Vec3 t = path.tangent_at(s);
+    const double a0 = std::atan2(prev.y(), prev.x()), a1 = std::atan2(t.y(), t.x());
+    double da = std::abs(a1 - a0);
+    if (da > M_PI) da = 2.0 * M_PI - da;
+    worst = std::max(worst, da / (length / kSamples));
+    prev = t;
+  }
+  return 1.0 + body.radius_about_z() * 1.5 * worst;
+}
+
+namespace {
+
+// Solves one sample: the intervals of s where the low body overlaps the high body at `high`.
+class SampleSolver {
+ public:
+  SampleSolver(shapes::ProximityQuery& query, const PathBody& low, double kappa,
+               double aging_speed, const GeneralRegionOptions& options)
+      : query_(query),
+        low_(low),
+        length_(low.path->length()),
+        kappa_(kappa),
+        aging_(aging_speed),
+        tol_(options.tolerance),
+        step_(options.interior_step) {
+    // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
+    // freedom may not reach across them.
+    breaks_.push_back(0.0);
+    if (low.heading.along_tangent) {
+      const std::vector<Vec3> v = low.path->linear_vertices();
+      double s = 0.0;
+      for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+        s += (v[i] - v[i - 1]).norm();
+        breaks_.push_back(s);
+      }
+    }
+    breaks_.push_back(length_);
+  }
+
+  IntervalSet solve(const shapes::Placement& high, double t) {
+    high_ = high;
+    t_ = t;
+    // Drop proofs that have aged out.
+    witnesses_.erase(std::remove_if(witnesses_.begin(), witnesses_.end(),
+                                    [&](const Witness& w) { return radius(w) <= 0.0; }),
+                     witnesses_.end());
+    IntervalSet out;
+    double pos = 0.0;
+    double last_s = -1.0, last_d = 0.0;  // the previous free query, for the secant probe
+    while (pos <= length_) {
+      const double e = covered_end(pos);
+      if (e > pos) {
+        pos = e;
+        if (pos >= length_) break;
+        continue;
+      }
+      const double d = clearance(pos);
+      if (d > 0.0) {
+        const double r = d / kappa_;
+        if (r < tol_) {
+          // Nearly touching: look one tolerance ahead.
+          const double probe = std::min(length_, pos + tol_);
+          if (probe > pos && overlaps(probe)) {
+            const double hi = interval_end(probe);
+            out.add(pos + r, hi);
+            pos = hi;
+            last_s = -1.0;
+            if (pos >= length_) break;
+            continue;
+          }
+          if (probe >= length_) break;
+          pos = probe;
+          last_s = -1.0;
+          continue;
+        }
+        // Approaching a contact the steps shrink: probe where the distance extrapolates to 0.
+        if (last_s >= 0.0 && last_s < pos && d < last_d && r < 0.25 * (pos - last_s)) {
+          const double probe = pos + d * (pos - last_s) / (last_d - d);
+          if (probe > pos + r && probe < length_) {
+            const double dp = clearance(probe);
+            if (dp == 0.0) {
+              const double lo = boundary_from_free(pos + r, probe);
+              const double hi = interval_end(probe);
+              out.add(lo, hi);
+              pos = hi;
+              last_s = -1.0;
+              continue;
+            }
+          }
+        }
+        last_s = pos;
+        last_d = d;
+        pos = covered_end(pos);
+        if (pos >= length_) break;
+        continue;
+      }
+      // Overlap at pos, free just before it (or pos is the start of the path).
+      const double hi = interval_end(pos);
+      out.add(pos, hi);
+      pos = hi;
+      last_s = -1.0;
+      if (pos >= length_) break;
+    }
+    return out;
+  }
+
+ private:
+  struct Witness {
+    double x, d, t;
+  };
+
+  double radius(const Witness& w) const { return (w.d - aging_ * std::abs(t_ - w.t)) / kappa_; }
+
+  // The piece [breaks_[i], breaks_[i+1]] holding s.
+  std::pair<double, double> piece(double s) const {
+    auto it = std::upper_bound(breaks_.begin(), breaks_.end(), s);
+    if (it == breaks_.begin()) ++it;
+    if (it == breaks_.end()) --it;
+    return {*(it - 1), *it};
+  }
+
+  // Largest e >= s with [s, e] proven free (s itself when s is not covered).
+  double covered_end(double s) const {
+    const auto [p0, p1] = piece(s);
+    (void)p0;
+    const bool last_piece = p1 >= length_;
+    double e = s;
+    bool covered = false;
+    for (bool changed = true; changed;) {
+      changed = false;
+      for (const Witness& w : witnesses_) {
+        if (piece(w.x) != piece(s)) continue;
+        const double r = radius(w);
+        if (r <= 0.0) continue;
+        if (w.x - r <= e && w.x + r > e) {
+          e = w.x + r;
+          covered = true;
+          changed = true;
+        }
+      }
+    }
+    if (!covered) return s;
+    // A proof holds inside its piece: past the piece's end the next piece starts at its corner,
+    // which is solved on its own.
+    if (last_piece) return e;
+    return std::min(e, p1);
+  }
+
+  double clearance(double s) {
+    const double d = query_.clearance(high_, placement_at(*low_.path, low_.heading, s));
+    if (d > 0.0) witnesses_.push_back(Witness{s, d, t_});
+    return d;
+  }
+
+  bool overlaps(double s) {
+    return query_.overlaps(high_, placement_at(*low_.path, low_.heading, s));
+  }
+
+  // a is free, b overlaps: the start of the interval, reported on the free side (the region
+  // errs towards collision by less than the tolerance).
+  double boundary_from_free(double a, double b) {
+    while (b - a > tol_) {
+      const double m = 0.5 * (a + b);
+      const double d = clearance(m);
+      if (d > 0.0) {
+        a = std::min(b, m + d / kappa_);
+      } else {
+        b = m;
+      }
+    }
+    return a;
+  }
+
+  // s overlaps: march forward until a free point, then bisect to the end of the interval.
+  double interval_end(double s) {
+    double inside = s;
+    double probe = s;
+    while (true) {
+      probe = std::min(length_, inside + step_);
+      if (probe <= inside) return length_;
+      if (!overlaps(probe)) break;
+      inside = probe;
+      if (inside >= length_) return length_;
+    }
+    double a = inside, b = probe;  // a overlaps, b is free
+    while (b - a > tol_) {
+      const double m = 0.5 * (a + b);
+      const double d = clearance(m);
+      if (d > 0.0) {
+        b = std::max(a, m - d / kappa_);
+      } else {
+        a = m;
+      }
+    }
+    clearance(b);  // a proof of freedom that starts at the end of the interval
+    return b;
+  }
+
+  shapes::ProximityQuery& query_;
+  const PathBody& low_;
+  double length_, kappa_, aging_, tol_, step_;
+  std::vector<double> breaks_;
+  std::vector<Witness> witnesses_;
+  shapes::Placement high_ = shapes::Placement::Identity();
+  double t_ = 0.0;
+};
+
+void check_low(const PathBody& low) {
+  if (!low.path || !low.body) throw InvalidInput("general region: the low path and body are required");
+}
+
+}  // namespace
+
+CollisionRegion build_general_region(const paths::Trajectory& high, const shapes::Body& high_body,
+                                     const PathBody& low, const TimeGrid& grid,
+                                     const GeneralRegionOptions& options, RegionStats* stats,
+                                     const IntervalSet& obstacles) {
+  check_low(low);
+  shapes::ProximityQuery query(high_body, *low.body);
+  const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
+  const double high_speed = high.timing()->max_speed() *
+                            point_speed_per_length(*high.path(), high.heading(), high_body);
+  SampleSolver solver(query, low, kappa, high_speed, options);
+  std::vector<IntervalSet> samples(grid.size());
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const double t = grid.time(k);
+    const paths::Pose pose = high.pose(t);
+    samples[k] = solver.solve(shapes::placement(pose.position, pose.yaw), t);
+    if (!obstacles.empty()) samples[k].add(obstacles);
+  }
+  if (stats) {
+    stats->distance_queries += query.distance_queries();
+    stats->collision_queries += query.collision_queries();
+    stats->samples += grid.size();
+  }
+  return CollisionRegion(grid, low.path->length(), std::move(samples));
+}
+
+IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& placement,
+                           const PathBody& low, const GeneralRegionOptions& options,
+                           RegionStats* stats) {
+  check_low(low);
+  shapes::ProximityQuery query(body, *low.body);
+  const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
+  SampleSolver solver(query, low, kappa, 0.0, options);
+  IntervalSet out = solver.solve(placement, 0.0);
+  if (stats) {
+    stats->distance_queries += query.distance_queries();
+    stats->collision_queries += query.collision_queries();
+    stats->samples += 1;
+  }
+  return out;
+}
+
+}  // namespace collmap::analysis

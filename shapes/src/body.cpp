@@ -1,0 +1,279 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/shapes/body.hpp>
+
+#include "body_internal.hpp"
+#include "convex_hull_internal.hpp"
+#include "mesh_loader_internal.hpp"
+
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/geometry/shape/box.h>
+#include <fcl/geometry/shape/capsule.h>
+#include <fcl/geometry/shape/convex.h>
+#include <fcl/geometry/shape/cylinder.h>
+#include <fcl/geometry/shape/sphere.h>
+#include <fcl/math/bv/OBBRSS.h>
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+#include <string>
+#include <utility>
+#include <vector>
+
+namespace collmap::shapes {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+constexpr int kRoundSides = 64;
+
+SourceRef key_ref(const ShapeSpec& spec, const std::string& key) {
+  SourceRef ref = spec.where;
+  ref.key += (ref.key.empty() ? "" : ".") + key;
+  return ref;
+}
+
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+/// spec.<key> as a length: a finite number > 0.
+double positive_length(const ShapeSpec& spec, const std::string& key, double value) {
+  if (!(std::isfinite(value) && value > 0.0)) {
+    throw_invalid(key_ref(spec, key), "must be a number > 0 m, got " + number_text(value));
+  }
+  return value;
+}
+
+/// A regular 64-gon, counter-clockwise, whose edges touch the circle of this radius.
+std::vector<Vec2> round_outline(double radius) {
+  const double outer = radius / std::cos(kPi / kRoundSides);
+  std::vector<Vec2> out;
+  out.reserve(kRoundSides);
+  for (int i = 0; i < kRoundSides; ++i) {
+    const double a = 2.0 * kPi * i / kRoundSides;
+    out.emplace_back(outer * std::cos(a), outer * std::sin(a));
+  }
+  return out;
+}
+
+/// An upright round body (disc, cylinder, capsule) of this radius standing on z = 0.
+void set_round(Body::Impl& impl, double radius, double height) {
+  impl.bounds = Bounds{Vec3(-radius, -radius, 0.0), Vec3(radius, radius, height)};
+  impl.radius_about_z = radius;
+  impl.footprint_hull = round_outline(radius);
+  impl.geometry_in_body = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5 * height));
+}
+
+/// An FCL convex polytope with triangle or polygon faces (counter-clockwise from outside).
+std::shared_ptr<fcl::Convexd> make_convex(std::vector<Vec3> vertices,
+                                          const std::vector<std::vector<int>>& faces) {
+  auto points = std::make_shared<std::vector<fcl::Vector3d>>(vertices.begin(), vertices.end());
+  auto encoded = std::make_shared<std::vector<int>>();
+  for (const auto& face : faces) {
+    encoded->push_back(static_cast<int>(face.size()));
+    encoded->insert(encoded->end(), face.begin(), face.end());
+  }
+  return std::make_shared<fcl::Convexd>(points, static_cast<int>(faces.size()), encoded);
+}
+
+void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
+  const double height = positive_length(spec, "height", spec.height);
+  const std::size_t n = spec.points.size();
+  if (n < 3) {
+    throw_invalid(key_ref(spec, "points"),
+                  "a polygon needs at least 3 points, got " + std::to_string(n));
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!spec.points[i].allFinite()) {
+      throw_invalid(key_ref(spec, "points[" + std::to_string(i) + "]"),
+                    "must be finite numbers");
+    }
+  }
+  double area2 = 0.0;
+  double extent = 0.0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2& a = spec.points[i];
+    const Vec2& b = spec.points[(i + 1) % n];
+    area2 += a.x() * b.y() - a.y() * b.x();
+    extent = std::max(extent, (b - a).norm());
+  }
+  const double eps = 1e-12 * extent * extent;
+  if (!(area2 > eps)) {
+    throw_invalid(key_ref(spec, "points"),
+                  area2 < -eps ? "polygon points are clockwise; list them counter-clockwise"
+                               : "polygon has zero area");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 e1 = spec.points[(i + 1) % n] - spec.points[i];
+    const Vec2 e2 = spec.points[(i + 2) % n] - spec.points[(i + 1) % n];
+    if (e1.x() * e2.y() - e1.y() * e2.x() < -eps) {
+      throw_invalid(key_ref(spec, "points"),
+                    "polygon is not convex at points[" + std::to_string((i + 1) % n) + "]");
+    }
+  }
+  // The hull drops repeated and collinear points; the polygon is convex, so nothing else.
+  const std::vector<Vec2> outline = internal::convex_hull_2d(spec.points);
+  const std::size_t m = outline.size();
+  std::vector<Vec3> vertices;
+  for (const Vec2& p : outline) vertices.emplace_back(p.x(), p.y(), 0.0);
+  for (const Vec2& p : outline) vertices.emplace_back(p.x(), p.y(), height);
+  std::vector<std::vector<int>> faces;
+  std::vector<int> bottom;
+  std::vector<int> top;
+  for (std::size_t i = 0; i < m; ++i) {
+    bottom.push_back(static_cast<int>(m - 1 - i));  // seen from below
+    top.push_back(static_cast<int>(m + i));
+    const int j = static_cast<int>((i + 1) % m);
+    faces.push_back({static_cast<int>(i), j, static_cast<int>(m) + j, static_cast<int>(m + i)});
+  }
+  faces.push_back(bottom);
+  faces.push_back(top);
+  impl.geometry = make_convex(vertices, faces);
+
+  impl.bounds = Bounds{Vec3(outline[0].x(), outline[0].y(), 0.0),
+                       Vec3(outline[0].x(), outline[0].y(), height)};
+  for (const Vec2& p : outline) {
+    impl.bounds.min.head<2>() = impl.bounds.min.head<2>().cwiseMin(p);
+    impl.bounds.max.head<2>() = impl.bounds.max.head<2>().cwiseMax(p);
+    impl.radius_about_z = std::max(impl.radius_about_z, p.norm());
+  }
+  impl.footprint_hull = outline;
+}
+
+void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
+  impl.mesh = internal::load_mesh(spec);
+  const std::vector<Vec3>& vertices = impl.mesh.vertices;
+  impl.bounds = Bounds{vertices.front(), vertices.front()};
+  std::vector<Vec2> projected;
+  projected.reserve(vertices.size());
+  for (const Vec3& v : vertices) {
+    impl.bounds.min = impl.bounds.min.cwiseMin(v);
+    impl.bounds.max = impl.bounds.max.cwiseMax(v);
+    impl.radius_about_z = std::max(impl.radius_about_z, v.head<2>().norm());
+    projected.push_back(v.head<2>());
+  }
+  impl.footprint_hull = internal::convex_hull_2d(std::move(projected));
+
+  impl.convex_hull_model = spec.convex_hull_model;
+  if (spec.convex_hull_model) {
+    impl.hull = internal::convex_hull_3d(vertices);
+    if (impl.hull.triangles.empty()) {
+      throw_invalid(key_ref(spec, "file"),
+                    "mesh file '" + spec.file +
+                        "' is flat: its convex hull has no volume (collision: convex_hull needs "
+                        "a solid)");
+    }
+    std::vector<std::vector<int>> faces;
+    faces.reserve(impl.hull.triangles.size());
+    for (const auto& t : impl.hull.triangles) faces.push_back({t[0], t[1], t[2]});
+    impl.geometry = make_convex(impl.hull.vertices, faces);
+    return;
+  }
+
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> points(vertices.begin(), vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(impl.mesh.triangles.size());
+  for (const auto& t : impl.mesh.triangles) {
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                           static_cast<std::size_t>(t[2]));
+  }
+  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  model->addSubModel(points, triangles);
+  model->endModel();
+  model->computeLocalAABB();
+  impl.geometry = model;
+}
+
+}  // namespace
+
+Placement placement(const Vec3& position, double yaw) {
+  Placement p = Placement::Identity();
+  p.linear() = Eigen::AngleAxisd(yaw, Vec3::UnitZ()).toRotationMatrix();
+  p.translation() = position;
+  return p;
+}
+
+Body Body::from_spec(const ShapeSpec& spec) {
+  auto impl = std::make_shared<Impl>();
+  impl->type = spec.type;
+  switch (spec.type) {
+    case ShapeSpec::Type::Disc:
+    case ShapeSpec::Type::Cylinder: {
+      const double r = positive_length(spec, "radius", spec.radius);
+      const double h = positive_length(spec, "height", spec.height);
+      impl->geometry = std::make_shared<fcl::Cylinderd>(r, h);
+      set_round(*impl, r, h);
+      break;
+    }
+    case ShapeSpec::Type::Capsule: {
+      const double r = positive_length(spec, "radius", spec.radius);
+      const double h = positive_length(spec, "height", spec.height);
+      if (h < 2.0 * r) {
+        throw_invalid(key_ref(spec, "height"),
+                      "a capsule's height includes both caps and must be at least 2 * radius = " +
+                          number_text(2.0 * r) + " m, got " + number_text(h));
+      }
+      if (h == 2.0 * r) {
+        impl->geometry = std::make_shared<fcl::Sphered>(r);
+      } else {
+        impl->geometry = std::make_shared<fcl::Capsuled>(r, h - 2.0 * r);
+      }
+      set_round(*impl, r, h);
+      break;
+    }
+    case ShapeSpec::Type::Sphere: {
+      const double r = positive_length(spec, "radius", spec.radius);
+      impl->geometry = std::make_shared<fcl::Sphered>(r);
+      impl->bounds = Bounds{Vec3::Constant(-r), Vec3::Constant(r)};
+      impl->radius_about_z = r;
+      impl->footprint_hull = round_outline(r);
+      break;
+    }
+    case ShapeSpec::Type::Box: {
+      Vec3 size;
+      for (Eigen::Index i = 0; i < 3; ++i) {
+        size[i] = positive_length(spec, "size[" + std::to_string(i) + "]", spec.size[i]);
+      }
+      impl->geometry = std::make_shared<fcl::Boxd>(size);
+      const Vec2 half = 0.5 * size.head<2>();
+      impl->bounds = Bounds{Vec3(-half.x(), -half.y(), 0.0), Vec3(half.x(), half.y(), size.z())};
+      impl->radius_about_z = half.norm();
+      impl->footprint_hull = {Vec2(-half.x(), -half.y()), Vec2(half.x(), -half.y()),
+                              Vec2(half.x(), half.y()), Vec2(-half.x(), half.y())};
+      impl->geometry_in_body = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5 * size.z()));
+      break;
+    }
+    case ShapeSpec::Type::Polygon:
+      build_polygon(spec, *impl);
+      break;
+    case ShapeSpec::Type::Mesh:
+      build_mesh(spec, *impl);
+      break;
+  }
+  if (impl->geometry == nullptr) throw_invalid(spec.where, "unknown shape type");
+  impl->geometry->computeLocalAABB();
+  return Body(std::move(impl));
+}
+
+ShapeSpec::Type Body::type() const { return impl_->type; }
+
+Bounds Body::local_bounds() const { return impl_->bounds; }
+
+double Body::radius_about_z() const { return impl_->radius_about_z; }
+
+std::vector<Vec2> Body::footprint_hull() const { return impl_->footprint_hull; }
+
+const TriangleMesh& Body::mesh() const { return impl_->mesh; }
+
+const TriangleMesh& Body::collision_mesh() const {
+  return impl_->convex_hull_model ? impl_->hull : impl_->mesh;
+}
+
+std::size_t Body::triangle_count() const { return impl_->mesh.triangles.size(); }
+
+}  // namespace collmap::shapes

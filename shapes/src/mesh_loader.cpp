@@ -1,0 +1,154 @@
+// SPDX-License-Identifier: MIT
+#include "mesh_loader_internal.hpp"
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include <Eigen/Geometry>
+
+#include <algorithm>
+#include <cctype>
+#include <charconv>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <string>
+#include <system_error>
+#include <vector>
+
+namespace collmap::shapes::internal {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+SourceRef key_ref(const ShapeSpec& spec, const char* key) {
+  SourceRef ref = spec.where;
+  ref.key += std::string(ref.key.empty() ? "" : ".") + key;
+  return ref;
+}
+
+/// Shortest text that reads back to x ("nan", "inf" for those).
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
+}
+
+void check_finite(const ShapeSpec& spec, const char* key, const Vec3& v) {
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    if (!std::isfinite(v[i])) {
+      const std::string indexed = std::string(key) + "[" + std::to_string(i) + "]";
+      throw_invalid(key_ref(spec, indexed.c_str()),
+                    "must be a finite number, got " + number_text(v[i]));
+    }
+  }
+}
+
+/// Appends the triangles of `node` and its children, with their transforms, to `out`.
+void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             std::vector<Vec3>& vertices, std::vector<std::array<int, 3>>& triangles) {
+  const aiMatrix4x4 transform = parent * node.mTransformation;
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    if (node.mMeshes[k] >= scene.mNumMeshes) continue;
+    const aiMesh* mesh = scene.mMeshes[node.mMeshes[k]];
+    if (mesh == nullptr || mesh->mVertices == nullptr) continue;
+    const int base = static_cast<int>(vertices.size());
+    for (unsigned i = 0; i < mesh->mNumVertices; ++i) {
+      const aiVector3D p = transform * mesh->mVertices[i];
+      vertices.emplace_back(p.x, p.y, p.z);
+    }
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines
+      const unsigned a = face.mIndices[0];
+      const unsigned b = face.mIndices[1];
+      const unsigned c = face.mIndices[2];
+      if (a >= mesh->mNumVertices || b >= mesh->mNumVertices || c >= mesh->mNumVertices) continue;
+      if (a == b || b == c || c == a) continue;
+      triangles.push_back({base + static_cast<int>(a), base + static_cast<int>(b),
+                           base + static_cast<int>(c)});
+    }
+  }
+  for (unsigned i = 0; i < node.mNumChildren; ++i) {
+    if (node.mChildren[i] != nullptr) collect(scene, *node.mChildren[i], transform, vertices,
+                                              triangles);
+  }
+}
+
+}  // namespace
+
+TriangleMesh load_mesh(const ShapeSpec& spec) {
+  if (!(std::isfinite(spec.scale) && spec.scale > 0.0)) {
+    throw_invalid(key_ref(spec, "scale"), "must be a number > 0, got " + number_text(spec.scale));
+  }
+  check_finite(spec, "offset", spec.offset);
+  check_finite(spec, "rpy_deg", spec.rpy_deg);
+
+  const SourceRef file_ref = key_ref(spec, "file");
+  const std::string named = "mesh file '" + spec.file + "'";
+  namespace fs = std::filesystem;
+  std::error_code error;
+  const fs::path path(spec.file);
+  const fs::file_status status = fs::status(path, error);
+  if (spec.file.empty() || !fs::exists(status)) throw_invalid(file_ref, named + " does not exist");
+  if (!fs::is_regular_file(status)) throw_invalid(file_ref, named + " is not a regular file");
+  if (fs::file_size(path, error) == 0 && !error) throw_invalid(file_ref, named + " is empty");
+
+  Assimp::Importer importer;
+  std::string extension = path.extension().string();
+  std::transform(extension.begin(), extension.end(), extension.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (extension.empty() || !importer.IsExtensionSupported(extension)) {
+    throw_invalid(file_ref, named + " has an unsupported format" +
+                                (extension.empty() ? std::string(" (no file extension)")
+                                                   : " '" + extension + "'") +
+                                "; collmap reads STL, OBJ, PLY, COLLADA (.dae), glTF (.gltf, "
+                                ".glb) and the other formats assimp knows");
+  }
+  // Keep a COLLADA file's own axes (assimp would turn Z-up files to Y-up).
+  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
+  const aiScene* scene =
+      importer.ReadFile(spec.file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  if (scene == nullptr) {
+    throw_invalid(file_ref, named + " cannot be read: " + importer.GetErrorString());
+  }
+
+  std::vector<Vec3> vertices;
+  std::vector<std::array<int, 3>> triangles;
+  if (scene->mRootNode != nullptr) {
+    collect(*scene, *scene->mRootNode, aiMatrix4x4(), vertices, triangles);
+  }
+  if (triangles.empty()) throw_invalid(file_ref, named + " has no triangles");
+
+  const Vec3 rpy = spec.rpy_deg * (kPi / 180.0);
+  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) *
+                                    Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+                                    Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+                                       .toRotationMatrix();
+  TriangleMesh out;
+  std::vector<int> index(vertices.size(), -1);
+  out.triangles.reserve(triangles.size());
+  for (const auto& t : triangles) {
+    std::array<int, 3> u{};
+    for (std::size_t k = 0; k < 3; ++k) {
+      int& slot = index[static_cast<std::size_t>(t[k])];
+      if (slot < 0) {
+        slot = static_cast<int>(out.vertices.size());
+        out.vertices.push_back(spec.offset +
+                               rotation * (spec.scale * vertices[static_cast<std::size_t>(t[k])]));
+      }
+      u[k] = slot;
+    }
+    out.triangles.push_back(u);
+  }
+  for (const Vec3& v : out.vertices) {
+    if (!v.allFinite()) throw_invalid(file_ref, named + " has a vertex that is not finite");
+  }
+  return out;
+}
+
+}  // namespace collmap::shapes::internal

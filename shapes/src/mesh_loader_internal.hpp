@@ -1,0 +1,17 @@
+// SPDX-License-Identifier: MIT
+// Loading mesh files with assimp (only here: assimp stays out of every header).
+#pragma once
+
+#include <collmap/core/scenario.hpp>
+#include <collmap/shapes/body.hpp>
+
+namespace collmap::shapes::internal {
+
+/// The triangles of spec.file in the body frame: node transforms applied, then spec.scale, the
+/// rotation from spec.rpy_deg (Rz(yaw) * Ry(pitch) * Rx(roll)) and spec.offset. Vertices that no
+/// triangle uses and triangles with a repeated vertex are dropped. Throws InvalidInput naming
+/// spec.where (key "<shape>.file", "<shape>.scale", ...) when the file is missing, empty,
+/// unreadable, in an unknown format or without triangles, or a transform value is bad.
+TriangleMesh load_mesh(const ShapeSpec& spec);
+
+}  // namespace collmap::shapes::internal

@@ -1,0 +1,261 @@
+// SPDX-License-Identifier: MIT
+// Loading meshes through Body::from_spec: every format, the transforms, and every bad input.
+#include <collmap/shapes/body.hpp>
+
+#include "shape_files.hpp"
+#include "support/temp_folder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <string>
+
+namespace collmap::shapes {
+namespace {
+
+using test::data_mesh;
+using test::mesh_spec;
+
+/// Whether text starts with prefix (with the text in the failure message).
+::testing::AssertionResult starts_with(const std::string& text, const std::string& prefix) {
+  if (text.rfind(prefix, 0) == 0) return ::testing::AssertionSuccess();
+  return ::testing::AssertionFailure() << "'" << text << "' does not start with '" << prefix << "'";
+}
+
+std::string invalid_message(const ShapeSpec& spec) {
+  try {
+    Body::from_spec(spec);
+  } catch (const InvalidInput& e) {
+    return e.what();
+  }
+  return "(no InvalidInput thrown)";
+}
+
+void expect_bounds(const Body& body, const Vec3& min, const Vec3& max, double tolerance) {
+  const Bounds b = body.local_bounds();
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    EXPECT_NEAR(b.min[i], min[i], tolerance) << "min[" << i << "]";
+    EXPECT_NEAR(b.max[i], max[i], tolerance) << "max[" << i << "]";
+  }
+}
+
+// Bounds of the shipped meshes, as listed in data/meshes/PROVENANCE.md (4 significant digits).
+constexpr double kListed = 6e-5;
+
+TEST(MeshLoaderTest, LoadsTurtleBot3StlInMillimetresScaledToMetres) {
+  const Body b = Body::from_spec(mesh_spec(data_mesh("turtlebot3_burger_base.stl"), 0.001));
+  EXPECT_EQ(b.type(), ShapeSpec::Type::Mesh);
+  EXPECT_EQ(b.triangle_count(), 34320U);
+  expect_bounds(b, Vec3(-0.06877, -0.06877, 0.0), Vec3(0.06877, 0.06877, 0.1415), 1e-6);
+  // Welded: far fewer vertices than 3 per triangle.
+  EXPECT_LT(b.mesh().vertices.size(), b.triangle_count());
+}
+
+TEST(MeshLoaderTest, LoadsJackalStlAndTurnsItIntoTheRobotFrame) {
+  const Body raw = Body::from_spec(mesh_spec(data_mesh("jackal_base.stl")));
+  EXPECT_EQ(raw.triangle_count(), 992U);
+  expect_bounds(raw, Vec3(-0.1688, 0.0655, -0.2443), Vec3(0.1688, 0.2495, 0.25), kListed);
+  // The URDF's placement: xyz 0 0 -0.0655, rpy pi/2 0 pi/2 gives 0.494 x 0.338 x 0.184 m.
+  ShapeSpec s = mesh_spec(data_mesh("jackal_base.stl"));
+  s.offset = Vec3(0, 0, -0.0655);
+  s.rpy_deg = Vec3(90, 0, 90);
+  const Bounds b = Body::from_spec(s).local_bounds();
+  const Vec3 size = b.max - b.min;
+  EXPECT_NEAR(size.x(), 0.494, 1e-3);
+  EXPECT_NEAR(size.y(), 0.338, 1e-3);
+  EXPECT_NEAR(size.z(), 0.184, 1e-3);
+}
+
+TEST(MeshLoaderTest, LoadsMir100AndRbKairosStl) {
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  EXPECT_EQ(mir.triangle_count(), 2927U);
+  expect_bounds(mir, Vec3(-0.4494, -0.2916, 0.048), Vec3(0.4489, 0.2927, 0.354), kListed);
+  const Body kairos = Body::from_spec(mesh_spec(data_mesh("rbkairos_frames.stl")));
+  EXPECT_EQ(kairos.triangle_count(), 18724U);
+  expect_bounds(kairos, Vec3(-0.4, -0.2752, -0.093), Vec3(0.4, 0.275, 0.293), kListed);
+}
+
+TEST(MeshLoaderTest, LoadsCrazyflieColladaZUpWithItsNodeTransforms) {
+  const Body cf = Body::from_spec(mesh_spec(data_mesh("crazyflie_cf2_assembly.dae")));
+  EXPECT_EQ(cf.triangle_count(), 2842U);
+  // Z-up kept (not 0.076 x 0.027 x 0.076) and child-node transforms applied (not 0.141 x 0.122).
+  expect_bounds(cf, Vec3(-0.0382, -0.0382, -0.0161), Vec3(0.0382, 0.0382, 0.0110), kListed);
+}
+
+TEST(MeshLoaderTest, LoadsCrazyflieObj) {
+  const Body cf = Body::from_spec(mesh_spec(data_mesh("cf.obj")));
+  EXPECT_EQ(cf.triangle_count(), 3754U);
+  expect_bounds(cf, Vec3(-0.0520, -0.0539, -0.0186), Vec3(0.0520, 0.0540, 0.0153), kListed);
+}
+
+TEST(MeshLoaderTest, LoadsAsciiPly) {
+  const test_support::TempFolder dir("shapes");
+  const Body cube = Body::from_spec(mesh_spec(dir.write("cube.ply", test::ply_box())));
+  EXPECT_EQ(cube.triangle_count(), 12U);  // 6 quads, triangulated
+  EXPECT_EQ(cube.mesh().vertices.size(), 8U);
+  expect_bounds(cube, Vec3::Zero(), Vec3::Ones(), 1e-12);
+}
+
+TEST(MeshLoaderTest, LoadsGltfWithAnEmbeddedBufferAndItsNodeTranslation) {
+  const test_support::TempFolder dir("shapes");
+  const Body at_origin = Body::from_spec(mesh_spec(dir.write("t.gltf", test::gltf_tetrahedron())));
+  EXPECT_EQ(at_origin.triangle_count(), 4U);
+  expect_bounds(at_origin, Vec3::Zero(), Vec3(1, 2, 3), 1e-12);
+  const Body moved =
+      Body::from_spec(mesh_spec(dir.write("m.gltf", test::gltf_tetrahedron("[1, -2, 0.5]"))));
+  expect_bounds(moved, Vec3(1, -2, 0.5), Vec3(2, 0, 3.5), 1e-6);
+}
+
+TEST(MeshLoaderTest, AppliesScaleThenRotationThenOffset) {
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.write("box.ply", test::ply_box(1, 2, 3));
+  ShapeSpec s = mesh_spec(file, 0.5);
+  expect_bounds(Body::from_spec(s), Vec3::Zero(), Vec3(0.5, 1, 1.5), 1e-12);
+  s.offset = Vec3(10, 0, -1);
+  expect_bounds(Body::from_spec(s), Vec3(10, 0, -1), Vec3(10.5, 1, 0.5), 1e-12);
+
+  // Yaw alone: (x, y) -> (-y, x).
+  s = mesh_spec(file);
+  s.rpy_deg = Vec3(0, 0, 90);
+  expect_bounds(Body::from_spec(s), Vec3(-2, 0, 0), Vec3(0, 1, 3), 1e-12);
+  // Roll then yaw (R = Rz * Rx): Rx(90) gives x in [0, 1], y in [-3, 0], z in [0, 2]; Rz(90)
+  // then gives x in [0, 3], y in [0, 1]. The other order would give [-2, 0] x [-3, 0] x [0, 1].
+  s.rpy_deg = Vec3(90, 0, 90);
+  expect_bounds(Body::from_spec(s), Vec3(0, 0, 0), Vec3(3, 1, 2), 1e-12);
+  // Pitch: Ry(90) maps x -> -z and z -> x.
+  s.rpy_deg = Vec3(0, 90, 0);
+  expect_bounds(Body::from_spec(s), Vec3(0, 0, -1), Vec3(3, 2, 0), 1e-12);
+  // All together: offset + R * (scale * p).
+  s = mesh_spec(file, 2.0);
+  s.rpy_deg = Vec3(90, 0, 90);
+  s.offset = Vec3(1, 1, 1);
+  expect_bounds(Body::from_spec(s), Vec3(1, 1, 1), Vec3(7, 3, 5), 1e-12);
+}
+
+TEST(MeshLoaderTest, MeshFootprintAndRadiusComeFromTheVertices) {
+  const test_support::TempFolder dir("shapes");
+  ShapeSpec s = mesh_spec(dir.write("box.ply", test::ply_box(2, 1, 1)));
+  s.offset = Vec3(-1, -0.5, 0);
+  const Body b = Body::from_spec(s);
+  const std::vector<Vec2> hull = b.footprint_hull();
+  ASSERT_EQ(hull.size(), 4U);
+  EXPECT_EQ(hull[0], Vec2(-1, -0.5));
+  EXPECT_EQ(hull[1], Vec2(1, -0.5));
+  EXPECT_EQ(hull[2], Vec2(1, 0.5));
+  EXPECT_EQ(hull[3], Vec2(-1, 0.5));
+  EXPECT_DOUBLE_EQ(b.radius_about_z(), std::hypot(1.0, 0.5));
+  EXPECT_EQ(&b.collision_mesh(), &b.mesh());
+}
+
+// --- Bad input, with pinned messages ----------------------------------------------------------
+
+TEST(MeshLoaderTest, RefusesMissingFile) {
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.file("no_such_mesh.stl");
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' does not exist");
+  EXPECT_EQ(invalid_message(mesh_spec(dir.path().string())),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + dir.path().string() +
+                "' is not a regular file");
+}
+
+TEST(MeshLoaderTest, RefusesEmptyFile) {
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.write("empty.stl", "");
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' is empty");
+}
+
+TEST(MeshLoaderTest, RefusesCorruptedFileWithAssimpsReason) {
+  const test_support::TempFolder dir("shapes");
+  std::mt19937 rng(20240611);
+  std::string noise(1000, '\0');
+  for (char& c : noise) c = static_cast<char>(rng() & 0xffU);
+  noise[0] = 'X';  // not "solid"
+  const std::string file = dir.write("noise.stl", noise);
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' cannot be read: Failed to determine STL storage representation for " + file +
+                ".");
+  const std::string gltf = dir.write("broken.gltf", "{\"asset\": {\"version\": \"2.0\"");
+  EXPECT_TRUE(starts_with(invalid_message(mesh_spec(gltf)),
+                          "s.yaml:7: robots[1].shape.file: mesh file '" + gltf +
+                                    "' cannot be read: "));
+  // A binary STL cut short.
+  std::string stl(84 + 50, '\0');
+  stl[80] = 5;  // claims 5 triangles, holds 1
+  const std::string cut = dir.write("cut.stl", stl);
+  EXPECT_TRUE(starts_with(invalid_message(mesh_spec(cut)),
+                          "s.yaml:7: robots[1].shape.file: mesh file '" + cut +
+                                    "' cannot be read: "));
+}
+
+TEST(MeshLoaderTest, RefusesUnsupportedExtension) {
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.write("robot.xyz", test::ply_box());
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' has an unsupported format '.xyz'; collmap reads STL, OBJ, PLY, COLLADA (.dae), "
+                "glTF (.gltf, .glb) and the other formats assimp knows");
+  const std::string bare = dir.write("robot", test::ply_box());
+  EXPECT_EQ(invalid_message(mesh_spec(bare)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + bare +
+                "' has an unsupported format (no file extension); collmap reads STL, OBJ, PLY, "
+                "COLLADA (.dae), glTF (.gltf, .glb) and the other formats assimp knows");
+  // Upper-case extensions are fine.
+  EXPECT_EQ(Body::from_spec(mesh_spec(dir.write("CUBE.PLY", test::ply_box()))).triangle_count(),
+            12U);
+}
+
+TEST(MeshLoaderTest, RefusesMeshWithoutTriangles) {
+  const test_support::TempFolder dir("shapes");
+  const std::string points = dir.write("points.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\n");
+  EXPECT_EQ(invalid_message(mesh_spec(points)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + points + "' has no triangles");
+  const std::string lines = dir.write("lines.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nl 1 2 3\n");
+  EXPECT_EQ(invalid_message(mesh_spec(lines)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + lines + "' has no triangles");
+  const std::string no_facets = dir.write("none.stl", "solid nothing\nendsolid nothing\n");
+  EXPECT_EQ(invalid_message(mesh_spec(no_facets)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + no_facets + "' has no triangles");
+}
+
+TEST(MeshLoaderTest, RefusesBadScaleOffsetAndRotation) {
+  const std::string file = data_mesh("jackal_base.stl");
+  EXPECT_EQ(invalid_message(mesh_spec(file, 0.0)),
+            "s.yaml:7: robots[1].shape.scale: must be a number > 0, got 0");
+  EXPECT_EQ(invalid_message(mesh_spec(file, -2.0)),
+            "s.yaml:7: robots[1].shape.scale: must be a number > 0, got -2");
+  EXPECT_EQ(invalid_message(mesh_spec(file, std::numeric_limits<double>::quiet_NaN())),
+            "s.yaml:7: robots[1].shape.scale: must be a number > 0, got nan");
+  EXPECT_EQ(invalid_message(mesh_spec(file, std::numeric_limits<double>::infinity())),
+            "s.yaml:7: robots[1].shape.scale: must be a number > 0, got inf");
+  ShapeSpec s = mesh_spec(file);
+  s.offset.y() = std::numeric_limits<double>::infinity();
+  EXPECT_EQ(invalid_message(s),
+            "s.yaml:7: robots[1].shape.offset[1]: must be a finite number, got inf");
+  s = mesh_spec(file);
+  s.rpy_deg.z() = std::numeric_limits<double>::quiet_NaN();
+  EXPECT_EQ(invalid_message(s),
+            "s.yaml:7: robots[1].shape.rpy_deg[2]: must be a finite number, got nan");
+}
+
+TEST(MeshLoaderTest, RefusesConvexHullOfAFlatMesh) {
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.write(
+      "flat.stl",
+      "solid flat\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+      "   vertex 0 1 0\n  endloop\n endfacet\nendsolid flat\n");
+  ShapeSpec s = mesh_spec(file);
+  EXPECT_EQ(Body::from_spec(s).triangle_count(), 1U);  // fine as a surface mesh
+  s.convex_hull_model = true;
+  EXPECT_EQ(invalid_message(s),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' is flat: its convex hull has no volume (collision: convex_hull needs a solid)");
+}
+
+}  // namespace
+}  // namespace collmap::shapes
