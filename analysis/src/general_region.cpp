@@ -91,11 +91,11 @@ class SampleSolver {
       }
       const double d = clearance(pos);
       if (d > 0.0) {
-        const double r = d / kappa_;
+        const double r = std::max(0.0, proven(d)) / kappa_;
         if (r < tol_) {
           // Nearly touching: look one tolerance ahead.
           const double probe = std::min(length_, pos + tol_);
-          if (probe > pos && overlaps(probe)) {
+          if (probe > pos && clearance(probe) == 0.0) {
             const double hi = interval_end(probe);
             out.add(pos + r, hi);
             pos = hi;
@@ -136,7 +136,15 @@ class SampleSolver {
       last_s = -1.0;
       if (pos >= length_) break;
     }
-    return out;
+    // Gaps narrower than the tolerance are within the boundaries' accuracy: close them.
+    IntervalSet merged;
+    const auto& ivs = out.intervals();
+    for (std::size_t i = 0; i < ivs.size(); ++i) {
+      double lo = ivs[i].lo, hi = ivs[i].hi;
+      while (i + 1 < ivs.size() && ivs[i + 1].lo - hi <= tol_) hi = ivs[++i].hi;
+      merged.add(lo, hi);
+    }
+    return merged;
   }
 
  private:
@@ -144,7 +152,13 @@ class SampleSolver {
     double x, d, t;
   };
 
-  double radius(const Witness& w) const { return (w.d - aging_ * std::abs(t_ - w.t)) / kappa_; }
+  // FCL's distances of curved primitives come from GJK (run to 1e-12 by ProximityQuery): a
+  // proof keeps a little in reserve.
+  static double proven(double d) { return d - (1e-10 + 1e-9 * d); }
+
+  double radius(const Witness& w) const {
+    return (proven(w.d) - aging_ * std::abs(t_ - w.t)) / kappa_;
+  }
 
   // The piece [breaks_[i], breaks_[i+1]] holding s.
   std::pair<double, double> piece(double s) const {
@@ -198,7 +212,7 @@ class SampleSolver {
       const double m = 0.5 * (a + b);
       const double d = clearance(m);
       if (d > 0.0) {
-        a = std::min(b, m + d / kappa_);
+        a = std::min(b, m + std::max(0.0, proven(d)) / kappa_);
       } else {
         b = m;
       }
@@ -222,7 +236,7 @@ class SampleSolver {
       const double m = 0.5 * (a + b);
       const double d = clearance(m);
       if (d > 0.0) {
-        b = std::max(a, m - d / kappa_);
+        b = std::max(a, m - std::max(0.0, proven(d)) / kappa_);
       } else {
         a = m;
       }
@@ -260,7 +274,9 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const double t = grid.time(k);
     const paths::Pose pose = high.pose(t);
+    const long before = query.distance_queries();
     samples[k] = solver.solve(shapes::placement(pose.position, pose.yaw), t);
+    if (stats) stats->distance_queries_per_sample.push_back(query.distance_queries() - before);
     if (!obstacles.empty()) samples[k].add(obstacles);
   }
   if (stats) {

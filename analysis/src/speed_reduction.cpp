@@ -73,13 +73,20 @@ struct Chain {
   Pieces avoid(const Pieces& in, const IntervalSet& region) const {
     if (region.empty()) return in;
     const double eps = outer ? 0.0 : margin;
+    const auto& ivs = region.intervals();
+    // The intervals are closed and clipped to [0, L]: one that starts at s = 0 (ends at L)
+    // leaves no free s before (after) it. The outer chain keeps the closures of the gaps
+    // (eps = 0), which would otherwise keep s = 0 (s = L) alive inside the region: the robot
+    // resting at its start under the high robot.
+    const bool gap_before = ivs.front().lo > 0.0;
+    const bool gap_after = ivs.back().hi < length;
     Pieces out;
     for (const Polygon& p : in) {
       double gap_lo = -std::numeric_limits<double>::infinity();
-      const auto& ivs = region.intervals();
       for (std::size_t i = 0; i <= ivs.size(); ++i) {
         const double gap_hi = i < ivs.size() ? ivs[i].lo - eps : std::numeric_limits<double>::infinity();
-        if (gap_lo <= gap_hi) {
+        const bool exists = (i > 0 || gap_before) && (i < ivs.size() || gap_after);
+        if (exists && gap_lo <= gap_hi) {
           Polygon q = p;
           if (std::isfinite(gap_hi)) q = internal::clip(q, Vec2(1, 0), gap_hi);
           if (!q.empty() && std::isfinite(gap_lo)) q = internal::clip(q, Vec2(-1, 0), -gap_lo);

@@ -111,8 +111,14 @@ TriangleMesh load_mesh(const ShapeSpec& spec) {
   }
   // Keep a COLLADA file's own axes (assimp would turn Z-up files to Y-up).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);
-  const aiScene* scene =
-      importer.ReadFile(spec.file, aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  // Only positions matter: drop normals and the like first, so that JoinIdenticalVertices welds
+  // by position (STL files give every face its own normal, which would keep the corners apart).
+  importer.SetPropertyInteger(AI_CONFIG_PP_RVC_FLAGS,
+                              aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
+                                  aiComponent_COLORS | aiComponent_TEXCOORDS |
+                                  aiComponent_BONEWEIGHTS);
+  const aiScene* scene = importer.ReadFile(
+      spec.file, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
   if (scene == nullptr) {
     throw_invalid(file_ref, named + " cannot be read: " + importer.GetErrorString());
   }

@@ -13,6 +13,10 @@
 namespace collmap::shapes {
 namespace {
 
+/// GJK stops when an iteration improves the distance by less than this, m: distances to curved
+/// shapes (cylinders, spheres against polytopes) come out within a few 1e-9 m.
+constexpr double kGjkTolerance = 1e-9;
+
 /// FCL's CollisionObject constructor recomputes the local AABB of the (shared) geometry, a write;
 /// making objects one at a time keeps bodies safe to share between threads.
 std::mutex& object_creation_mutex() {
@@ -27,10 +31,34 @@ struct ProximityQuery::State {
     const std::lock_guard<std::mutex> lock(object_creation_mutex());
     object_a = std::make_unique<fcl::CollisionObjectd>(body_a.impl().geometry);
     object_b = std::make_unique<fcl::CollisionObjectd>(body_b.impl().geometry);
+    // Unsigned distance with FCL's own GJK: libccd's GJK distance in FCL 0.7 is wrong (by up to
+    // metres) when faces are parallel and aligned, e.g. boxes side by side at the same height,
+    // which is the common case here; the independent GJK is right there and as fast. Overlap
+    // tests keep libccd (exact for separated and overlapping pairs, and faster).
     distance_request.enable_signed_distance = false;
     distance_request.enable_nearest_points = false;
+    distance_request.gjk_solver_type = fcl::GST_INDEP;
+    distance_request.distance_tolerance = kGjkTolerance;
     collision_request.num_max_contacts = 1;
     collision_request.enable_contact = false;
+    collision_request.gjk_solver_type = fcl::GST_LIBCCD;
+    // FCL's sphere-triangle distance leaves the distance unset when they intersect, so a
+    // mesh-sphere distance can come back as garbage > 0 while they overlap: test overlap first.
+    const auto is_mesh = [](const fcl::CollisionGeometryd& g) {
+      return g.getObjectType() == fcl::OT_BVH;
+    };
+    const auto is_sphere = [](const fcl::CollisionGeometryd& g) {
+      return g.getNodeType() == fcl::GEOM_SPHERE;
+    };
+    const fcl::CollisionGeometryd& ga = *body_a.impl().geometry;
+    const fcl::CollisionGeometryd& gb = *body_b.impl().geometry;
+    overlap_before_distance = (is_mesh(ga) && is_sphere(gb)) || (is_sphere(ga) && is_mesh(gb));
+  }
+
+  bool collide() {
+    collision_result.clear();
+    fcl::collide(object_a.get(), object_b.get(), collision_request, collision_result);
+    return collision_result.isCollision();
   }
 
   void place(const Placement& a, const Placement& b) {
@@ -48,10 +76,16 @@ struct ProximityQuery::State {
   fcl::DistanceResultd distance_result;
   fcl::CollisionRequestd collision_request;
   fcl::CollisionResultd collision_result;
+  bool overlap_before_distance = false;
 };
 
 ProximityQuery::ProximityQuery(Body a, Body b)
-    : state_(std::make_unique<State>(std::move(a), std::move(b))) {}
+    : state_(std::make_unique<State>(std::move(a), std::move(b))) {
+  // libccd's GJK stops at 1e-6 by default, which leaves curved primitives' distances up to
+  // ~1e-5 m off; at 1e-12 they are exact to ~1e-11 m for the same cost.
+  state_->distance_request.distance_tolerance = 1e-12;
+  state_->collision_request.gjk_tolerance = 1e-12;
+}
 
 ProximityQuery::~ProximityQuery() = default;
 ProximityQuery::ProximityQuery(ProximityQuery&&) noexcept = default;
@@ -61,21 +95,28 @@ double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   ++distance_queries_;
   State& s = *state_;
   s.place(a, b);
+  if (s.overlap_before_distance && s.collide()) return 0.0;
   s.distance_result.clear();
   fcl::distance(s.object_a.get(), s.object_b.get(), s.distance_request, s.distance_result);
   // FCL reports -1 (or 0) for overlapping primitives and 0 for touching meshes; NaN never
   // counts as apart.
   const double d = s.distance_result.min_distance;
-  return d > 0.0 ? d : 0.0;
+  if (!(d > 0.0)) return 0.0;
+  // GJK can miss a shallow overlap and report a tiny positive distance: below 1e-5 m the
+  // boolean query decides.
+  if (d < 1e-5) {
+    s.collision_result.clear();
+    fcl::collide(s.object_a.get(), s.object_b.get(), s.collision_request, s.collision_result);
+    if (s.collision_result.isCollision()) return 0.0;
+  }
+  return d;
 }
 
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   ++collision_queries_;
   State& s = *state_;
   s.place(a, b);
-  s.collision_result.clear();
-  fcl::collide(s.object_a.get(), s.object_b.get(), s.collision_request, s.collision_result);
-  return s.collision_result.isCollision();
+  return s.collide();
 }
 
 }  // namespace collmap::shapes

@@ -5,6 +5,7 @@ collmap_add_test_suite(collmap_analysis_tests
     collision_region_test.cpp
     disc_region_test.cpp
     time_delay_test.cpp
+    speed_reduction_test.cpp
     tlvstc_test.cpp
     scratch_test.cpp
   LIBS collmap::analysis)

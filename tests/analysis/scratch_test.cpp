@@ -38,3 +38,21 @@ TEST(Scratch, Paper) {
   std::printf("paper no delay: found=%d method=%s arr=%g lb=%g\n", nodel.found, to_string(nodel.method), nodel.arrival_time, nodel.lower_bound); std::printf("%s\n", nodel.reason.c_str());
 }
 }
+namespace collmap::analysis {
+TEST(Scratch, Tie) {
+  auto high = test_support::disc_robot("h", 0.3, 1.0, PathSpec::Type::Polyline,
+     {Vec3(1.53,-2.1,0), Vec3(1.53,1.47,0), Vec3(5.61,1.47,0), Vec3(5.61,-2.1,0)}, 2.1, 1.9, 1.83);
+  auto low = test_support::line_robot("l", 0.3, {0,0}, {6.03,0}, 1.0, 0.5);
+  auto f = test_support::make_pair_fixture(test_support::make_scenario({high, low}, 0.01));
+  for (long m = 0; m < 200; ++m) {
+    const test_support::SampledMotion moved{&f.low_positions, m, Vec2::Zero()};
+    auto check = test_support::direct_collision(f.high_positions, f.high_disc(), moved, f.low_disc(), false);
+    if (check.min_tie < 1e-6) {
+      for (std::size_t k = 0; k < 2000; ++k) {
+        double tm = test_support::tie_margin(test_support::at_or_last(f.high_positions, k), f.high_disc(), moved.at(k), f.low_disc());
+        if (tm < 1e-9) { auto ph = test_support::at_or_last(f.high_positions, k); auto pl = moved.at(k); std::printf("m=%ld k=%zu tie=%g ph=(%g,%g) pl=(%g,%g) first=%d\n", m, k, tm, ph.x(), ph.y(), pl.x(), pl.y(), check.first?static_cast<int>(*check.first):-1); }
+      }
+    }
+  }
+}
+}

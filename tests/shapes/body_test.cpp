@@ -142,7 +142,7 @@ TEST(BodyTest, PolygonIsAPrismFromZeroToItsHeight) {
   const Body p = Body::from_spec(polygon_spec(
       {Vec2(-0.4, -0.3), Vec2(0.0, -0.3), Vec2(0.4, -0.3), Vec2(0.5, 0.1), Vec2(0, 0.4)}, 0.7));
   expect_bounds(p, Vec3(-0.4, -0.3, 0.0), Vec3(0.5, 0.4, 0.7));
-  EXPECT_DOUBLE_EQ(p.radius_about_z(), std::hypot(0.4, 0.3));
+  EXPECT_DOUBLE_EQ(p.radius_about_z(), std::hypot(0.5, 0.1));
   const std::vector<Vec2> hull = p.footprint_hull();
   ASSERT_EQ(hull.size(), 4U);
   EXPECT_EQ(hull[0], Vec2(-0.4, -0.3));

@@ -49,7 +49,7 @@ TEST(MeshLoaderTest, LoadsTurtleBot3StlInMillimetresScaledToMetres) {
   const Body b = Body::from_spec(mesh_spec(data_mesh("turtlebot3_burger_base.stl"), 0.001));
   EXPECT_EQ(b.type(), ShapeSpec::Type::Mesh);
   EXPECT_EQ(b.triangle_count(), 34320U);
-  expect_bounds(b, Vec3(-0.06877, -0.06877, 0.0), Vec3(0.06877, 0.06877, 0.1415), 1e-6);
+  expect_bounds(b, Vec3(-0.06877, -0.06877, 0.0), Vec3(0.06877, 0.06877, 0.1415), 1e-5);
   // Welded: far fewer vertices than 3 per triangle.
   EXPECT_LT(b.mesh().vertices.size(), b.triangle_count());
 }

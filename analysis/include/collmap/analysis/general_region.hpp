@@ -5,6 +5,8 @@
 #include <collmap/paths/trajectory.hpp>
 #include <collmap/shapes/body.hpp>
 
+#include <vector>
+
 namespace collmap::analysis {
 
 /// Counters of a region build (deterministic for a given input).
@@ -12,6 +14,7 @@ struct RegionStats {
   long distance_queries = 0;   //!< FCL distance queries
   long collision_queries = 0;  //!< FCL boolean collision queries
   std::size_t samples = 0;     //!< servo samples solved
+  std::vector<long> distance_queries_per_sample;  //!< distance queries of each sample solved
 };
 
 /// Options of the general region builder.

@@ -1,0 +1,338 @@
+// SPDX-License-Identifier: MIT
+// Distance and overlap queries against closed forms, FCL's surface-mesh limit and the convex-hull
+// model that answers it.
+#include <collmap/shapes/proximity_query.hpp>
+
+#include "shape_files.hpp"
+#include "support/temp_folder.hpp"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+#include <thread>
+#include <utility>
+#include <vector>
+
+namespace collmap::shapes {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+using test::data_mesh;
+using test::mesh_spec;
+using test::spec;
+
+Body round(ShapeSpec::Type type, double radius, double height = 1.0) {
+  ShapeSpec s = spec(type);
+  s.radius = radius;
+  s.height = height;
+  return Body::from_spec(s);
+}
+
+Body box(const Vec3& size) {
+  ShapeSpec s = spec(ShapeSpec::Type::Box);
+  s.size = size;
+  return Body::from_spec(s);
+}
+
+Placement at(double x, double y, double z, double yaw = 0.0) {
+  return placement(Vec3(x, y, z), yaw);
+}
+
+TEST(ProximityQueryTest, SphereSphereMatchesTheClosedForm) {
+  ProximityQuery q(round(ShapeSpec::Type::Sphere, 0.3), round(ShapeSpec::Type::Sphere, 0.2));
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(1, 0, 0)), 0.5, 1e-12);
+  std::mt19937 rng(1234);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 a(u(rng), u(rng), u(rng));
+    const Vec3 b(u(rng), u(rng), u(rng));
+    const double gap = (a - b).norm() - 0.5;
+    const Placement pa = placement(a, kPi * u(rng));
+    const Placement pb = placement(b, kPi * u(rng));
+    EXPECT_NEAR(q.clearance(pa, pb), std::max(0.0, gap), 1e-9) << "gap " << gap;
+    if (std::abs(gap) > 1e-9) {
+      EXPECT_EQ(q.overlaps(pa, pb), gap < 0.0) << "gap " << gap;
+    }
+  }
+  EXPECT_EQ(q.distance_queries(), 501);
+  EXPECT_GE(q.collision_queries(), 490);
+}
+
+TEST(ProximityQueryTest, SpheresThatTouchOverlap) {
+  ProximityQuery q(round(ShapeSpec::Type::Sphere, 0.25), round(ShapeSpec::Type::Sphere, 0.25));
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.5, 0, 0)));
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0.5, 0, 0)), 0.0);
+  EXPECT_FALSE(q.overlaps(at(0, 0, 0), at(0.5 + 1e-9, 0, 0)));
+}
+
+TEST(ProximityQueryTest, BoxBoxSeparatedAlongAnAxis) {
+  ProximityQuery q(box(Vec3(1, 1, 1)), box(Vec3(0.5, 2, 1)));
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(2, 0, 0)), 2 - 0.5 - 0.25, 1e-9);
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(0, -3, 0)), 3 - 0.5 - 1.0, 1e-9);
+  // Turned a quarter, the second box is 2 m long in x.
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(2, 0, 0, kPi / 2)), 2 - 0.5 - 1.0, 1e-9);
+  // Both stand on their frame origin: one placed 1.5 m up leaves a 0.5 m gap.
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(0, 0, 1.5)), 0.5, 1e-9);
+  EXPECT_FALSE(q.overlaps(at(0, 0, 0), at(0, 0, 1.5)));
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0, 0, 0.9)));
+  // Overlapping: clearance is 0, never FCL's -1.
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0.6, 0, 0)), 0.0);
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.6, 0, 0)));
+  // Touching faces.
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.75, 0, 0)));
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0.75, 0, 0)), 0.0);
+}
+
+TEST(ProximityQueryTest, DiscDiscIsTheGapInXy) {
+  ProximityQuery q(round(ShapeSpec::Type::Disc, 0.3), round(ShapeSpec::Type::Disc, 0.2, 0.5));
+  std::mt19937 rng(99);
+  std::uniform_real_distribution<double> u(-2.0, 2.0);
+  for (int i = 0; i < 200; ++i) {
+    const Vec3 b(u(rng), u(rng), u(rng) * 0.2);  // height ranges always meet
+    const double gap = b.head<2>().norm() - 0.5;
+    const Placement pb = placement(b, u(rng));
+    EXPECT_NEAR(q.clearance(at(0, 0, 0), pb), std::max(0.0, gap), 1e-8) << "gap " << gap;
+    if (std::abs(gap) > 1e-6) {
+      EXPECT_EQ(q.overlaps(at(0, 0, 0), pb), gap < 0.0) << "gap " << gap;
+    }
+  }
+  // Stacked discs: the gap in z (the disc stands on its origin, 1 m high).
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(0.1, 0, 1.25)), 0.25, 1e-8);
+  EXPECT_NEAR(q.clearance(at(0, 0, 0.75), at(0, 0, 0)), 0.25, 1e-8);
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.1, 0, 0.95)));
+}
+
+/// Distance between two upright prisms "xy set x [z0, z1]": the xy distance and the z gap combine.
+double product_distance(double xy, double z_gap) { return std::hypot(xy, z_gap); }
+
+double interval_gap(double a0, double a1, double b0, double b1) {
+  return std::max({0.0, b0 - a1, a0 - b1});
+}
+
+/// Boxes (turned by multiples of 90 degrees) and discs at grid positions: faces meet exactly
+/// parallel and aligned, the configurations where FCL 0.7's libccd GJK distance goes wrong.
+TEST(ProximityQueryTest, AlignedBoxesAndDiscsOnAGridMatchTheClosedForm) {
+  std::mt19937 rng(2024);
+  std::uniform_int_distribution<int> grid(-8, 8);
+  std::uniform_int_distribution<int> quarter(0, 3);
+  const Vec3 size_a(0.5, 1.0, 1.0);
+  const Vec3 size_b(1.0, 0.5, 0.5);
+  ProximityQuery boxes(box(size_a), box(size_b));
+  ProximityQuery discs(round(ShapeSpec::Type::Disc, 0.25), round(ShapeSpec::Type::Disc, 0.5, 0.5));
+  ProximityQuery mixed(box(size_a), round(ShapeSpec::Type::Disc, 0.5, 0.5));
+  for (int i = 0; i < 400; ++i) {
+    const Vec3 p(0.25 * grid(rng), 0.25 * grid(rng), 0.25 * (grid(rng) % 4));
+    const int turns = quarter(rng);
+    const Placement pa = at(0, 0, 0);
+    const Placement pb = placement(p, 0.5 * kPi * turns);
+    const double z_gap = interval_gap(0.0, 1.0, p.z(), p.z() + 0.5);
+    // Boxes: half extents in the world, the second one turned.
+    const Vec2 ha = 0.5 * size_a.head<2>();
+    const Vec2 hb = turns % 2 == 0 ? Vec2(0.5 * size_b.head<2>())
+                                   : Vec2(0.5 * size_b.y(), 0.5 * size_b.x());
+    const double gx = std::max(0.0, std::abs(p.x()) - ha.x() - hb.x());
+    const double gy = std::max(0.0, std::abs(p.y()) - ha.y() - hb.y());
+    const double box_gap = product_distance(std::hypot(gx, gy), z_gap);
+    const double disc_gap =
+        product_distance(std::max(0.0, p.head<2>().norm() - 0.75), z_gap);
+    const Vec2 nearest = p.head<2>().cwiseMax(-ha).cwiseMin(ha);
+    const double mixed_gap =
+        product_distance(std::max(0.0, (p.head<2>() - nearest).norm() - 0.5), z_gap);
+    EXPECT_NEAR(boxes.clearance(pa, pb), box_gap, 1e-9) << p.transpose() << " turns " << turns;
+    EXPECT_NEAR(discs.clearance(pa, pb), disc_gap, 1e-8) << p.transpose();
+    EXPECT_NEAR(mixed.clearance(pa, pb), mixed_gap, 1e-8) << p.transpose();
+    EXPECT_TRUE(box_gap <= 1e-9 || !boxes.overlaps(pa, pb)) << p.transpose();
+    EXPECT_TRUE(disc_gap <= 1e-9 || !discs.overlaps(pa, pb)) << p.transpose();
+    EXPECT_TRUE(mixed_gap <= 1e-9 || !mixed.overlaps(pa, pb)) << p.transpose();
+  }
+}
+
+TEST(ProximityQueryTest, MeshBoxAgainstAlignedPrimitivesOnAGrid) {
+  const test_support::TempFolder dir("shapes");
+  ShapeSpec s = mesh_spec(dir.write("box.ply", test::ply_box(0.5, 1.0, 1.0)));
+  s.offset = Vec3(-0.25, -0.5, 0.0);  // as box(0.5, 1, 1): centred in xy, standing on z = 0
+  const Body mesh_box = Body::from_spec(s);
+  ProximityQuery with_box(mesh_box, box(Vec3(1.0, 0.5, 0.5)));
+  ProximityQuery with_disc(mesh_box, round(ShapeSpec::Type::Disc, 0.5, 0.5));
+  std::mt19937 rng(77);
+  std::uniform_int_distribution<int> grid(-8, 8);
+  for (int i = 0; i < 300; ++i) {
+    const Vec3 p(0.25 * grid(rng), 0.25 * grid(rng), 0.25 * (grid(rng) % 4));
+    const double z_gap = interval_gap(0.0, 1.0, p.z(), p.z() + 0.5);
+    const double gx = std::max(0.0, std::abs(p.x()) - 0.25 - 0.5);
+    const double gy = std::max(0.0, std::abs(p.y()) - 0.5 - 0.25);
+    const double box_gap = product_distance(std::hypot(gx, gy), z_gap);
+    const Vec2 nearest = p.head<2>().cwiseMax(Vec2(-0.25, -0.5)).cwiseMin(Vec2(0.25, 0.5));
+    const double disc_gap =
+        product_distance(std::max(0.0, (p.head<2>() - nearest).norm() - 0.5), z_gap);
+    if (box_gap > 0.0) {
+      EXPECT_NEAR(with_box.clearance(at(0, 0, 0), placement(p, 0.0)), box_gap, 1e-9)
+          << p.transpose();
+    }
+    if (disc_gap > 0.0) {
+      EXPECT_NEAR(with_disc.clearance(at(0, 0, 0), placement(p, 0.0)), disc_gap, 1e-8)
+          << p.transpose();
+    }
+  }
+}
+
+TEST(ProximityQueryTest, CapsuleCylinderAndPolygonAgainstASphere) {
+  const Body ball = round(ShapeSpec::Type::Sphere, 0.1);
+  ProximityQuery capsule(round(ShapeSpec::Type::Capsule, 0.2, 1.0), ball);
+  EXPECT_NEAR(capsule.clearance(at(0, 0, 0), at(0, 0, 1.5)), 1.5 - 1.0 - 0.1, 1e-9);
+  EXPECT_NEAR(capsule.clearance(at(0, 0, 0), at(1, 0, 0.5)), 1 - 0.2 - 0.1, 1e-9);
+  EXPECT_NEAR(capsule.clearance(at(0, 0, 0), at(0, 0, -0.5)), 0.5 - 0.1, 1e-9);
+  ProximityQuery cylinder(round(ShapeSpec::Type::Cylinder, 0.2, 1.0), ball);
+  EXPECT_NEAR(cylinder.clearance(at(0, 0, 0), at(0, 0, 1.5)), 0.4, 1e-8);
+  EXPECT_NEAR(cylinder.clearance(at(0, 0, 0), at(0, 1, 0.5)), 0.7, 1e-8);
+
+  ShapeSpec prism = spec(ShapeSpec::Type::Polygon);
+  prism.points = {Vec2(-0.4, -0.3), Vec2(0.4, -0.3), Vec2(0.5, 0.1), Vec2(0, 0.4)};
+  prism.height = 0.7;
+  ProximityQuery polygon(Body::from_spec(prism), ball);
+  EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(0, -1, 0.35)), 0.7 - 0.1, 1e-8);
+  EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(0, 0, 1.0)), 0.3 - 0.1, 1e-8);
+  EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(-1, -0.3, -0.5)), std::hypot(0.6, 0.5) - 0.1,
+              1e-8);
+  EXPECT_TRUE(polygon.overlaps(at(0, 0, 0), at(0, 0, 0.35)));
+  EXPECT_EQ(polygon.clearance(at(0, 0, 0), at(0, 0, 0.35)), 0.0);
+  // Turned by a yaw of pi, the slanted edges face -x: the sphere at +x sees the straight edge.
+  EXPECT_NEAR(polygon.clearance(at(0, 0, 0, kPi), at(0.0, 1.0, 0.35)), 0.7 - 0.1, 1e-8);
+}
+
+TEST(ProximityQueryTest, PrimitiveInsideAnotherOverlaps) {
+  ProximityQuery q(box(Vec3(2, 2, 2)), round(ShapeSpec::Type::Sphere, 0.1));
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0, 0, 1)));
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0, 0, 1)), 0.0);
+  ProximityQuery discs(round(ShapeSpec::Type::Disc, 1.0, 2.0), round(ShapeSpec::Type::Disc, 0.1));
+  EXPECT_TRUE(discs.overlaps(at(0, 0, 0), at(0.2, 0, 0.5)));
+  EXPECT_EQ(discs.clearance(at(0, 0, 0), at(0.2, 0, 0.5)), 0.0);
+}
+
+TEST(ProximityQueryTest, MeshCubeAgainstASphere) {
+  const test_support::TempFolder dir("shapes");
+  ShapeSpec cube = mesh_spec(dir.write("cube.ply", test::ply_box()));
+  cube.offset = Vec3(-0.5, -0.5, -0.5);  // centred on its frame origin
+  ProximityQuery q(Body::from_spec(cube), round(ShapeSpec::Type::Sphere, 0.2));
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(1, 0, 0)), 0.3, 1e-9);
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(1, 1, 1)), std::sqrt(3.0) * 0.5 - 0.2, 1e-9);
+  EXPECT_NEAR(q.clearance(at(2, 3, 4, 0.3), at(2, 3, 4 - 1.5)), 0.8, 1e-9);
+  EXPECT_FALSE(q.overlaps(at(0, 0, 0), at(1, 0, 0)));
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.6, 0, 0)));
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0.6, 0, 0)), 0.0);
+  // FCL's surface-mesh limit: a sphere fully inside the cube touches no triangle.
+  EXPECT_FALSE(q.overlaps(at(0, 0, 0), at(0, 0, 0)));
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(0, 0, 0)), 0.3, 1e-9);
+  // The convex-hull model is a solid.
+  cube.convex_hull_model = true;
+  ProximityQuery solid(Body::from_spec(cube), round(ShapeSpec::Type::Sphere, 0.2));
+  EXPECT_TRUE(solid.overlaps(at(0, 0, 0), at(0, 0, 0)));
+  EXPECT_EQ(solid.clearance(at(0, 0, 0), at(0, 0, 0)), 0.0);
+  EXPECT_NEAR(solid.clearance(at(0, 0, 0), at(1, 0, 0)), 0.3, 1e-8);
+}
+
+TEST(ProximityQueryTest, MeshCubeAgainstMeshCube) {
+  const test_support::TempFolder dir("shapes");
+  const Body a = Body::from_spec(mesh_spec(dir.write("a.ply", test::ply_box())));
+  const Body b = Body::from_spec(mesh_spec(dir.write("b.ply", test::ply_box(0.5, 2, 1))));
+  ProximityQuery q(a, b);
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(1.25, 0, 0)), 0.25, 1e-9);
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(0, 0, 1.5)), 0.5, 1e-9);
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(3, 1, 0, kPi / 2)), 3 - 2 - 1, 1e-9);
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.9, 0, 0)));
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0.9, 0, 0)), 0.0);
+}
+
+/// The RB-KAIROS frame is an arch: a box under its deck lies inside its bounding box but does not
+/// touch it.
+TEST(ProximityQueryTest, RbKairosOpenDeckDoesNotHoldABoxButItsConvexHullDoes) {
+  const Body deck_box = box(Vec3(0.3, 0.2, 0.1));  // z from 0 to 0.1: centred at (0, 0, 0.05)
+  ShapeSpec s = mesh_spec(data_mesh("rbkairos_frames.stl"));
+  const Body frame = Body::from_spec(s);
+  const Bounds bounds = frame.local_bounds();
+  EXPECT_LT(bounds.min.z(), 0.0);
+  EXPECT_GT(bounds.max.z(), 0.1);
+  ProximityQuery q(frame, deck_box);
+  EXPECT_FALSE(q.overlaps(at(0, 0, 0), at(0, 0, 0)));
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(0, 0, 0)), 0.1125, 1e-4);
+
+  s.convex_hull_model = true;
+  const Body hull = Body::from_spec(s);
+  EXPECT_EQ(hull.triangle_count(), frame.triangle_count());
+  EXPECT_GE(hull.collision_mesh().triangles.size(), 4U);
+  EXPECT_LT(hull.collision_mesh().triangles.size(), frame.triangle_count());
+  ProximityQuery solid(hull, deck_box);
+  EXPECT_TRUE(solid.overlaps(at(0, 0, 0), at(0, 0, 0)));
+  EXPECT_EQ(solid.clearance(at(0, 0, 0), at(0, 0, 0)), 0.0);
+  // Apart, the hull is no farther than the mesh and no nearer than the bounding box.
+  for (const double x : {1.0, 1.5, 3.0}) {
+    const double box_gap = x - 0.15 - bounds.max.x();
+    const double to_hull = solid.clearance(at(0, 0, 0), at(x, 0, 0));
+    EXPECT_LE(to_hull, q.clearance(at(0, 0, 0), at(x, 0, 0)) + 1e-9) << x;
+    EXPECT_GE(to_hull, box_gap - 1e-9) << x;
+    EXPECT_LE(to_hull, box_gap + 2e-3) << x;
+  }
+}
+
+TEST(ProximityQueryTest, MeshMeshClearanceIsBetweenBoxGapAndVertexDistance) {
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  const Body jackal = Body::from_spec(mesh_spec(data_mesh("jackal_base.stl")));
+  ProximityQuery q(mir, jackal);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int i = 0; i < 20; ++i) {
+    const Placement pa = at(0, 0, 0);
+    const Placement pb = at(1.2 + 0.5 * u(rng), u(rng), 0.0, kPi * u(rng));
+    const double d = q.clearance(pa, pb);
+    double vertex_distance = 1e300;
+    for (std::size_t k = 0; k < mir.mesh().vertices.size(); k += 7) {
+      for (std::size_t m = 0; m < jackal.mesh().vertices.size(); m += 3) {
+        vertex_distance = std::min(
+            vertex_distance, (pa * mir.mesh().vertices[k] - pb * jackal.mesh().vertices[m]).norm());
+      }
+    }
+    EXPECT_LE(d, vertex_distance + 1e-12);
+    // A lower bound: every triangle of each mesh is inside its body's disc about z.
+    const double axes = (pb.translation() - pa.translation()).head<2>().norm();
+    EXPECT_GE(d, axes - mir.radius_about_z() - jackal.radius_about_z() - 1e-12);
+    EXPECT_EQ(d > 0.0, !q.overlaps(pa, pb));
+  }
+  EXPECT_EQ(q.clearance(at(0, 0, 0), at(0.1, 0, 0)), 0.0);
+  EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.1, 0, 0)));
+}
+
+TEST(ProximityQueryTest, QueriesOnSharedBodiesFromTwoThreadsAgree) {
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  const Body ball = round(ShapeSpec::Type::Sphere, 0.2);
+  const auto sweep = [&](std::vector<double>& out) {
+    ProximityQuery q(mir, ball);
+    for (int i = 0; i < 200; ++i) out.push_back(q.clearance(at(0, 0, 0), at(-1 + 0.01 * i, 0.4, 0.2)));
+  };
+  std::vector<double> alone;
+  sweep(alone);
+  std::vector<double> first;
+  std::vector<double> second;
+  std::thread t1([&] { sweep(first); });
+  std::thread t2([&] { sweep(second); });
+  t1.join();
+  t2.join();
+  EXPECT_EQ(first, alone);
+  EXPECT_EQ(second, alone);
+}
+
+TEST(ProximityQueryTest, MovesKeepTheStateAndTheCounts) {
+  ProximityQuery q(round(ShapeSpec::Type::Sphere, 0.5), round(ShapeSpec::Type::Sphere, 0.5));
+  EXPECT_NEAR(q.clearance(at(0, 0, 0), at(3, 0, 0)), 2.0, 1e-12);
+  ProximityQuery moved(std::move(q));
+  EXPECT_EQ(moved.distance_queries(), 1);
+  EXPECT_NEAR(moved.clearance(at(0, 0, 0), at(0, 4, 0)), 3.0, 1e-12);
+  EXPECT_FALSE(moved.overlaps(at(0, 0, 0), at(0, 4, 0)));
+  EXPECT_EQ(moved.distance_queries(), 2);
+  EXPECT_EQ(moved.collision_queries(), 1);
+}
+
+}  // namespace
+}  // namespace collmap::shapes
