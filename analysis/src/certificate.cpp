@@ -8,8 +8,9 @@
 namespace collmap::analysis {
 
 Certificate certify_clearance(const std::function<double(double)>& clearance, double lipschitz,
-                              double t0, double t1, double step, double tolerance) {
-  constexpr long kMaxEvaluations = 2'000'000;
+                              double t0, double t1, double step, double tolerance,
+                              long max_evaluations, double floor) {
+  const long kMaxEvaluations = max_evaluations;
   Certificate out;
   struct Span {
     double a, b, ca, cb;
@@ -34,17 +35,10 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
     prev_t = t;
     prev_c = c;
   }
-  bool exhausted = false;
-  while (!stack.empty()) {
-    const Span s = stack.back();
-    stack.pop_back();
-    const double bound = 0.5 * (s.ca + s.cb) - 0.5 * lipschitz * (s.b - s.a);
-    if (bound >= out.min_clearance - tolerance) continue;
-    if (s.b - s.a < 1e-12) continue;  // below time resolution: the samples are the minimum
-    if (out.evaluations >= kMaxEvaluations) {
-      exhausted = true;
-      break;
-    }
+  auto bound_of = [&](const Span& s) {
+    return 0.5 * (s.ca + s.cb) - 0.5 * lipschitz * (s.b - s.a);
+  };
+  auto split = [&](const Span& s, std::vector<Span>& into) {
     const double m = 0.5 * (s.a + s.b);
     const double cm = clearance(m);
     ++out.evaluations;
@@ -52,10 +46,57 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
       out.min_clearance = cm;
       out.at_time = m;
     }
-    stack.push_back({s.a, m, s.ca, cm});
-    stack.push_back({m, s.b, cm, s.cb});
+    into.push_back({s.a, m, s.ca, cm});
+    into.push_back({m, s.b, cm, s.cb});
+  };
+  // Coarse to fine first, while the frontier is small: a narrow dip anywhere is seen before any
+  // one span is refined down to the tolerance (depth first alone can spend every evaluation on
+  // the last span of a flat stretch and never look at the dip).
+  constexpr std::size_t kBreadth = std::size_t{1} << 16;
+  auto at_floor = [&] { return out.min_clearance <= floor; };
+  while (!stack.empty() && stack.size() <= kBreadth && out.evaluations < kMaxEvaluations &&
+         !at_floor()) {
+    std::vector<Span> next;
+    next.reserve(2 * stack.size());
+    for (const Span& s : stack) {
+      if (bound_of(s) >= out.min_clearance - tolerance || s.b - s.a < 1e-12) continue;
+      if (out.evaluations >= kMaxEvaluations) {
+        next.push_back(s);
+      } else {
+        split(s, next);
+      }
+    }
+    stack.swap(next);
   }
-  out.certified = !exhausted && out.min_clearance > tolerance;
+  // Pass 1 pins the minimum down to the tolerance. Pass 2 runs only when pass 1 ran out of
+  // evaluations: pinning the minimum down needs spans of 2 tolerance / lipschitz wherever the
+  // clearance stays near it (robots driving side by side, or both at rest), which can be
+  // millions of them, while proving every span above the tolerance needs far fewer. A clearly
+  // separated pair must not lose its certificate to that.
+  bool exhausted = false;
+  for (int pass = 1; pass <= 2; ++pass) {
+    const long limit = kMaxEvaluations * pass;
+    exhausted = false;
+    while (!stack.empty() && !at_floor()) {
+      const Span s = stack.back();
+      const double bound = bound_of(s);
+      const double enough = pass == 1 ? out.min_clearance - tolerance : tolerance;
+      // Proven, or below time resolution (the samples are the minimum).
+      if (bound >= enough || s.b - s.a < 1e-12) {
+        stack.pop_back();
+        continue;
+      }
+      if (pass == 2 && out.min_clearance <= tolerance) break;  // cannot be certified any more
+      if (out.evaluations >= limit) {
+        exhausted = true;
+        break;
+      }
+      stack.pop_back();
+      split(s, stack);
+    }
+    if (!exhausted || out.min_clearance <= tolerance) break;
+  }
+  out.certified = !exhausted && stack.empty() && !at_floor() && out.min_clearance > tolerance;
   return out;
 }
 

@@ -116,13 +116,28 @@ Vec2 DiscCollisionArea::nearest_free() const {
   for (std::size_t i = 0; i < centers_.size(); ++i) {
     if (centers_[i].norm() <= reach) relevant.push_back(i);
   }
+  // The centers are in time order and neighbours in time overlap heavily: most candidates lie
+  // strictly inside the circle of a center next to theirs in time. Dropping those here (the test
+  // below would drop them too, at the cost of a search of the grid) keeps dense areas (slow
+  // relative motion, fine sub-sampling) from producing millions of candidates to sort and test.
+  const double inner2 = (r - 1e-9) * (r - 1e-9);
+  auto inside_a_neighbour = [&](const Vec2& p, std::size_t i, std::size_t j) {
+    for (const std::size_t a : {i, j}) {
+      for (const std::size_t k : {a - 1, a + 1}) {  // a - 1 wraps for a = 0: out of range
+        if (k < centers_.size() && k != i && k != j && (centers_[k] - p).squaredNorm() < inner2) {
+          return true;
+        }
+      }
+    }
+    return false;
+  };
   std::vector<Candidate> cands;
   for (std::size_t i : relevant) {
     const Vec2& c = centers_[i];
     const double n = c.norm();
     const Vec2 dir = n > 0.0 ? Vec2(-c / n) : Vec2(1.0, 0.0);
     const Vec2 p = c + r * dir;
-    if (p.norm() <= bound) cands.push_back({p.norm(), p, dir});
+    if (p.norm() <= bound && !inside_a_neighbour(p, i, i)) cands.push_back({p.norm(), p, dir});
   }
   for (std::size_t i : relevant) {
     for_each_near(centers_[i], 2.0 * r, [&](std::size_t j) {
@@ -138,7 +153,7 @@ Vec2 DiscCollisionArea::nearest_free() const {
         const Vec2 p = mid + sgn * h * perp;
         Vec2 normal = (p - centers_[i]).normalized() + (p - centers_[j]).normalized();
         normal = normal.norm() > 0.0 ? Vec2(normal.normalized()) : Vec2(sgn * perp);
-        if (p.norm() <= bound) cands.push_back({p.norm(), p, normal});
+        if (p.norm() <= bound && !inside_a_neighbour(p, i, j)) cands.push_back({p.norm(), p, normal});
       }
       return false;
     });

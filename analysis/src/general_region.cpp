@@ -57,7 +57,8 @@ class SampleSolver {
         kappa_(kappa),
         aging_(aging_speed),
         tol_(options.tolerance),
-        step_(options.interior_step) {
+        step_(options.interior_step),
+        hulls_(query.has_hulls()) {
     // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
     // freedom may not reach across them.
     breaks_.push_back(0.0);
@@ -90,22 +91,60 @@ class SampleSolver {
         continue;
       }
       const double d = clearance(pos);
+      if (d == kNear) {
+        // The hulls touch: march with boolean queries until the meshes overlap or the hulls
+        // part again.
+        if (overlaps(pos)) {
+          const double hi = interval_end(pos);
+          out.add(pos, hi);
+          pos = hi;
+          last_s = -1.0;
+          if (pos >= length_) break;
+          continue;
+        }
+        double a = pos;
+        bool entered = false;
+        while (a < length_) {
+          const double b = std::min(length_, a + step_);
+          if (overlaps(b)) {
+            const double lo = boundary_from_free(a, b);
+            const double hi = interval_end(b);
+            out.add(lo, hi);
+            pos = hi;
+            entered = true;
+            break;
+          }
+          a = b;
+          if (clearance(b) > 0.0) break;
+        }
+        if (!entered) pos = a;
+        last_s = -1.0;
+        if (pos >= length_) break;
+        continue;
+      }
       if (d > 0.0) {
         const double r = std::max(0.0, proven(d)) / kappa_;
         if (r < tol_) {
-          // Nearly touching: look one tolerance ahead.
-          const double probe = std::min(length_, pos + tol_);
-          if (probe > pos && clearance(probe) == 0.0) {
-            const double hi = interval_end(probe);
-            out.add(pos + r, hi);
-            pos = hi;
-            last_s = -1.0;
-            if (pos >= length_) break;
-            continue;
+          // Nearly touching (robots sliding past each other): distances say little here, so
+          // march with boolean queries until the bodies overlap or separate.
+          double a = pos;
+          bool entered = false;
+          while (a < length_) {
+            const double b = std::min(length_, a + step_);
+            if (overlaps(b)) {
+              const double lo = boundary_from_free(a, b);
+              const double hi = interval_end(b);
+              out.add(lo, hi);
+              pos = hi;
+              entered = true;
+              break;
+            }
+            a = b;
+            if (std::max(0.0, proven(clearance(b))) / kappa_ >= 0.25 * step_) break;
           }
-          if (probe >= length_) break;
-          pos = probe;
+          if (!entered) pos = a;
           last_s = -1.0;
+          if (pos >= length_) break;
           continue;
         }
         // Approaching a contact the steps shrink: probe where the distance extrapolates to 0.
@@ -113,7 +152,7 @@ class SampleSolver {
           const double probe = pos + d * (pos - last_s) / (last_d - d);
           if (probe > pos + r && probe < length_) {
             const double dp = clearance(probe);
-            if (dp == 0.0) {
+            if (dp == 0.0 || (dp == kNear && overlaps(probe))) {
               const double lo = boundary_from_free(pos + r, probe);
               const double hi = interval_end(probe);
               out.add(lo, hi);
@@ -151,6 +190,7 @@ class SampleSolver {
   struct Witness {
     double x, d, t;
   };
+  static constexpr double kNear = -1.0;
 
   // FCL's distances of curved primitives come from GJK (run to 1e-12 by ProximityQuery): a
   // proof keeps a little in reserve.
@@ -195,11 +235,20 @@ class SampleSolver {
     return std::min(e, p1);
   }
 
+  // Exact clearance for primitives; for meshes the hulls' distance, or kNear when the hulls
+  // touch (the meshes may or may not: boolean queries decide there).
   double clearance(double s) {
-    const double d = query_.clearance(high_, placement_at(*low_.path, low_.heading, s));
-    if (d > 0.0) witnesses_.push_back(Witness{s, d, t_});
-    return d;
+    const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
+    const double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
+    if (d > 0.0) {
+      witnesses_.push_back(Witness{s, d, t_});
+      return d;
+    }
+    return hulls_ ? kNear : 0.0;
   }
+
+  // Overlap at s, by the cheapest exact test at hand.
+  bool contact(double s) { return hulls_ ? overlaps(s) : clearance(s) == 0.0; }
 
   bool overlaps(double s) {
     return query_.overlaps(high_, placement_at(*low_.path, low_.heading, s));
@@ -213,6 +262,8 @@ class SampleSolver {
       const double d = clearance(m);
       if (d > 0.0) {
         a = std::min(b, m + std::max(0.0, proven(d)) / kappa_);
+      } else if (d == kNear && !overlaps(m)) {
+        a = m;
       } else {
         b = m;
       }
@@ -237,6 +288,8 @@ class SampleSolver {
       const double d = clearance(m);
       if (d > 0.0) {
         b = std::max(a, m - std::max(0.0, proven(d)) / kappa_);
+      } else if (d == kNear && !overlaps(m)) {
+        b = m;
       } else {
         a = m;
       }
@@ -248,6 +301,7 @@ class SampleSolver {
   shapes::ProximityQuery& query_;
   const PathBody& low_;
   double length_, kappa_, aging_, tol_, step_;
+  bool hulls_;
   std::vector<double> breaks_;
   std::vector<Witness> witnesses_;
   shapes::Placement high_ = shapes::Placement::Identity();

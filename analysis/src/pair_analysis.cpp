@@ -63,13 +63,13 @@ Vec3 lift(const Vec2& d) { return Vec3(d.x(), d.y(), 0.0); }
 // Everything the analysis of one pair needs, built once.
 class PairContext {
  public:
-  PairContext(const Robot& high, const Robot& low, const std::vector<Obstacle>& obstacles,
-              const TimeGrid& grid, const AnalysisOptions& options)
+  PairContext(const Robot& high, const Robot& low, const std::vector<Obstacle>& obstacles_in,
+              const TimeGrid& grid_in, const AnalysisOptions& options_in)
       : h(high),
         l(low),
-        obstacles(obstacles),
-        grid(grid),
-        options(options),
+        obstacles(obstacles_in),
+        grid(grid_in),
+        options(options_in),
         th(high.trajectory()),
         tl(low.trajectory()),
         discs(high.disc && low.disc && low.path->linear_vertices().size() >= 2),
@@ -118,13 +118,14 @@ class PairContext {
         [&](double t) {
           const shapes::Placement pl = place(low, t);
           double c = discs ? disc_clearance(th.position(t), *h.disc, low.position(t), *l.disc)
-                           : pair.clearance(place(th, t), pl);
+                           : pair.clearance_bound(place(th, t), pl);
           for (std::size_t i = 0; i < fixed.size(); ++i) {
-            c = std::min(c, fixed[i].clearance(obstacles[i].placement, pl));
+            c = std::min(c, fixed[i].clearance_bound(obstacles[i].placement, pl));
           }
           return c;
         },
-        lipschitz, 0.0, t1, dt, tol);
+        lipschitz, 0.0, t1, dt, discs ? tol : options.query_certificate_tolerance,
+        discs ? 2'000'000L : options.query_certificate_evaluations, discs ? -1e300 : 0.0);
   }
 
   paths::Trajectory moved(const Vec2& d) const { return tl.with_path(paths::translate(l.path, lift(d))); }
@@ -203,11 +204,11 @@ class TranslationOracle {
   std::size_t last_hit_ = static_cast<std::size_t>(-1);
 };
 
-// The smallest distance along dir from `from` on that the certificate proves free (1 mm steps,
-// up to 5 cm beyond).
+// A distance along dir from `from` on that the certificate proves free: from + 0, 1, 2, 4 ...
+// 32 mm.
 std::optional<double> certified_along(const PairContext& c, const Vec2& dir, double from) {
-  for (int i = 0; i <= 50; ++i) {
-    const double d = from + 1e-3 * i;
+  for (int i = 0; i <= 6; ++i) {
+    const double d = from + (i == 0 ? 0.0 : 1e-3 * std::pow(2.0, i - 1));
     if (d > c.options.max_translation) break;
     if (c.certify(c.moved(d * dir)).certified) return d;
   }

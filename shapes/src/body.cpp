@@ -69,7 +69,7 @@ void set_round(Body::Impl& impl, double radius, double height) {
 }
 
 /// An FCL convex polytope with triangle or polygon faces (counter-clockwise from outside).
-std::shared_ptr<fcl::Convexd> make_convex(std::vector<Vec3> vertices,
+std::shared_ptr<fcl::Convexd> make_convex(const std::vector<Vec3>& vertices,
                                           const std::vector<std::vector<int>>& faces) {
   auto points = std::make_shared<std::vector<fcl::Vector3d>>(vertices.begin(), vertices.end());
   auto encoded = std::make_shared<std::vector<int>>();
@@ -89,8 +89,7 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!spec.points[i].allFinite()) {
-      throw_invalid(key_ref(spec, "points[" + std::to_string(i) + "]"),
-                    "must be finite numbers");
+      throw_invalid(key_ref(spec, "points[" + std::to_string(i) + "]"), "must be finite numbers");
     }
   }
   double area2 = 0.0;
@@ -107,13 +106,20 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
                   area2 < -eps ? "polygon points are clockwise; list them counter-clockwise"
                                : "polygon has zero area");
   }
+  // Convex: every turn is to the left (straight allowed) and the turns add up to one revolution.
+  double turning = 0.0;
   for (std::size_t i = 0; i < n; ++i) {
     const Vec2 e1 = spec.points[(i + 1) % n] - spec.points[i];
     const Vec2 e2 = spec.points[(i + 2) % n] - spec.points[(i + 1) % n];
-    if (e1.x() * e2.y() - e1.y() * e2.x() < -eps) {
+    const double turn = e1.x() * e2.y() - e1.y() * e2.x();
+    if (turn < -eps) {
       throw_invalid(key_ref(spec, "points"),
                     "polygon is not convex at points[" + std::to_string((i + 1) % n) + "]");
     }
+    turning += std::atan2(turn, e1.dot(e2));
+  }
+  if (turning > 3.0 * kPi) {
+    throw_invalid(key_ref(spec, "points"), "polygon is not simple: its edges cross");
   }
   // The hull drops repeated and collinear points; the polygon is convex, so nothing else.
   const std::vector<Vec2> outline = internal::convex_hull_2d(spec.points);
@@ -187,6 +193,14 @@ void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
   model->endModel();
   model->computeLocalAABB();
   impl.geometry = model;
+  // The hull bounds distances from below: queries ask it first.
+  const TriangleMesh hull = internal::convex_hull_3d(vertices);
+  if (!hull.triangles.empty()) {
+    std::vector<std::vector<int>> faces;
+    faces.reserve(hull.triangles.size());
+    for (const auto& t : hull.triangles) faces.push_back({t[0], t[1], t[2]});
+    impl.bound_geometry = make_convex(hull.vertices, faces);
+  }
 }
 
 }  // namespace

@@ -17,10 +17,10 @@ namespace collmap::shapes::internal {
 namespace {
 
 struct Face {
-  std::array<int, 3> v{};    // counter-clockwise seen from outside
+  std::array<int, 3> v{};      // counter-clockwise seen from outside
   Vec3 normal = Vec3::Zero();  // unit, outward
-  double offset = 0.0;       // normal . x on the plane
-  std::vector<int> outside;  // points above this face
+  double offset = 0.0;         // normal . x on the plane
+  std::vector<int> outside;    // points above this face
   bool alive = true;
 };
 
@@ -92,8 +92,8 @@ void Quickhull::add_point(int face) {
   for (std::size_t k = 0; k < visible.size(); ++k) {
     const Face& f = faces_[static_cast<std::size_t>(visible[k])];
     for (int e = 0; e < 3; ++e) {
-      const auto it = edges_.find(edge_key(f.v[static_cast<std::size_t>((e + 1) % 3)],
-                                           f.v[static_cast<std::size_t>(e)]));
+      const auto it = edges_.find(
+          edge_key(f.v[static_cast<std::size_t>((e + 1) % 3)], f.v[static_cast<std::size_t>(e)]));
       if (it == edges_.end()) continue;
       const int nb = it->second;
       if (is_visible[static_cast<std::size_t>(nb)] != 0) continue;
@@ -128,8 +128,8 @@ void Quickhull::add_point(int face) {
   for (const int id : visible) {
     const Face& f = faces_[static_cast<std::size_t>(id)];
     for (int e = 0; e < 3; ++e) {
-      const auto it = edges_.find(edge_key(f.v[static_cast<std::size_t>(e)],
-                                           f.v[static_cast<std::size_t>((e + 1) % 3)]));
+      const auto it = edges_.find(
+          edge_key(f.v[static_cast<std::size_t>(e)], f.v[static_cast<std::size_t>((e + 1) % 3)]));
       if (it != edges_.end() && it->second == id) edges_.erase(it);
     }
   }
@@ -170,8 +170,8 @@ TriangleMesh Quickhull::run() {
   double best = -1.0;
   for (const int a : extreme) {
     for (const int b : extreme) {
-      const double d = (p_[static_cast<std::size_t>(a)] - p_[static_cast<std::size_t>(b)])
-                           .squaredNorm();
+      const double d =
+          (p_[static_cast<std::size_t>(a)] - p_[static_cast<std::size_t>(b)]).squaredNorm();
       if (d > best) {
         best = d;
         i0 = a;
@@ -179,8 +179,8 @@ TriangleMesh Quickhull::run() {
       }
     }
   }
-  const Vec3 axis = (p_[static_cast<std::size_t>(i1)] - p_[static_cast<std::size_t>(i0)])
-                        .normalized();
+  const Vec3 axis =
+      (p_[static_cast<std::size_t>(i1)] - p_[static_cast<std::size_t>(i0)]).normalized();
   int i2 = -1;
   best = eps_;
   for (std::size_t i = 0; i < n; ++i) {
@@ -191,10 +191,10 @@ TriangleMesh Quickhull::run() {
     }
   }
   if (i2 < 0) return {};
-  const Vec3 normal = (p_[static_cast<std::size_t>(i1)] - p_[static_cast<std::size_t>(i0)])
-                          .cross(p_[static_cast<std::size_t>(i2)] -
-                                 p_[static_cast<std::size_t>(i0)])
-                          .normalized();
+  const Vec3 normal =
+      (p_[static_cast<std::size_t>(i1)] - p_[static_cast<std::size_t>(i0)])
+          .cross(p_[static_cast<std::size_t>(i2)] - p_[static_cast<std::size_t>(i0)])
+          .normalized();
   int i3 = -1;
   best = eps_;
   double side = 0.0;

@@ -22,6 +22,7 @@ namespace collmap::shapes::internal {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
+constexpr std::size_t kMaxReason = 200;  // characters of assimp's error kept in messages
 
 SourceRef key_ref(const ShapeSpec& spec, const char* key) {
   SourceRef ref = spec.where;
@@ -69,13 +70,14 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
       const unsigned c = face.mIndices[2];
       if (a >= mesh->mNumVertices || b >= mesh->mNumVertices || c >= mesh->mNumVertices) continue;
       if (a == b || b == c || c == a) continue;
-      triangles.push_back({base + static_cast<int>(a), base + static_cast<int>(b),
-                           base + static_cast<int>(c)});
+      triangles.push_back(
+          {base + static_cast<int>(a), base + static_cast<int>(b), base + static_cast<int>(c)});
     }
   }
   for (unsigned i = 0; i < node.mNumChildren; ++i) {
-    if (node.mChildren[i] != nullptr) collect(scene, *node.mChildren[i], transform, vertices,
-                                              triangles);
+    if (node.mChildren[i] != nullptr) {
+      collect(scene, *node.mChildren[i], transform, vertices, triangles);
+    }
   }
 }
 
@@ -117,10 +119,14 @@ TriangleMesh load_mesh(const ShapeSpec& spec) {
                               aiComponent_NORMALS | aiComponent_TANGENTS_AND_BITANGENTS |
                                   aiComponent_COLORS | aiComponent_TEXCOORDS |
                                   aiComponent_BONEWEIGHTS);
-  const aiScene* scene = importer.ReadFile(
-      spec.file, aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices);
+  const unsigned steps =
+      aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
+  const aiScene* scene = importer.ReadFile(spec.file, steps);
   if (scene == nullptr) {
-    throw_invalid(file_ref, named + " cannot be read: " + importer.GetErrorString());
+    // assimp may quote a whole stretch of the file; keep the message readable.
+    std::string reason = importer.GetErrorString();
+    if (reason.size() > kMaxReason) reason = reason.substr(0, kMaxReason) + "...";
+    throw_invalid(file_ref, named + " cannot be read: " + reason);
   }
 
   std::vector<Vec3> vertices;
@@ -131,10 +137,10 @@ TriangleMesh load_mesh(const ShapeSpec& spec) {
   if (triangles.empty()) throw_invalid(file_ref, named + " has no triangles");
 
   const Vec3 rpy = spec.rpy_deg * (kPi / 180.0);
-  const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) *
-                                    Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
-                                    Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
-                                       .toRotationMatrix();
+  const Eigen::Matrix3d rotation =
+      (Eigen::AngleAxisd(rpy.z(), Vec3::UnitZ()) * Eigen::AngleAxisd(rpy.y(), Vec3::UnitY()) *
+       Eigen::AngleAxisd(rpy.x(), Vec3::UnitX()))
+          .toRotationMatrix();
   TriangleMesh out;
   std::vector<int> index(vertices.size(), -1);
   out.triangles.reserve(triangles.size());

@@ -13,9 +13,13 @@
 namespace collmap::shapes {
 namespace {
 
-/// GJK stops when an iteration improves the distance by less than this, m: distances to curved
-/// shapes (cylinders, spheres against polytopes) come out within a few 1e-9 m.
-constexpr double kGjkTolerance = 1e-9;
+/// GJK stops when an iteration improves the distance by less than this, m. FCL's default, 1e-6,
+/// leaves distances to curved primitives up to ~1e-5 m off; at 1e-12 they are exact to ~1e-11 m
+/// for little more cost.
+constexpr double kGjkTolerance = 1e-12;
+
+/// Below this distance, m, GJK may have missed a shallow overlap: the boolean query decides.
+constexpr double kShallowOverlap = 1e-5;
 
 /// FCL's CollisionObject constructor recomputes the local AABB of the (shared) geometry, a write;
 /// making objects one at a time keeps bodies safe to share between threads.
@@ -31,6 +35,12 @@ struct ProximityQuery::State {
     const std::lock_guard<std::mutex> lock(object_creation_mutex());
     object_a = std::make_unique<fcl::CollisionObjectd>(body_a.impl().geometry);
     object_b = std::make_unique<fcl::CollisionObjectd>(body_b.impl().geometry);
+    const auto& ba = body_a.impl().bound_geometry;
+    const auto& bb = body_b.impl().bound_geometry;
+    if (ba || bb) {
+      bound_a = std::make_unique<fcl::CollisionObjectd>(ba ? ba : body_a.impl().geometry);
+      bound_b = std::make_unique<fcl::CollisionObjectd>(bb ? bb : body_b.impl().geometry);
+    }
     // Unsigned distance with FCL's own GJK: libccd's GJK distance in FCL 0.7 is wrong (by up to
     // metres) when faces are parallel and aligned, e.g. boxes side by side at the same height,
     // which is the common case here; the independent GJK is right there and as fast. Overlap
@@ -42,6 +52,7 @@ struct ProximityQuery::State {
     collision_request.num_max_contacts = 1;
     collision_request.enable_contact = false;
     collision_request.gjk_solver_type = fcl::GST_LIBCCD;
+    collision_request.gjk_tolerance = kGjkTolerance;
     // FCL's sphere-triangle distance leaves the distance unset when they intersect, so a
     // mesh-sphere distance can come back as garbage > 0 while they overlap: test overlap first.
     const auto is_mesh = [](const fcl::CollisionGeometryd& g) {
@@ -72,6 +83,10 @@ struct ProximityQuery::State {
   Body body_b;
   std::unique_ptr<fcl::CollisionObjectd> object_a;
   std::unique_ptr<fcl::CollisionObjectd> object_b;
+  // Lower-bound models (convex hulls of meshes; the exact model for other bodies), when either
+  // body has one.
+  std::unique_ptr<fcl::CollisionObjectd> bound_a;
+  std::unique_ptr<fcl::CollisionObjectd> bound_b;
   fcl::DistanceRequestd distance_request;
   fcl::DistanceResultd distance_result;
   fcl::CollisionRequestd collision_request;
@@ -80,12 +95,7 @@ struct ProximityQuery::State {
 };
 
 ProximityQuery::ProximityQuery(Body a, Body b)
-    : state_(std::make_unique<State>(std::move(a), std::move(b))) {
-  // libccd's GJK stops at 1e-6 by default, which leaves curved primitives' distances up to
-  // ~1e-5 m off; at 1e-12 they are exact to ~1e-11 m for the same cost.
-  state_->distance_request.distance_tolerance = 1e-12;
-  state_->collision_request.gjk_tolerance = 1e-12;
-}
+    : state_(std::make_unique<State>(std::move(a), std::move(b))) {}
 
 ProximityQuery::~ProximityQuery() = default;
 ProximityQuery::ProximityQuery(ProximityQuery&&) noexcept = default;
@@ -102,14 +112,42 @@ double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   // counts as apart.
   const double d = s.distance_result.min_distance;
   if (!(d > 0.0)) return 0.0;
-  // GJK can miss a shallow overlap and report a tiny positive distance: below 1e-5 m the
-  // boolean query decides.
-  if (d < 1e-5) {
-    s.collision_result.clear();
-    fcl::collide(s.object_a.get(), s.object_b.get(), s.collision_request, s.collision_result);
-    if (s.collision_result.isCollision()) return 0.0;
-  }
+  // GJK can miss a shallow overlap and report a tiny positive distance.
+  if (d < kShallowOverlap && s.collide()) return 0.0;
   return d;
+}
+
+bool ProximityQuery::has_hulls() const { return static_cast<bool>(state_->bound_a); }
+
+double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
+  State& s = *state_;
+  if (!s.bound_a) return clearance(a, b);
+  ++distance_queries_;
+  ++hull_queries_;
+  s.bound_a->setTransform(a * s.body_a.impl().geometry_in_body);
+  s.bound_a->computeAABB();
+  s.bound_b->setTransform(b * s.body_b.impl().geometry_in_body);
+  s.bound_b->computeAABB();
+  s.distance_result.clear();
+  fcl::distance(s.bound_a.get(), s.bound_b.get(), s.distance_request, s.distance_result);
+  const double d = s.distance_result.min_distance;
+  return d > kShallowOverlap ? d : 0.0;
+}
+
+double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
+  State& s = *state_;
+  if (!s.bound_a) return clearance(a, b);
+  ++distance_queries_;
+  ++hull_queries_;
+  s.bound_a->setTransform(a * s.body_a.impl().geometry_in_body);
+  s.bound_a->computeAABB();
+  s.bound_b->setTransform(b * s.body_b.impl().geometry_in_body);
+  s.bound_b->computeAABB();
+  s.distance_result.clear();
+  fcl::distance(s.bound_a.get(), s.bound_b.get(), s.distance_request, s.distance_result);
+  const double d = s.distance_result.min_distance;
+  if (d > kShallowOverlap) return d;
+  return clearance(a, b);
 }
 
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {

@@ -1,11 +1,15 @@
 # SPDX-License-Identifier: MIT
 collmap_add_test_suite(collmap_analysis_tests
   SOURCES
+    certificate_test.cpp
     collision_box_test.cpp
     collision_region_test.cpp
+    disc_collision_area_test.cpp
     disc_region_test.cpp
+    pair_analysis_test.cpp
     time_delay_test.cpp
     speed_reduction_test.cpp
     tlvstc_test.cpp
-    scratch_test.cpp
+    translation_test.cpp
+    velocity_study_test.cpp
   LIBS collmap::analysis)

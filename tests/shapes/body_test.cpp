@@ -195,6 +195,10 @@ TEST(BodyTest, RefusesBadPolygons) {
             "s.yaml:7: robots[1].shape.points: polygon has zero area");
   EXPECT_EQ(invalid_message(polygon_spec({Vec2(0, 0), Vec2(2, 0), Vec2(1, 0.5), Vec2(1, 2)})),
             "s.yaml:7: robots[1].shape.points: polygon is not convex at points[2]");
+  std::vector<Vec2> star;  // a pentagram: every turn to the left, but it winds twice
+  for (int i = 0; i < 5; ++i) star.emplace_back(std::cos(0.8 * kPi * i), std::sin(0.8 * kPi * i));
+  EXPECT_EQ(invalid_message(polygon_spec(star)),
+            "s.yaml:7: robots[1].shape.points: polygon is not simple: its edges cross");
   EXPECT_EQ(invalid_message(polygon_spec(
                 {Vec2(0, 0), Vec2(1, 0), Vec2(std::numeric_limits<double>::quiet_NaN(), 1)})),
             "s.yaml:7: robots[1].shape.points[2]: must be finite numbers");

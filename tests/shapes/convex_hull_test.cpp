@@ -102,10 +102,9 @@ TEST(ConvexHull3dTest, RandomBallPointsMatchABruteForceOfExtremePoints) {
   // The farthest point in any direction is a hull vertex.
   for (int k = 0; k < 500; ++k) {
     const Vec3 dir(g(rng), g(rng), g(rng));
-    const auto best = std::max_element(points.begin(), points.end(), [&](const Vec3& a,
-                                                                          const Vec3& b) {
-      return dir.dot(a) < dir.dot(b);
-    });
+    const auto best =
+        std::max_element(points.begin(), points.end(),
+                         [&](const Vec3& a, const Vec3& b) { return dir.dot(a) < dir.dot(b); });
     EXPECT_NE(std::find(hull.vertices.begin(), hull.vertices.end(), *best), hull.vertices.end());
   }
 }
@@ -148,9 +147,9 @@ TEST(ConvexHull3dTest, FlatOrTooFewPointsGiveNoHull) {
 }
 
 TEST(ConvexHull2dTest, DropsInsideCollinearAndRepeatedPoints) {
-  const std::vector<Vec2> hull = convex_hull_2d({Vec2(1, 1), Vec2(0, 0), Vec2(2, 0), Vec2(1, 0),
-                                                 Vec2(2, 2), Vec2(0, 2), Vec2(0, 2), Vec2(0.5, 1.5),
-                                                 Vec2(2, 1)});
+  const std::vector<Vec2> hull =
+      convex_hull_2d({Vec2(1, 1), Vec2(0, 0), Vec2(2, 0), Vec2(1, 0), Vec2(2, 2), Vec2(0, 2),
+                      Vec2(0, 2), Vec2(0.5, 1.5), Vec2(2, 1)});
   ASSERT_EQ(hull.size(), 4U);
   EXPECT_EQ(hull[0], Vec2(0, 0));
   EXPECT_EQ(hull[1], Vec2(2, 0));

@@ -37,7 +37,8 @@ TEST(DiscTest, KeepsRadiusAndHeight) {
 TEST(DiscTest, RefusesAnotherShapeType) {
   ShapeSpec box = disc_spec(0.3);
   box.type = ShapeSpec::Type::Box;
-  EXPECT_EQ(invalid_message(box), "s.yaml:4: robots[0].shape: expected a disc, got shape type 'box'");
+  EXPECT_EQ(invalid_message(box),
+            "s.yaml:4: robots[0].shape: expected a disc, got shape type 'box'");
 }
 
 TEST(DiscTest, RefusesBadDimensions) {

@@ -181,16 +181,27 @@ TEST(MeshLoaderTest, RefusesCorruptedFileWithAssimpsReason) {
                 "' cannot be read: Failed to determine STL storage representation for " + file +
                 ".");
   const std::string gltf = dir.write("broken.gltf", "{\"asset\": {\"version\": \"2.0\"");
-  EXPECT_TRUE(starts_with(invalid_message(mesh_spec(gltf)),
-                          "s.yaml:7: robots[1].shape.file: mesh file '" + gltf +
-                                    "' cannot be read: "));
+  EXPECT_TRUE(
+      starts_with(invalid_message(mesh_spec(gltf)),
+                  "s.yaml:7: robots[1].shape.file: mesh file '" + gltf + "' cannot be read: "));
+  // assimp quotes a whole float array here: its reason is cut to 200 characters.
+  std::string numbers = "x0.5";
+  for (int i = 0; i < 300; ++i) numbers += " 0.25";
+  const std::string dae = dir.write("bad.dae", test::collada_triangle(numbers));
+  EXPECT_EQ(invalid_message(mesh_spec(dae)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + dae + "' cannot be read: " +
+                ("Cannot parse string \"" + numbers).substr(0, 200) + "...");
+  // The same file, readable, as a check of the writer.
+  const std::string good =
+      dir.write("good.dae", test::collada_triangle("0 0 0 1 0 0 0 1 0"));
+  EXPECT_EQ(Body::from_spec(mesh_spec(good)).triangle_count(), 1U);
   // A binary STL cut short.
   std::string stl(84 + 50, '\0');
   stl[80] = 5;  // claims 5 triangles, holds 1
   const std::string cut = dir.write("cut.stl", stl);
-  EXPECT_TRUE(starts_with(invalid_message(mesh_spec(cut)),
-                          "s.yaml:7: robots[1].shape.file: mesh file '" + cut +
-                                    "' cannot be read: "));
+  EXPECT_TRUE(
+      starts_with(invalid_message(mesh_spec(cut)),
+                  "s.yaml:7: robots[1].shape.file: mesh file '" + cut + "' cannot be read: "));
 }
 
 TEST(MeshLoaderTest, RefusesUnsupportedExtension) {
@@ -245,10 +256,10 @@ TEST(MeshLoaderTest, RefusesBadScaleOffsetAndRotation) {
 
 TEST(MeshLoaderTest, RefusesConvexHullOfAFlatMesh) {
   const test_support::TempFolder dir("shapes");
-  const std::string file = dir.write(
-      "flat.stl",
-      "solid flat\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
-      "   vertex 0 1 0\n  endloop\n endfacet\nendsolid flat\n");
+  const std::string file =
+      dir.write("flat.stl",
+                "solid flat\n facet normal 0 0 1\n  outer loop\n   vertex 0 0 0\n   vertex 1 0 0\n"
+                "   vertex 0 1 0\n  endloop\n endfacet\nendsolid flat\n");
   ShapeSpec s = mesh_spec(file);
   EXPECT_EQ(Body::from_spec(s).triangle_count(), 1U);  // fine as a surface mesh
   s.convex_hull_model = true;

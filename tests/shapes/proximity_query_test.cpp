@@ -131,13 +131,12 @@ TEST(ProximityQueryTest, AlignedBoxesAndDiscsOnAGridMatchTheClosedForm) {
     const double z_gap = interval_gap(0.0, 1.0, p.z(), p.z() + 0.5);
     // Boxes: half extents in the world, the second one turned.
     const Vec2 ha = 0.5 * size_a.head<2>();
-    const Vec2 hb = turns % 2 == 0 ? Vec2(0.5 * size_b.head<2>())
-                                   : Vec2(0.5 * size_b.y(), 0.5 * size_b.x());
+    const Vec2 hb =
+        turns % 2 == 0 ? Vec2(0.5 * size_b.head<2>()) : Vec2(0.5 * size_b.y(), 0.5 * size_b.x());
     const double gx = std::max(0.0, std::abs(p.x()) - ha.x() - hb.x());
     const double gy = std::max(0.0, std::abs(p.y()) - ha.y() - hb.y());
     const double box_gap = product_distance(std::hypot(gx, gy), z_gap);
-    const double disc_gap =
-        product_distance(std::max(0.0, p.head<2>().norm() - 0.75), z_gap);
+    const double disc_gap = product_distance(std::max(0.0, p.head<2>().norm() - 0.75), z_gap);
     const Vec2 nearest = p.head<2>().cwiseMax(-ha).cwiseMin(ha);
     const double mixed_gap =
         product_distance(std::max(0.0, (p.head<2>() - nearest).norm() - 0.5), z_gap);
@@ -195,8 +194,7 @@ TEST(ProximityQueryTest, CapsuleCylinderAndPolygonAgainstASphere) {
   ProximityQuery polygon(Body::from_spec(prism), ball);
   EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(0, -1, 0.35)), 0.7 - 0.1, 1e-8);
   EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(0, 0, 1.0)), 0.3 - 0.1, 1e-8);
-  EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(-1, -0.3, -0.5)), std::hypot(0.6, 0.5) - 0.1,
-              1e-8);
+  EXPECT_NEAR(polygon.clearance(at(0, 0, 0), at(-1, -0.3, -0.5)), std::hypot(0.6, 0.5) - 0.1, 1e-8);
   EXPECT_TRUE(polygon.overlaps(at(0, 0, 0), at(0, 0, 0.35)));
   EXPECT_EQ(polygon.clearance(at(0, 0, 0), at(0, 0, 0.35)), 0.0);
   // Turned by a yaw of pi, the slanted edges face -x: the sphere at +x sees the straight edge.
@@ -309,7 +307,9 @@ TEST(ProximityQueryTest, QueriesOnSharedBodiesFromTwoThreadsAgree) {
   const Body ball = round(ShapeSpec::Type::Sphere, 0.2);
   const auto sweep = [&](std::vector<double>& out) {
     ProximityQuery q(mir, ball);
-    for (int i = 0; i < 200; ++i) out.push_back(q.clearance(at(0, 0, 0), at(-1 + 0.01 * i, 0.4, 0.2)));
+    for (int i = 0; i < 200; ++i) {
+      out.push_back(q.clearance(at(0, 0, 0), at(-1 + 0.01 * i, 0.4, 0.2)));
+    }
   };
   std::vector<double> alone;
   sweep(alone);

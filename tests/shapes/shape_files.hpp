@@ -97,4 +97,34 @@ inline std::string gltf_tetrahedron(const std::string& translation = "[0, 0, 0]"
 )";
 }
 
+/// A COLLADA 1.4.1 file with one triangle whose float_array holds `positions` (text as written).
+inline std::string collada_triangle(const std::string& positions) {
+  return R"(<?xml version="1.0" encoding="utf-8"?>
+<COLLADA xmlns="http://www.collada.org/2005/11/COLLADASchema" version="1.4.1">
+  <asset><unit name="meter" meter="1"/><up_axis>Z_UP</up_axis></asset>
+  <library_geometries>
+    <geometry id="g" name="g">
+      <mesh>
+        <source id="g-pos">
+          <float_array id="g-pos-array" count="9">)" +
+         positions + R"(</float_array>
+          <technique_common><accessor source="#g-pos-array" count="3" stride="3">
+            <param name="X" type="float"/><param name="Y" type="float"/>
+            <param name="Z" type="float"/>
+          </accessor></technique_common>
+        </source>
+        <vertices id="g-vtx"><input semantic="POSITION" source="#g-pos"/></vertices>
+        <triangles count="1"><input semantic="VERTEX" source="#g-vtx" offset="0"/><p>0 1 2</p>
+        </triangles>
+      </mesh>
+    </geometry>
+  </library_geometries>
+  <library_visual_scenes>
+    <visual_scene id="s"><node id="n"><instance_geometry url="#g"/></node></visual_scene>
+  </library_visual_scenes>
+  <scene><instance_visual_scene url="#s"/></scene>
+</COLLADA>
+)";
+}
+
 }  // namespace collmap::shapes::test

@@ -12,6 +12,7 @@
 #include <collmap/shapes/disc.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -131,6 +132,64 @@ inline BruteDelay brute_force_delay(const std::vector<Vec3>& high, const shapes:
   }
   return out;
 }
+
+/// Direct collision checks of the low robot with its path translated by delta (timing
+/// unchanged) against the high robot, at every sample until both rest. Remembers the samples that
+/// collided recently and tries them first (consecutive queries are usually nearby deltas).
+class TranslationChecker {
+ public:
+  TranslationChecker(const std::vector<Vec3>& high, const shapes::Disc& high_disc,
+                     const std::vector<Vec3>& low, const shapes::Disc& low_disc)
+      : high_(high), low_(low), high_disc_(high_disc), low_disc_(low_disc),
+        n_(std::max(high.size(), low.size())) {}
+
+  /// True when the translated pair overlaps at some sample.
+  bool collides(const Vec2& delta) {
+    auto hit = [&](std::size_t k) {
+      Vec3 pl = at_or_last(low_, k);
+      pl.x() += delta.x();
+      pl.y() += delta.y();
+      return discs_overlap(at_or_last(high_, k), high_disc_, pl, low_disc_);
+    };
+    for (const std::size_t k : recent_) {
+      if (hit(k)) return true;
+    }
+    for (std::size_t k = 0; k < n_; ++k) {
+      if (hit(k)) {
+        recent_[next_] = k;
+        next_ = (next_ + 1) % recent_.size();
+        return true;
+      }
+    }
+    return false;
+  }
+
+  /// Smallest d >= 0 with d * direction collision-free: steps of `step` from 0, the first free
+  /// step refined by bisection to 1e-9 m. nullopt when none up to max_distance.
+  std::optional<double> ray_exit(const Vec2& direction, double max_distance, double step = 1e-4) {
+    if (!collides(Vec2::Zero())) return 0.0;
+    for (long i = 1;; ++i) {
+      const double d = static_cast<double>(i) * step;
+      if (d > max_distance) return std::nullopt;
+      if (!collides(d * direction)) {
+        double a = d - step, b = d;
+        while (b - a > 1e-9) {
+          const double m = 0.5 * (a + b);
+          (collides(m * direction) ? a : b) = m;
+        }
+        return b;
+      }
+    }
+  }
+
+ private:
+  const std::vector<Vec3>& high_;
+  const std::vector<Vec3>& low_;
+  shapes::Disc high_disc_, low_disc_;
+  std::size_t n_;
+  std::array<std::size_t, 8> recent_{};
+  std::size_t next_ = 0;
+};
 
 /// Convenience: does the undelayed, untranslated pair collide at some sample?
 inline bool direct_collides(const std::vector<Vec3>& high, const shapes::Disc& high_disc,

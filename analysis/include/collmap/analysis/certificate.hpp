@@ -5,6 +5,7 @@
 #include <collmap/shapes/disc.hpp>
 
 #include <functional>
+#include <limits>
 
 namespace collmap::analysis {
 
@@ -23,8 +24,14 @@ struct Certificate {
 /// `lipschitz` m per s: the bound on [a, b] is (c(a) + c(b)) / 2 - lipschitz (b - a) / 2.
 /// Starts from samples every `step` s, subdivides until every interval is proven above the
 /// smallest value found minus `tolerance`. certified means min_clearance > tolerance.
+/// At most max_evaluations evaluations are made (twice that when a second pass is needed to
+/// prove a clearly separated pair); when they run out the result is not certified. The search
+/// stops as soon as a clearance <= floor is found (for clearances that never go below 0, such
+/// as FCL's, floor = 0: the bodies touch, nothing lower can be found).
 Certificate certify_clearance(const std::function<double(double)>& clearance, double lipschitz,
-                              double t0, double t1, double step, double tolerance = 1e-6);
+                              double t0, double t1, double step, double tolerance = 1e-6,
+                              long max_evaluations = 2'000'000,
+                              double floor = -std::numeric_limits<double>::infinity());
 
 /// Clearance of two discs at their poses (m): the xy gap between the cylinders, or the vertical
 /// gap when their height ranges do not meet, whichever is larger.

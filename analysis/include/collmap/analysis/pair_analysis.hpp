@@ -22,7 +22,11 @@ namespace collmap::analysis {
 struct AnalysisOptions {
   double max_translation = 10.0;  //!< m, largest translation searched
   double max_delay = 3600.0;      //!< s, largest delay searched
-  double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance
+  double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance (disc pairs)
+  /// m, accuracy of min_clearance for pairs checked with FCL distance queries (meshes, boxes...)
+  double query_certificate_tolerance = 1e-4;
+  /// Clearance evaluations one certificate may make with FCL queries.
+  long query_certificate_evaluations = 6000;
   int certified_substeps = 8;  //!< sub-samples per period for the certified translations
   GeneralRegionOptions region;  //!< the general region builder's options (non-disc pairs)
   /// m: step of the translation searches of non-disc pairs (a free pocket of A narrower than

@@ -8,12 +8,18 @@
 namespace collmap::shapes {
 
 /// Distance and overlap queries between two bodies, through FCL. One object per pair and per
-/// thread (not thread-safe: it keeps FCL request/result state and counters).
+/// thread (not thread-safe: it keeps FCL request/result state and counters); the bodies may be
+/// shared by queries on other threads.
 ///
 /// FCL 0.7 limits and what collmap does about them: a mesh-mesh distance is 0 once the surfaces
 /// touch (there is no penetration depth), so clearance() returns 0 for any overlap; a body fully
 /// inside a mesh is not seen by a surface-mesh query, so a mesh body may be given a convex-hull
 /// collision model (see Body); signed distance is not used (it is slow or unreliable in FCL 0.7).
+/// Distances use FCL's own GJK (libccd's is wrong for parallel, aligned faces), within about
+/// 1e-11 m for curved shapes and to rounding for polytopes and meshes; a distance below 1e-5 m
+/// is confirmed by an overlap test. Touching counts as overlap
+/// for spheres, boxes and meshes; for curved pairs (discs, cylinders, capsules) exact touching
+/// may go either way.
 class ProximityQuery {
  public:
   /// Both bodies are kept by value (their FCL objects are shared, not copied).
@@ -23,13 +29,26 @@ class ProximityQuery {
   ProximityQuery& operator=(ProximityQuery&&) noexcept;
 
   /// Distance between the bodies at these placements, m: > 0 when apart, 0 when they touch or
-  /// overlap. Counts one distance query.
+  /// overlap (a body inside a surface mesh is apart from it). Counts one distance query (the
+  /// overlap tests it may make are not counted: below 1e-5 m, and first for a mesh against a
+  /// sphere, whose FCL sphere-triangle distance is undefined when they intersect).
   double clearance(const Placement& a, const Placement& b);
+  /// A lower bound of clearance(a, b), m, cheap for meshes: the distance between their convex
+  /// hulls when that is > 0, else the exact clearance. For primitives it is the exact clearance.
+  /// Counts one distance query, two when the hulls touch.
+  double clearance_bound(const Placement& a, const Placement& b);
+  /// True when a body is a mesh: hull_clearance() then differs from clearance().
+  bool has_hulls() const;
+  /// The distance between the bodies' convex hulls (meshes) or the bodies (primitives), m: a
+  /// lower bound of clearance(); 0 when the hulls touch. Counts one distance query.
+  double hull_clearance(const Placement& a, const Placement& b);
   /// True when the bodies touch or overlap. Counts one collision query.
   bool overlaps(const Placement& a, const Placement& b);
 
-  /// Distance queries made so far.
+  /// Distance queries made so far (exact and hull ones).
   long distance_queries() const { return distance_queries_; }
+  /// Of those, the ones between convex hulls.
+  long hull_queries() const { return hull_queries_; }
   /// Collision queries made so far.
   long collision_queries() const { return collision_queries_; }
 
@@ -37,6 +56,7 @@ class ProximityQuery {
   struct State;
   std::unique_ptr<State> state_;
   long distance_queries_ = 0;
+  long hull_queries_ = 0;
   long collision_queries_ = 0;
 };
 
