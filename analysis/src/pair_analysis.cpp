@@ -366,9 +366,32 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
   opts.region.tolerance = scenario.tolerance;
   ScenarioAnalysis out;
   out.servo_period = scenario.servo_period;
-  for (const Robot& r : robots) {
-    out.robots.push_back(
-        RobotSummary{r.name, r.path->length(), r.profile->duration(), r.profile->arrival_time()});
+  for (std::size_t i = 0; i < robots.size(); ++i) {
+    const Robot& r = robots[i];
+    RobotSummary summary{r.name, r.path->length(), r.profile->duration(),
+                         r.profile->arrival_time(), to_string(scenario.robots[i].shape.type),
+                         {}, r.body.footprint_hull(), {}};
+    const std::vector<Vec3> vertices = r.path->linear_vertices();
+    if (!vertices.empty()) {
+      summary.path = vertices;
+    } else {
+      for (int j = 0; j <= 256; ++j) summary.path.push_back(r.path->point(j / 256.0));
+    }
+    const paths::Trajectory tr = r.trajectory();
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      const double t = grid.time(k);
+      const paths::Pose p = tr.pose(t);
+      summary.trajectory.push_back({t, p.position.x(), p.position.y(), p.position.z(), p.yaw});
+    }
+    out.robots.push_back(std::move(summary));
+  }
+  for (const Obstacle& o : obstacles) {
+    ObstacleSummary summary{o.name, {}};
+    for (const Vec2& v : o.body.footprint_hull()) {
+      const Vec3 w = o.placement * Vec3(v.x(), v.y(), 0.0);
+      summary.footprint.emplace_back(w.x(), w.y());
+    }
+    out.obstacles.push_back(std::move(summary));
   }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (std::size_t j = i + 1; j < robots.size(); ++j) {

@@ -1,6 +1,10 @@
 // SPDX-License-Identifier: MIT
 // collmap_bench: the figures the README quotes. Names follow DESIGN.md's Benchmarks section.
 #include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/general_region.hpp>
+#include <collmap/shapes/proximity_query.hpp>
+
+#include <algorithm>
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/core/scenario.hpp>
 
@@ -59,6 +63,58 @@ void analyze(benchmark::State& state, const std::string& name, double dt) {
   }
 }
 
+// The general (FCL) region builder on a mesh scenario; counters per servo sample.
+void region_mesh(benchmark::State& state, const std::string& name) {
+  const Scenario s = load(name, 0.01);
+  const auto robots = analysis::make_robots(s);
+  const TimeGrid grid = analysis::scenario_grid(s, robots);
+  const auto high = robots[0].trajectory();
+  const analysis::PathBody low{robots[1].path.get(), robots[1].heading, &robots[1].body};
+  analysis::RegionStats stats;
+  for (auto _ : state) {
+    stats = analysis::RegionStats{};
+    auto region = analysis::build_general_region(high, robots[0].body, low, grid, {}, &stats);
+    benchmark::DoNotOptimize(region);
+  }
+  std::vector<long> q = stats.distance_queries_per_sample;
+  std::sort(q.begin(), q.end());
+  const double n = static_cast<double>(stats.samples);
+  state.counters["queries_per_sample"] = static_cast<double>(q[q.size() / 2]);
+  state.counters["queries_per_sample_p90"] = static_cast<double>(q[q.size() * 9 / 10]);
+  state.counters["distance_queries_mean"] = static_cast<double>(stats.distance_queries) / n;
+  state.counters["collision_queries_mean"] = static_cast<double>(stats.collision_queries) / n;
+  state.counters["samples"] = n;
+  state.counters["us_per_sample"] = benchmark::Counter(
+      n * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
+// The baseline: boolean FCL queries at every 1 mm of s, on every 10th sample.
+void region_dense(benchmark::State& state, const std::string& name) {
+  const Scenario s = load(name, 0.01);
+  const auto robots = analysis::make_robots(s);
+  const TimeGrid grid = analysis::scenario_grid(s, robots);
+  const auto high = robots[0].trajectory();
+  shapes::ProximityQuery query(robots[0].body, robots[1].body);
+  const double length = robots[1].path->length();
+  std::size_t samples = 0;
+  for (auto _ : state) {
+    samples = 0;
+    long hits = 0;
+    for (std::size_t k = 0; k < grid.size(); k += 10, ++samples) {
+      const paths::Pose p = high.pose(grid.time(k));
+      const shapes::Placement ph = shapes::placement(p.position, p.yaw);
+      for (double x = 0.0; x <= length; x += 1e-3) {
+        hits += query.overlaps(ph, analysis::placement_at(*robots[1].path, robots[1].heading, x));
+      }
+    }
+    benchmark::DoNotOptimize(hits);
+  }
+  const double n = static_cast<double>(samples);
+  state.counters["queries_per_sample"] = std::floor(length / 1e-3) + 1.0;
+  state.counters["us_per_sample"] = benchmark::Counter(
+      n * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+}
+
 }  // namespace
 
 BENCHMARK_CAPTURE(trajectory_floor, paper_table1/1ms, std::string("paper_table1"), 0.001)
@@ -67,5 +123,18 @@ BENCHMARK_CAPTURE(region_disc, paper_table1/1ms, std::string("paper_table1"), 0.
     ->Name("region_disc/paper_table1/1ms")->Unit(benchmark::kMicrosecond);
 BENCHMARK_CAPTURE(analyze, paper_table1/10ms, std::string("paper_table1"), 0.01)
     ->Name("analyze/paper_table1/10ms")->Unit(benchmark::kMillisecond);
+
+BENCHMARK_CAPTURE(region_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"))
+    ->Name("region_mesh/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(region_dense, mir100_vs_jackal, std::string("mir100_vs_jackal"))
+    ->Name("region_dense/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(region_mesh, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"))
+    ->Name("region_mesh/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(region_dense, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"))
+    ->Name("region_dense/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(region_mesh, crazyflies_3d, std::string("crazyflies_3d"))
+    ->Name("region_mesh/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(3);
+BENCHMARK_CAPTURE(region_dense, crazyflies_3d, std::string("crazyflies_3d"))
+    ->Name("region_dense/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -119,10 +119,23 @@ std::string report_json(const Scenario& scenario, const ScenarioAnalysis& result
   j["servo_period"] = result.servo_period;
   json robots = json::array();
   for (const RobotSummary& r : result.robots) {
+    json path = json::array(), footprint = json::array(), trajectory = json::array();
+    for (const Vec3& p : r.path) path.push_back(json::array({p.x(), p.y(), p.z()}));
+    for (const Vec2& p : r.footprint) footprint.push_back(vec(p));
+    for (const auto& q : r.trajectory) trajectory.push_back(json::array({q[0], q[1], q[2], q[3], q[4]}));
     robots.push_back({{"name", r.name}, {"length", r.length}, {"duration", r.duration},
-                      {"arrival_time", r.arrival_time}});
+                      {"arrival_time", r.arrival_time}, {"shape", r.shape},
+                      {"path", std::move(path)}, {"footprint", std::move(footprint)},
+                      {"trajectory", std::move(trajectory)}});
   }
   j["robots"] = std::move(robots);
+  json obstacles = json::array();
+  for (const ObstacleSummary& o : result.obstacles) {
+    json footprint = json::array();
+    for (const Vec2& p : o.footprint) footprint.push_back(vec(p));
+    obstacles.push_back({{"name", o.name}, {"footprint", std::move(footprint)}});
+  }
+  j["obstacles"] = std::move(obstacles);
   json pairs = json::array();
   for (const PairAnalysis& p : result.pairs) pairs.push_back(pair_json(p));
   j["pairs"] = std::move(pairs);

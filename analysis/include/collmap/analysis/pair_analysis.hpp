@@ -96,12 +96,24 @@ struct RobotSummary {
   double length = 0.0;     //!< path length, m
   double duration = 0.0;   //!< time in motion, s
   double arrival_time = 0.0;  //!< start delay + duration, s
+  std::string shape;       //!< shape type as in the scenario file ("disc", "mesh", ...)
+  std::vector<Vec3> path;  //!< the path sampled at up to 257 points (all vertices of lines), m
+  std::vector<Vec2> footprint;  //!< convex outline in the body frame (xy), m
+  /// Pose at every servo sample of the scenario grid: t (s), x, y, z (m), yaw (rad).
+  std::vector<std::array<double, 5>> trajectory;
+};
+
+/// A static obstacle's outline in the world (xy), m.
+struct ObstacleSummary {
+  std::string name;              //!< name
+  std::vector<Vec2> footprint;   //!< convex outline in the world frame (xy), m
 };
 
 /// A whole scenario's analysis: every pair (i, j), i < j, in priority order.
 struct ScenarioAnalysis {
   double servo_period = 0.0;          //!< s
   std::vector<RobotSummary> robots;   //!< in priority order
+  std::vector<ObstacleSummary> obstacles;  //!< static obstacles
   std::vector<PairAnalysis> pairs;    //!< (0,1), (0,2), ..., (1,2), ...
 };
 
