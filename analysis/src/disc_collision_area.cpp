@@ -153,7 +153,9 @@ Vec2 DiscCollisionArea::nearest_free() const {
         const Vec2 p = mid + sgn * h * perp;
         Vec2 normal = (p - centers_[i]).normalized() + (p - centers_[j]).normalized();
         normal = normal.norm() > 0.0 ? Vec2(normal.normalized()) : Vec2(sgn * perp);
-        if (p.norm() <= bound && !inside_a_neighbour(p, i, j)) cands.push_back({p.norm(), p, normal});
+        if (p.norm() <= bound && !inside_a_neighbour(p, i, j)) {
+          cands.push_back({p.norm(), p, normal});
+        }
       }
       return false;
     });

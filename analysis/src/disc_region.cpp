@@ -22,11 +22,9 @@ bool quadratic_interval(double a, double b, double c, double& lo, double& hi) {
   return true;
 }
 
-IntervalSet overlap_on_vertices(const Vec3& p, const shapes::Disc& high_disc,
-                                const std::vector<Vec3>& v, double length,
-                                const shapes::Disc& low_disc) {
+void overlap_on_vertices(const Vec3& p, const shapes::Disc& high_disc, const std::vector<Vec3>& v,
+                         double length, const shapes::Disc& low_disc, IntervalSet& out) {
   const double r = high_disc.radius + low_disc.radius;
-  IntervalSet out;
   double s0 = 0.0;
   for (std::size_t j = 0; j + 1 < v.size(); ++j) {
     const Vec3 d = v[j + 1] - v[j];
@@ -64,17 +62,18 @@ IntervalSet overlap_on_vertices(const Vec3& p, const shapes::Disc& high_disc,
         lo = hi + 1.0;
       }
     }
-    if (lo <= hi) out.add(s0 + lo, s0 + hi);
+    if (lo <= hi) out.add(std::max(0.0, s0 + lo), std::min(length, s0 + hi));
     s0 += len;
   }
-  return out.clipped(0.0, length);
 }
 
 }  // namespace
 
 IntervalSet disc_overlap_intervals(const Vec3& p, const shapes::Disc& high_disc,
                                    const paths::Path& low_path, const shapes::Disc& low_disc) {
-  return overlap_on_vertices(p, high_disc, low_path.linear_vertices(), low_path.length(), low_disc);
+  IntervalSet out;
+  overlap_on_vertices(p, high_disc, low_path.linear_vertices(), low_path.length(), low_disc, out);
+  return out;
 }
 
 CollisionRegion build_disc_region(const paths::Trajectory& high, const shapes::Disc& high_disc,
@@ -85,10 +84,11 @@ CollisionRegion build_disc_region(const paths::Trajectory& high, const shapes::D
     throw InvalidInput(
         "disc region: the closed form needs a piecewise-linear low path (line or polyline)");
   }
+  const double length = low_path.length();
   std::vector<IntervalSet> samples(grid.size());
   for (std::size_t k = 0; k < grid.size(); ++k) {
-    samples[k] = overlap_on_vertices(high.position(grid.time(k)), high_disc, vertices,
-                                     low_path.length(), low_disc);
+    overlap_on_vertices(high.position(grid.time(k)), high_disc, vertices, length, low_disc,
+                        samples[k]);
   }
   return CollisionRegion(grid, low_path.length(), std::move(samples));
 }

@@ -1,18 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/certificate.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/analysis/pair_analysis.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <collmap/analysis/certificate.hpp>
+#include <collmap/analysis/pair_analysis.hpp>
 #include <limits>
 #include <string>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -32,8 +30,8 @@ double dip(double t, double t0, double w, double depth) {
 TEST(CertificateTest, AbsSineAboveZeroIsCertifiedWithItsMinimum) {
   // c(t) = |sin t| + 0.5 on [0, 10]: minimum 0.5 at pi, 2 pi, 3 pi; Lipschitz 1. The samples
   // (step 0.37) miss every minimum.
-  const Certificate c = certify_clearance([](double t) { return std::abs(std::sin(t)) + 0.5; },
-                                          1.0, 0.0, 10.0, 0.37, 1e-6);
+  const Certificate c = certify_clearance([](double t) { return std::abs(std::sin(t)) + 0.5; }, 1.0,
+                                          0.0, 10.0, 0.37, 1e-6);
   EXPECT_TRUE(c.certified);
   EXPECT_GE(c.min_clearance, 0.5);
   EXPECT_LE(c.min_clearance, 0.5 + 1e-6);
@@ -43,8 +41,8 @@ TEST(CertificateTest, AbsSineAboveZeroIsCertifiedWithItsMinimum) {
 }
 
 TEST(CertificateTest, AbsSineThatDipsBelowZeroIsNotCertified) {
-  const Certificate c = certify_clearance([](double t) { return std::abs(std::sin(t)) - 0.2; },
-                                          1.0, 0.0, 10.0, 0.37, 1e-6);
+  const Certificate c = certify_clearance([](double t) { return std::abs(std::sin(t)) - 0.2; }, 1.0,
+                                          0.0, 10.0, 0.37, 1e-6);
   EXPECT_FALSE(c.certified);
   EXPECT_GE(c.min_clearance, -0.2);
   EXPECT_LE(c.min_clearance, -0.2 + 1e-6);
@@ -145,10 +143,9 @@ TEST(CertificateTest, ClearlySeparatedDiscsAreCertifiedWithTheAnalyticMinimum) {
   // Parallel lanes 2 m apart, opposite directions, radii 0.3: the axes are never closer than
   // 2 m, reached when they pass each other (between two samples: the low robot starts 3 ms
   // late). Minimum clearance 2 - 0.6 = 1.4.
-  const Scenario sc =
-      make_scenario({line_robot("a", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5),
-                     line_robot("b", 0.3, {4.0, 2.0}, {0.0, 2.0}, 1.0, 0.5, 0.003)},
-                    0.01);
+  const Scenario sc = make_scenario({line_robot("a", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5),
+                                     line_robot("b", 0.3, {4.0, 2.0}, {0.0, 2.0}, 1.0, 0.5, 0.003)},
+                                    0.01);
   const test_support::PairFixture f = test_support::make_pair_fixture(sc);
   const Certificate c = certify_discs(f.high, f.high_disc(), f.low, f.low_disc(), f.dt());
   EXPECT_TRUE(c.certified);
@@ -182,8 +179,8 @@ TEST(CertificateTest, FlatClearanceIsCertifiedAndADipAfterItIsStillFound) {
   const Certificate flat = certify_clearance([](double) { return 1.0; }, 375.0, 0.0, 10.0, 0.1);
   EXPECT_TRUE(flat.certified);
   EXPECT_DOUBLE_EQ(flat.min_clearance, 1.0);
-  const Certificate late = certify_clearance([](double t) { return dip(t, 9.9537, 0.004, 1.5); },
-                                             375.0, 0.0, 10.0, 0.1);
+  const Certificate late =
+      certify_clearance([](double t) { return dip(t, 9.9537, 0.004, 1.5); }, 375.0, 0.0, 10.0, 0.1);
   EXPECT_FALSE(late.certified);
   EXPECT_LE(late.min_clearance, -0.5 + 1e-6);
   EXPECT_NEAR(late.at_time, 9.9537, 1e-6);

@@ -1,19 +1,17 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/collision_box.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/analysis/disc_region.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <collmap/analysis/collision_box.hpp>
+#include <collmap/analysis/disc_region.hpp>
 #include <optional>
 #include <random>
 #include <utility>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -26,9 +24,9 @@ IntervalSet set(std::vector<std::pair<double, double>> ivs) {
 
 TEST(CollisionBoxTest, SpansFirstToLastNonEmptySampleAndAllIntervalEnds) {
   // t = 0, 0.1, ..., 0.5; samples 1..3 hold intervals (an empty one in between counts as inside).
-  const CollisionRegion region(TimeGrid(0.1, 0.5), 4.0,
-                               {set({}), set({{1.0, 2.0}}), set({}),
-                                set({{0.5, 0.7}, {3.0, 3.2}}), set({}), set({})});
+  const CollisionRegion region(
+      TimeGrid(0.1, 0.5), 4.0,
+      {set({}), set({{1.0, 2.0}}), set({}), set({{0.5, 0.7}, {3.0, 3.2}}), set({}), set({})});
   const std::optional<CollisionBox> box = collision_box(region);
   ASSERT_TRUE(box.has_value());
   EXPECT_DOUBLE_EQ(box->t_start, 0.1);
@@ -79,8 +77,8 @@ TEST(CollisionBoxTest, MatchesABruteForceScanOfTheSampledRegion) {
       oracle->s_min = std::min(oracle->s_min, ivs.front().first);
       oracle->s_max = std::max(oracle->s_max, ivs.back().second);
     }
-    const auto box = collision_box(
-        build_disc_region(f.high, f.high_disc(), low_path, f.low_disc(), f.grid));
+    const auto box =
+        collision_box(build_disc_region(f.high, f.high_disc(), low_path, f.low_disc(), f.grid));
     ASSERT_EQ(box.has_value(), oracle.has_value()) << trial;
     if (!box) {
       ++empty;

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/collision_region.hpp>
-
-#include <collmap/core/error.hpp>
-
 #include <gtest/gtest.h>
 
+#include <collmap/analysis/collision_region.hpp>
+#include <collmap/core/error.hpp>
 #include <string>
 #include <utility>
 #include <vector>
@@ -51,7 +49,8 @@ TEST(CollisionRegionTest, SamplesPastTheGridRepeatTheLastOne) {
 
 TEST(CollisionRegionTest, IsEmptyOnlyWhenNoSampleHoldsAnInterval) {
   EXPECT_TRUE(CollisionRegion(TimeGrid(0.5, 1.0), 1.0, {set({}), set({}), set({})}).empty());
-  EXPECT_FALSE(CollisionRegion(TimeGrid(0.5, 1.0), 1.0, {set({}), set({}), set({{1.0, 1.0}})}).empty());
+  EXPECT_FALSE(
+      CollisionRegion(TimeGrid(0.5, 1.0), 1.0, {set({}), set({}), set({{1.0, 1.0}})}).empty());
 }
 
 TEST(CollisionRegionTest, RejectsASampleCountThatDiffersFromTheGrid) {
@@ -63,8 +62,9 @@ TEST(CollisionRegionTest, RejectsASampleCountThatDiffersFromTheGrid) {
 
 TEST(CollisionRegionTest, RejectsALowPathLengthThatIsNotPositive) {
   for (const double length : {0.0, -1.0}) {
-    EXPECT_EQ(invalid_input_message([&] { CollisionRegion(TimeGrid(1.0, 0.0), length, {set({})}); }),
-              "collision region: low path length must be > 0");
+    EXPECT_EQ(
+        invalid_input_message([&] { CollisionRegion(TimeGrid(1.0, 0.0), length, {set({})}); }),
+        "collision region: low path length must be > 0");
   }
 }
 

@@ -1,20 +1,18 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/disc_collision_area.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/core/error.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <collmap/analysis/disc_collision_area.hpp>
+#include <collmap/core/error.hpp>
 #include <limits>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -26,8 +24,8 @@ std::vector<Vec2> centers_of(const test_support::PairFixture& f) {
   for (std::size_t k = 0; k < std::max(f.high_positions.size(), f.low_positions.size()); ++k) {
     const Vec3& ph = test_support::at_or_last(f.high_positions, k);
     const Vec3& pl = test_support::at_or_last(f.low_positions, k);
-    const bool heights = pl.z() <= ph.z() + f.high_disc().height &&
-                         ph.z() <= pl.z() + f.low_disc().height;
+    const bool heights =
+        pl.z() <= ph.z() + f.high_disc().height && ph.z() <= pl.z() + f.low_disc().height;
     if (heights) out.emplace_back(ph.x() - pl.x(), ph.y() - pl.y());
   }
   return out;
@@ -156,7 +154,8 @@ TEST(DiscCollisionAreaTest, ContainsMatchesDirectChecksOfTranslatedTrajectories)
       Vec2 d;
       if (i % 2 == 0) {
         d = centers[rng() % centers.size()] +
-            Vec2(test_support::uniform(rng, -1.2, 1.2), test_support::uniform(rng, -1.2, 1.2)) * radius;
+            Vec2(test_support::uniform(rng, -1.2, 1.2), test_support::uniform(rng, -1.2, 1.2)) *
+                radius;
       } else {
         d = Vec2(test_support::uniform(rng, lo.x() - radius, hi.x() + radius),
                  test_support::uniform(rng, lo.y() - radius, hi.y() + radius));

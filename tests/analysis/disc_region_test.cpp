@@ -1,24 +1,22 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/disc_region.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/core/error.hpp>
-#include <collmap/paths/arc_path.hpp>
-#include <collmap/paths/line_path.hpp>
-#include <collmap/paths/polyline_path.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
+#include <collmap/analysis/disc_region.hpp>
+#include <collmap/core/error.hpp>
+#include <collmap/paths/arc_path.hpp>
+#include <collmap/paths/line_path.hpp>
+#include <collmap/paths/polyline_path.hpp>
 #include <memory>
 #include <random>
 #include <string>
 #include <utility>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -33,9 +31,10 @@ std::string compare(const IntervalSet& closed, const std::vector<std::pair<doubl
                     double tol) {
   const auto& ivs = closed.intervals();
   if (ivs.size() != oracle.size()) {
-    std::string out = "count " + std::to_string(ivs.size()) + " vs oracle " +
-                      std::to_string(oracle.size()) + ":";
-    for (const auto& iv : ivs) out += " [" + std::to_string(iv.lo) + "," + std::to_string(iv.hi) + "]";
+    std::string out =
+        "count " + std::to_string(ivs.size()) + " vs oracle " + std::to_string(oracle.size()) + ":";
+    for (const auto& iv : ivs)
+      out += " [" + std::to_string(iv.lo) + "," + std::to_string(iv.hi) + "]";
     out += " oracle:";
     for (const auto& iv : oracle) {
       out += " [" + std::to_string(iv.first) + "," + std::to_string(iv.second) + "]";
@@ -43,7 +42,8 @@ std::string compare(const IntervalSet& closed, const std::vector<std::pair<doubl
     return out;
   }
   for (std::size_t i = 0; i < ivs.size(); ++i) {
-    if (std::abs(ivs[i].lo - oracle[i].first) > tol || std::abs(ivs[i].hi - oracle[i].second) > tol) {
+    if (std::abs(ivs[i].lo - oracle[i].first) > tol ||
+        std::abs(ivs[i].hi - oracle[i].second) > tol) {
       char buf[200];
       std::snprintf(buf, sizeof buf, "interval %zu: [%.15g, %.15g] vs oracle [%.15g, %.15g]", i,
                     ivs[i].lo, ivs[i].hi, oracle[i].first, oracle[i].second);
@@ -140,7 +140,8 @@ TEST(DiscRegionTest, PathRevisitingTheDiscGivesTwoIntervals) {
   ASSERT_EQ(at.intervals().size(), 2u);
   EXPECT_NEAR(at.intervals()[0].lo, 2.0 - h, 1e-12);
   EXPECT_NEAR(at.intervals()[0].hi, 2.0 + h, 1e-12);
-  EXPECT_NEAR(at.intervals()[1].lo, 5.0 + 2.0 - h, 1e-12);  // third leg starts at s = 5, x = 4 - (s - 5)
+  EXPECT_NEAR(at.intervals()[1].lo, 5.0 + 2.0 - h,
+              1e-12);  // third leg starts at s = 5, x = 4 - (s - 5)
   EXPECT_NEAR(at.intervals()[1].hi, 5.0 + 2.0 + h, 1e-12);
 }
 
@@ -237,14 +238,14 @@ TEST(DiscRegionTest, MatchesDenseSamplingForRandomParkedDiscsOnPolylines) {
       pts.push_back(q);
     }
     const paths::PolylinePath low(pts);
-    const shapes::Disc hd = disc(test_support::uniform(rng, 0.05, 0.6),
-                                 test_support::uniform(rng, 0.2, 1.5));
-    const shapes::Disc ld = disc(test_support::uniform(rng, 0.05, 0.6),
-                                 test_support::uniform(rng, 0.2, 1.5));
+    const shapes::Disc hd =
+        disc(test_support::uniform(rng, 0.05, 0.6), test_support::uniform(rng, 0.2, 1.5));
+    const shapes::Disc ld =
+        disc(test_support::uniform(rng, 0.05, 0.6), test_support::uniform(rng, 0.2, 1.5));
     const Vec3 near = low.point_at(test_support::uniform(rng, 0.0, low.length()));
-    const Vec3 p = near + Vec3(test_support::uniform(rng, -0.7, 0.7),
-                               test_support::uniform(rng, -0.7, 0.7),
-                               test_support::uniform(rng, -1.2, 1.2));
+    const Vec3 p =
+        near + Vec3(test_support::uniform(rng, -0.7, 0.7), test_support::uniform(rng, -0.7, 0.7),
+                    test_support::uniform(rng, -1.2, 1.2));
     const auto oracle = dense_overlap_intervals(p, hd, low, ld, 20000);
     EXPECT_EQ(compare(disc_overlap_intervals(p, hd, low, ld), oracle, 1e-9), "") << trial;
     if (!oracle.empty()) ++non_empty;
@@ -263,8 +264,9 @@ TEST(DiscRegionTest, RejectsLowPathsThatAreNotPiecewiseLinear) {
     build_disc_region(high, disc(0.3), arc, disc(0.3), TimeGrid(0.1, 1.0));
     FAIL() << "no InvalidInput";
   } catch (const InvalidInput& e) {
-    EXPECT_STREQ(e.what(),
-                 "disc region: the closed form needs a piecewise-linear low path (line or polyline)");
+    EXPECT_STREQ(
+        e.what(),
+        "disc region: the closed form needs a piecewise-linear low path (line or polyline)");
   }
 }
 

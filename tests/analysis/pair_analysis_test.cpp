@@ -1,15 +1,14 @@
 // SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
 #include <collmap/analysis/pair_analysis.hpp>
+#include <limits>
+#include <string>
 
 #include "support/disc_oracle.hpp"
 #include "support/disc_scenarios.hpp"
 #include "support/pair_fixture.hpp"
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <limits>
-#include <string>
 
 namespace collmap::analysis {
 namespace {
@@ -18,11 +17,10 @@ using test_support::line_robot;
 using test_support::make_scenario;
 
 TEST(PairAnalysisTest, ThreeRobotsGiveEveryPairInPriorityOrder) {
-  const Scenario sc = make_scenario(
-      {line_robot("a", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5),
-       line_robot("b", 0.3, {2.0, -2.0}, {2.0, 2.0}, 1.0, 0.5),
-       line_robot("c", 0.3, {0.0, 3.0}, {4.0, -1.0}, 1.0, 0.5, 0.4)},
-      0.02);
+  const Scenario sc = make_scenario({line_robot("a", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5),
+                                     line_robot("b", 0.3, {2.0, -2.0}, {2.0, 2.0}, 1.0, 0.5),
+                                     line_robot("c", 0.3, {0.0, 3.0}, {4.0, -1.0}, 1.0, 0.5, 0.4)},
+                                    0.02);
   const ScenarioAnalysis a = analyze_scenario(sc);
   ASSERT_EQ(a.pairs.size(), 3u);
   const std::size_t expected[3][2] = {{0, 1}, {0, 2}, {1, 2}};
@@ -39,8 +37,8 @@ TEST(PairAnalysisTest, ThreeRobotsGiveEveryPairInPriorityOrder) {
   EXPECT_NEAR(a.robots[2].length, std::hypot(4.0, 4.0), 1e-12);
   EXPECT_NEAR(a.robots[2].arrival_time, 0.4 + a.robots[2].duration, 1e-12);
   // Every pair's region spans the scenario's grid (the latest arrival of all robots).
-  const double t_end = std::max({a.robots[0].arrival_time, a.robots[1].arrival_time,
-                                 a.robots[2].arrival_time});
+  const double t_end =
+      std::max({a.robots[0].arrival_time, a.robots[1].arrival_time, a.robots[2].arrival_time});
   for (const PairAnalysis& p : a.pairs) {
     EXPECT_EQ(p.region.size(), test_support::samples_until(t_end, 0.02));
     EXPECT_EQ(p.tlvstc.size(), p.region.size());
@@ -141,8 +139,8 @@ TEST(PairAnalysisTest, DelayAndSpeedReductionOfThePaperScenario) {
   ASSERT_TRUE(p.delay.arrival_time);
   EXPECT_NEAR(*p.delay.arrival_time, f.robots[1].profile->arrival_time() + *p.delay.minimal, 1e-12);
   ASSERT_TRUE(p.box);
-  EXPECT_NEAR(p.delay.paper, std::max(0.0, p.box->t_end - f.robots[1].profile->time_at(p.box->s_min)),
-              1e-12);
+  EXPECT_NEAR(p.delay.paper,
+              std::max(0.0, p.box->t_end - f.robots[1].profile->time_at(p.box->s_min)), 1e-12);
   ASSERT_TRUE(p.speed_reduction.found);
   EXPECT_LE(p.speed_reduction.arrival_time, *p.delay.arrival_time);
   ASSERT_TRUE(p.speed_reduction_certificate);

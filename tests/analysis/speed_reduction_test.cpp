@@ -1,26 +1,24 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/speed_reduction.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/time_delay.hpp>
-#include <collmap/analysis/tlvstc.hpp>
-#include <collmap/core/servo_timing.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/speed_reduction.hpp>
+#include <collmap/analysis/time_delay.hpp>
+#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/core/servo_timing.hpp>
 #include <limits>
 #include <memory>
 #include <optional>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -52,11 +50,12 @@ void expect_feasible(const test_support::PairFixture& f, const Timing& timing, d
   EXPECT_NEAR(timing.position(arrival + 5.0), length, 1e-9);
   EXPECT_NEAR(timing.velocity(arrival + 1e-9), 0.0, 1e-6);
   // Collision-free at every sample, until both robots rest.
-  const auto low_moved = f.low.with_timing(std::shared_ptr<const Timing>(&timing, [](const Timing*) {}));
+  const auto low_moved =
+      f.low.with_timing(std::shared_ptr<const Timing>(&timing, [](const Timing*) {}));
   const std::vector<Vec3> low_positions =
       test_support::sample_positions(low_moved, dt, test_support::samples_until(arrival, dt) + 1);
-  const auto check = test_support::direct_collision(f.high_positions, f.high_disc(),
-                                                    {&low_positions, 0, Vec2::Zero()}, f.low_disc());
+  const auto check = test_support::direct_collision(
+      f.high_positions, f.high_disc(), {&low_positions, 0, Vec2::Zero()}, f.low_disc());
   EXPECT_FALSE(check.first.has_value()) << "collides at sample " << check.first.value_or(0);
   // Finite differences with h = dt on a grid of dt / 2 (a C1 piecewise quadratic with
   // |s''| <= a has second differences <= a; each s carries a rounding of a few eps L).
@@ -64,7 +63,8 @@ void expect_feasible(const test_support::PairFixture& f, const Timing& timing, d
   const double round = 16.0 * std::numeric_limits<double>::epsilon() * length;
   double worst_acc = 0.0, min_v = 0.0, max_v = 0.0;
   for (double t = h; t < arrival + 2.0 * h; t += 0.5 * h) {
-    const double a = (timing.position(t + h) - 2.0 * timing.position(t) + timing.position(t - h)) / (h * h);
+    const double a =
+        (timing.position(t + h) - 2.0 * timing.position(t) + timing.position(t - h)) / (h * h);
     worst_acc = std::max(worst_acc, std::abs(a));
     const double v = (timing.position(t + h) - timing.position(t)) / h;
     min_v = std::min(min_v, v);
@@ -106,19 +106,21 @@ Case make_case(const Scenario& sc, double max_delay = 60.0) {
   test_support::PairFixture f = test_support::make_pair_fixture(sc);
   CollisionRegion region =
       build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
-  const auto brute = test_support::brute_force_delay(
-      f.high_positions, f.high_disc(), f.low_positions, f.low_disc(),
-      static_cast<long>(max_delay / f.dt()));
+  const auto brute =
+      test_support::brute_force_delay(f.high_positions, f.high_disc(), f.low_positions,
+                                      f.low_disc(), static_cast<long>(max_delay / f.dt()));
   const MinimalDelay md = minimal_delay(region, *f.robots[1].profile, max_delay);
   std::shared_ptr<VelocityProfile> delayed;
-  if (md.delay) delayed = std::make_shared<VelocityProfile>(f.robots[1].profile->delayed(*md.delay));
+  if (md.delay)
+    delayed = std::make_shared<VelocityProfile>(f.robots[1].profile->delayed(*md.delay));
   SpeedReduction sr = reduce_speed(region, *f.robots[1].profile, delayed.get());
   return Case{std::move(f), std::move(region), brute, std::move(delayed), std::move(sr)};
 }
 
 double brute_delay_arrival(const Case& c) {
-  return c.brute.m ? c.f.robots[1].profile->arrival_time() + static_cast<double>(*c.brute.m) * c.f.dt()
-                   : std::numeric_limits<double>::infinity();
+  return c.brute.m
+             ? c.f.robots[1].profile->arrival_time() + static_cast<double>(*c.brute.m) * c.f.dt()
+             : std::numeric_limits<double>::infinity();
 }
 
 // The two-crossing scenario: the high robot runs a U over the low path (x from 0 to 6.03 along
@@ -127,13 +129,12 @@ double brute_delay_arrival(const Case& c) {
 // the second crossing is clear makes it meet the first one; slowing down lets it pass the first
 // crossing on time, advance to just before the second, wait and go.
 Scenario advance_wait_go(double servo_period = 0.01) {
-  return make_scenario(
-      {disc_robot("high", 0.3, 1.0, PathSpec::Type::Polyline,
-                  {Vec3(1.53, -2.1, 0), Vec3(1.53, 1.47, 0), Vec3(5.61, 1.47, 0),
-                   Vec3(5.61, -2.1, 0)},
-                  2.1, 1.9, 1.83),
-       line_robot("low", 0.3, {0.0, 0.0}, {6.03, 0.0}, 1.0, 0.5)},
-      servo_period);
+  return make_scenario({disc_robot("high", 0.3, 1.0, PathSpec::Type::Polyline,
+                                   {Vec3(1.53, -2.1, 0), Vec3(1.53, 1.47, 0), Vec3(5.61, 1.47, 0),
+                                    Vec3(5.61, -2.1, 0)},
+                                   2.1, 1.9, 1.83),
+                        line_robot("low", 0.3, {0.0, 0.0}, {6.03, 0.0}, 1.0, 0.5)},
+                       servo_period);
 }
 
 // ---------------------------------------------------------------------------------------------
@@ -205,14 +206,14 @@ class PiecewiseTiming final : public Timing {
 
 // Best arrival over a random search (then a local refinement) of PiecewiseTiming parameters that
 // avoid the high robot at every sample (direct distances); infinity when none is found.
-double search_piecewise_timings(const test_support::PairFixture& f, std::mt19937& rng,
-                                int samples, int refinements) {
+double search_piecewise_timings(const test_support::PairFixture& f, std::mt19937& rng, int samples,
+                                int refinements) {
   const VelocityProfile& p = *f.robots[1].profile;
   const double length = p.length(), a = p.accel(), vmax = p.vmax(), dt = f.dt();
   const paths::Path& path = *f.robots[1].path;
   auto arrival_if_free = [&](const std::array<double, 6>& x) {
-    const auto timing = PiecewiseTiming::make(length, a, p.start_time() + x[0], x[1], x[2], x[3],
-                                              x[4], x[5]);
+    const auto timing =
+        PiecewiseTiming::make(length, a, p.start_time() + x[0], x[1], x[2], x[3], x[4], x[5]);
     if (!timing) return std::numeric_limits<double>::infinity();
     const std::size_t n = test_support::samples_until(timing->arrival_time(), dt) + 1;
     for (std::size_t k = 0; k < std::max(n, f.high_positions.size()); ++k) {
@@ -411,7 +412,8 @@ TEST(SpeedReductionTest, NoTimingWhenTheHighRobotParksAcrossTheLowPath) {
                                           line_robot("l", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5)},
                                          0.02));
   EXPECT_FALSE(c.sr.found);
-  EXPECT_EQ(c.sr.reason, "no timing reaches the goal: the high robot rests on the low robot's path");
+  EXPECT_EQ(c.sr.reason,
+            "no timing reaches the goal: the high robot rests on the low robot's path");
   EXPECT_TRUE(std::isinf(c.sr.lower_bound));
 }
 

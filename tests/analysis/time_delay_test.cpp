@@ -1,20 +1,18 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/time_delay.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/tlvstc.hpp>
-
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/time_delay.hpp>
+#include <collmap/analysis/tlvstc.hpp>
 #include <optional>
 #include <random>
 #include <utility>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -100,7 +98,8 @@ TEST(TimeDelayTest, MinimalDelayMatchesBruteForceOnRandomCollidingScenarios) {
     const CollisionRegion region =
         build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
     const double max_delay = 40.0;
-    const test_support::BruteDelay brute = brute_force_delay(f, static_cast<long>(max_delay / f.dt()));
+    const test_support::BruteDelay brute =
+        brute_force_delay(f, static_cast<long>(max_delay / f.dt()));
     if (brute.tie) {
       ++ties;
       continue;

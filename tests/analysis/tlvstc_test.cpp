@@ -1,19 +1,17 @@
 // SPDX-License-Identifier: MIT
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/tlvstc.hpp>
+#include <collmap/core/velocity_profile.hpp>
+#include <random>
+#include <utility>
+#include <vector>
 
 #include "support/disc_oracle.hpp"
 #include "support/disc_scenarios.hpp"
 #include "support/pair_fixture.hpp"
-
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/core/velocity_profile.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
-#include <random>
-#include <utility>
-#include <vector>
 
 namespace collmap::analysis {
 namespace {
@@ -47,8 +45,8 @@ TEST(TlvstcTest, SamplesToCheckExtendPastTheGridUntilArrival) {
 }
 
 TEST(TlvstcTest, FirstCollisionFindsTheFirstSampleInsideTheRegion) {
-  // s(t) = t^2 / 4 over the first 2 s (L = 4 m, vmax 1, accel 0.5). Sample k = 3 (t = 0.3) holds [0.02, 0.03]: s = 0.0225.
-  // Sample 2 (t = 0.2, s = 0.01) holds [0.011, 1] and is missed.
+  // s(t) = t^2 / 4 over the first 2 s (L = 4 m, vmax 1, accel 0.5). Sample k = 3 (t = 0.3) holds
+  // [0.02, 0.03]: s = 0.0225. Sample 2 (t = 0.2, s = 0.01) holds [0.011, 1] and is missed.
   std::vector<IntervalSet> samples(11);
   samples[2] = set({{0.011, 1.0}});
   samples[3] = set({{0.02, 0.03}});

@@ -1,23 +1,21 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/translation.hpp>
+#include <gtest/gtest.h>
 
-#include "support/disc_oracle.hpp"
-#include "support/disc_scenarios.hpp"
-#include "support/pair_fixture.hpp"
-
+#include <cmath>
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/translation.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/line_path.hpp>
 #include <collmap/paths/polyline_path.hpp>
 #include <collmap/paths/translated_path.hpp>
-
-#include <gtest/gtest.h>
-
-#include <cmath>
 #include <memory>
 #include <random>
 #include <string>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/disc_scenarios.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -171,9 +169,9 @@ TEST(TranslationTest, ExactDistancesMatchABruteForceSearchOnThePaperScenario) {
 TEST(TranslationTest, ExactDistancesCountOnlySamplesWhereTheHeightsMeet) {
   // The high disc (height 0.5) drives along x at z = 0; the low one climbs along y (z = y + 0.3)
   // (1 / sqrt 2 m/s along y when cruising) and meets it at the crossing at t = 5.38 s, just low
-  // enough to collide (the high robot starts 1.334 s late to be there then). Moving the low path along x makes
-  // them meet later, when the low robot is already above the high one: free, although the
-  // discs still overlap in xy.
+  // enough to collide (the high robot starts 1.334 s late to be there then). Moving the low path
+  // along x makes them meet later, when the low robot is already above the high one: free, although
+  // the discs still overlap in xy.
   Scenario sc = test_support::make_scenario(
       {test_support::disc_robot("high", 0.3, 0.5, PathSpec::Type::Line,
                                 {Vec3(-3.0, 0.1, 0.0), Vec3(3.0, 0.1, 0.0)}, 1.0, 0.5, 1.334),

@@ -1,18 +1,16 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/velocity_study.hpp>
-
-#include "support/disc_oracle.hpp"
-#include "support/pair_fixture.hpp"
-
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/core/error.hpp>
-
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/velocity_study.hpp>
+#include <collmap/core/error.hpp>
 #include <limits>
 #include <string>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
+#include "support/pair_fixture.hpp"
 
 namespace collmap::analysis {
 namespace {
@@ -79,7 +77,8 @@ TEST(VelocityStudyTest, ScaledRowMatchesTheScenarioWithTheScaledProfile) {
   // faster_r1.yaml is paper_table1.yaml with r1's vmax x 1.1 and accel x 1.21.
   const Scenario sc = read_scenario(kScenarios + "paper_table1.yaml");
   const auto rows = velocity_study(make_robots(sc), 0, 1, sc.servo_period, {1.1});
-  const PairAnalysis& p = analyze_scenario(read_scenario(kScenarios + "faster_r1.yaml")).pairs.at(0);
+  const PairAnalysis& p =
+      analyze_scenario(read_scenario(kScenarios + "faster_r1.yaml")).pairs.at(0);
   ASSERT_TRUE(rows[0].box && p.box);
   EXPECT_DOUBLE_EQ(rows[0].box->t_start, p.box->t_start);
   EXPECT_DOUBLE_EQ(rows[0].box->t_end, p.box->t_end);

@@ -6,14 +6,13 @@
 // the servo grid straight from the trajectories, and direct sample-by-sample collision checks of
 // two motions (delayed or translated). Nothing here calls collmap::analysis.
 
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <collmap/core/types.hpp>
 #include <collmap/paths/path.hpp>
 #include <collmap/paths/trajectory.hpp>
 #include <collmap/shapes/disc.hpp>
-
-#include <algorithm>
-#include <array>
-#include <cmath>
 #include <cstddef>
 #include <limits>
 #include <optional>
@@ -84,7 +83,7 @@ struct SampledMotion {
 
 /// Result of a direct sample-by-sample check.
 struct DirectCheck {
-  std::optional<std::size_t> first;  //!< first colliding sample
+  std::optional<std::size_t> first;                          //!< first colliding sample
   double min_tie = std::numeric_limits<double>::infinity();  //!< smallest tie_margin seen
 };
 
@@ -140,7 +139,10 @@ class TranslationChecker {
  public:
   TranslationChecker(const std::vector<Vec3>& high, const shapes::Disc& high_disc,
                      const std::vector<Vec3>& low, const shapes::Disc& low_disc)
-      : high_(high), low_(low), high_disc_(high_disc), low_disc_(low_disc),
+      : high_(high),
+        low_(low),
+        high_disc_(high_disc),
+        low_disc_(low_disc),
         n_(std::max(high.size(), low.size())) {}
 
   /// True when the translated pair overlaps at some sample.
@@ -201,9 +203,11 @@ inline bool direct_collides(const std::vector<Vec3>& high, const shapes::Disc& h
 /// The intervals [lo, hi] of s in [0, L] where a disc at p overlaps low_disc placed at s on
 /// low_path, found by sampling s at n + 1 points, locating every change of the predicate and
 /// bisecting it to 1e-12 m.
-inline std::vector<std::pair<double, double>> dense_overlap_intervals(
-    const Vec3& p, const shapes::Disc& high_disc, const paths::Path& low_path,
-    const shapes::Disc& low_disc, int n = 20000) {
+inline std::vector<std::pair<double, double>> dense_overlap_intervals(const Vec3& p,
+                                                                      const shapes::Disc& high_disc,
+                                                                      const paths::Path& low_path,
+                                                                      const shapes::Disc& low_disc,
+                                                                      int n = 20000) {
   const double length = low_path.length();
   auto in = [&](double s) { return discs_overlap(p, high_disc, low_path.point_at(s), low_disc); };
   auto s_of = [&](int i) { return i == n ? length : length * static_cast<double>(i) / n; };

@@ -6,11 +6,10 @@
 // on a line or a polyline through X; start delays are set so that both reach X at about the same
 // time, which makes collisions likely (callers filter with the direct oracle when they need one).
 
+#include <cmath>
 #include <collmap/core/scenario.hpp>
 #include <collmap/core/types.hpp>
 #include <collmap/core/velocity_profile.hpp>
-
-#include <cmath>
 #include <random>
 #include <string>
 #include <utility>
@@ -62,11 +61,11 @@ inline Scenario make_scenario(std::vector<RobotSpec> robots, double servo_period
 
 /// Knobs of random_crossing_pair.
 struct PairOptions {
-  double servo_period = 0.02;        //!< s
-  double polyline_probability = 0.5; //!< low path as a polyline of 2..4 segments
-  double heights_probability = 0.3;  //!< 3-D paths (random z) and random disc heights
-  double meet_spread = 0.8;          //!< s, random offset between the two arrivals at X
-  double min_angle = 0.25;           //!< rad, smallest angle between the paths at X
+  double servo_period = 0.02;         //!< s
+  double polyline_probability = 0.5;  //!< low path as a polyline of 2..4 segments
+  double heights_probability = 0.3;   //!< 3-D paths (random z) and random disc heights
+  double meet_spread = 0.8;           //!< s, random offset between the two arrivals at X
+  double min_angle = 0.25;            //!< rad, smallest angle between the paths at X
 };
 
 namespace detail {
@@ -138,8 +137,8 @@ inline Scenario random_crossing_pair(std::mt19937& rng, const PairOptions& o = {
   const double dh = shift > 0.0 ? shift : 0.0;
   const double dl = shift > 0.0 ? 0.0 : -shift;
 
-  const PathSpec::Type low_type = lp.size() == 2 && chance(rng, 0.5) ? PathSpec::Type::Line
-                                                                    : PathSpec::Type::Polyline;
+  const PathSpec::Type low_type =
+      lp.size() == 2 && chance(rng, 0.5) ? PathSpec::Type::Line : PathSpec::Type::Polyline;
   return make_scenario({disc_robot("high", rh, hh, PathSpec::Type::Line, hp, vh, ach, dh),
                         disc_robot("low", rl, hl, low_type, lp, vl, acl, dl)},
                        o.servo_period);

@@ -4,16 +4,15 @@
 // A built high/low pair of a scenario with its grid and the positions of both robots sampled on
 // the grid (until both rest), for the direct oracles of disc_oracle.hpp.
 
-#include "support/disc_oracle.hpp"
-
+#include <algorithm>
 #include <collmap/analysis/robot.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/core/time_grid.hpp>
 #include <collmap/paths/trajectory.hpp>
-
-#include <algorithm>
 #include <optional>
 #include <vector>
+
+#include "support/disc_oracle.hpp"
 
 namespace collmap::test_support {
 
@@ -41,12 +40,13 @@ inline PairFixture make_pair_fixture(const Scenario& scenario) {
   paths::Trajectory high = robots[0].trajectory();
   paths::Trajectory low = robots[1].trajectory();
   const double dt = grid.period();
-  const std::size_t n = std::max(grid.size(), std::max(samples_until(high.timing()->arrival_time(), dt),
-                                                       samples_until(low.timing()->arrival_time(), dt)));
+  const std::size_t n =
+      std::max(grid.size(), std::max(samples_until(high.timing()->arrival_time(), dt),
+                                     samples_until(low.timing()->arrival_time(), dt)));
   std::vector<Vec3> hp = sample_positions(high, dt, n);
   std::vector<Vec3> lp = sample_positions(low, dt, n);
-  return PairFixture{std::move(robots), grid, std::move(high), std::move(low), std::move(hp),
-                     std::move(lp)};
+  return PairFixture{std::move(robots), grid,          std::move(high),
+                     std::move(low),    std::move(hp), std::move(lp)};
 }
 
 }  // namespace collmap::test_support
