@@ -50,7 +50,8 @@ namespace {
 class SampleSolver {
  public:
   SampleSolver(shapes::ProximityQuery& query, const PathBody& low, double kappa,
-               double aging_speed, const GeneralRegionOptions& options)
+               double aging_speed, const GeneralRegionOptions& options,
+               bool high_turns_on_spot = false)
       : query_(query),
         low_(low),
         length_(low.path->length()),
@@ -58,7 +59,8 @@ class SampleSolver {
         aging_(aging_speed),
         tol_(options.tolerance),
         step_(options.interior_step),
-        hulls_(query.has_hulls()) {
+        hulls_(query.has_hulls()),
+        high_turns_on_spot_(high_turns_on_spot) {
     // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
     // freedom may not reach across them.
     breaks_.push_back(0.0);
@@ -74,6 +76,12 @@ class SampleSolver {
   }
 
   IntervalSet solve(const shapes::Placement& high, double t) {
+    // Proofs age with the high body's bounded motion; a turn on the spot (tangent heading at a
+    // polyline corner) has no bound, so it voids them.
+    if (!witnesses_.empty() &&
+        !high.linear().isApprox(high_.linear(), 1e-12) && high_turns_on_spot_) {
+      witnesses_.clear();
+    }
     high_ = high;
     t_ = t;
     // Drop proofs that have aged out.
@@ -82,98 +90,40 @@ class SampleSolver {
                      witnesses_.end());
     IntervalSet out;
     double pos = 0.0;
-    double last_s = -1.0, last_d = 0.0;  // the previous free query, for the secant probe
-    while (pos <= length_) {
+    // A free point less than the tolerance before pos, when the stretch between them is not
+    // proven free (pos was reached by a step of the tolerance): an overlap found at pos starts
+    // there at the earliest.
+    double free_before = -1.0;
+    while (true) {
       const double e = covered_end(pos);
       if (e > pos) {
         pos = e;
+        free_before = -1.0;
         if (pos >= length_) break;
         continue;
       }
       const double d = clearance(pos);
-      if (d == kNear) {
-        // The hulls touch: march with boolean queries until the meshes overlap or the hulls
-        // part again.
-        if (overlaps(pos)) {
-          const double hi = interval_end(pos);
-          out.add(pos, hi);
-          pos = hi;
-          last_s = -1.0;
-          if (pos >= length_) break;
-          continue;
-        }
-        double a = pos;
-        bool entered = false;
-        while (a < length_) {
-          const double b = std::min(length_, a + step_);
-          if (overlaps(b)) {
-            const double lo = boundary_from_free(a, b);
-            const double hi = interval_end(b);
-            out.add(lo, hi);
-            pos = hi;
-            entered = true;
-            break;
-          }
-          a = b;
-          if (clearance(b) > 0.0) break;
-        }
-        if (!entered) pos = a;
-        last_s = -1.0;
+      if (d == 0.0) {
+        // Overlap at pos; free just before it (or pos is the start of the path).
+        const double lo = free_before >= 0.0 ? boundary_from_free(free_before, pos) : pos;
+        const double hi = interval_end(pos);
+        out.add(lo, hi);
+        pos = hi;
+        free_before = -1.0;
         if (pos >= length_) break;
         continue;
       }
-      if (d > 0.0) {
-        const double r = std::max(0.0, proven(d)) / kappa_;
-        if (r < tol_) {
-          // Nearly touching (robots sliding past each other): distances say little here, so
-          // march with boolean queries until the bodies overlap or separate.
-          double a = pos;
-          bool entered = false;
-          while (a < length_) {
-            const double b = std::min(length_, a + step_);
-            if (overlaps(b)) {
-              const double lo = boundary_from_free(a, b);
-              const double hi = interval_end(b);
-              out.add(lo, hi);
-              pos = hi;
-              entered = true;
-              break;
-            }
-            a = b;
-            if (std::max(0.0, proven(clearance(b))) / kappa_ >= 0.25 * step_) break;
-          }
-          if (!entered) pos = a;
-          last_s = -1.0;
-          if (pos >= length_) break;
-          continue;
-        }
-        // Approaching a contact the steps shrink: probe where the distance extrapolates to 0.
-        if (last_s >= 0.0 && last_s < pos && d < last_d && r < 0.25 * (pos - last_s)) {
-          const double probe = pos + d * (pos - last_s) / (last_d - d);
-          if (probe > pos + r && probe < length_) {
-            const double dp = clearance(probe);
-            if (dp == 0.0 || (dp == kNear && overlaps(probe))) {
-              const double lo = boundary_from_free(pos + r, probe);
-              const double hi = interval_end(probe);
-              out.add(lo, hi);
-              pos = hi;
-              last_s = -1.0;
-              continue;
-            }
-          }
-        }
-        last_s = pos;
-        last_d = d;
-        pos = covered_end(pos);
+      if (std::max(0.0, proven(d)) / kappa_ < tol_) {
+        // Nearly touching: near a contact the proofs shrink as fast as they advance, and bodies
+        // that slide past each other keep them tiny. Step by the tolerance, unproven: an overlap
+        // that begins in the step is found at its end and reported from the step's start, and
+        // only an overlap narrower than the tolerance can fall between two steps.
         if (pos >= length_) break;
+        free_before = pos;
+        pos = std::min(length_, pos + tol_);
         continue;
       }
-      // Overlap at pos, free just before it (or pos is the start of the path).
-      const double hi = interval_end(pos);
-      out.add(pos, hi);
-      pos = hi;
-      last_s = -1.0;
-      if (pos >= length_) break;
+      // Free with a proof of at least the tolerance: the next loop jumps to the proof's end.
     }
     // Gaps narrower than the tolerance are within the boundaries' accuracy: close them.
     IntervalSet merged;
@@ -235,20 +185,31 @@ class SampleSolver {
     return std::min(e, p1);
   }
 
-  // Exact clearance for primitives; for meshes the hulls' distance, or kNear when the hulls
-  // touch (the meshes may or may not: boolean queries decide there).
+  // Exact clearance, recorded as a proof when > 0: for meshes the hulls' distance when they are
+  // apart, else the meshes' own (0 when they touch). Narrow features of a mesh (propeller blades,
+  // thin frames) are found only by distances: boolean queries at intervals would step over them.
   double clearance(double s) {
     const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
-    const double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
+    const double d = query_.clearance_bound(high_, low);
     if (d > 0.0) {
       witnesses_.push_back(Witness{s, d, t_});
       return d;
     }
-    return hulls_ ? kNear : 0.0;
+    return 0.0;
   }
 
-  // Overlap at s, by the cheapest exact test at hand.
-  bool contact(double s) { return hulls_ ? overlaps(s) : clearance(s) == 0.0; }
+  // Cheap clearance for the bisections at interval ends: as clearance() for primitives; for
+  // meshes the hulls' distance, or kNear when the hulls touch (boolean queries decide there).
+  double bound(double s) {
+    if (!hulls_) return clearance(s);
+    const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
+    const double d = query_.hull_clearance(high_, low);
+    if (d > 0.0) {
+      witnesses_.push_back(Witness{s, d, t_});
+      return d;
+    }
+    return kNear;
+  }
 
   bool overlaps(double s) {
     return query_.overlaps(high_, placement_at(*low_.path, low_.heading, s));
@@ -259,7 +220,7 @@ class SampleSolver {
   double boundary_from_free(double a, double b) {
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
-      const double d = clearance(m);
+      const double d = bound(m);
       if (d > 0.0) {
         a = std::min(b, m + std::max(0.0, proven(d)) / kappa_);
       } else if (d == kNear && !overlaps(m)) {
@@ -285,7 +246,7 @@ class SampleSolver {
     double a = inside, b = probe;  // a overlaps, b is free
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
-      const double d = clearance(m);
+      const double d = bound(m);
       if (d > 0.0) {
         b = std::max(a, m - std::max(0.0, proven(d)) / kappa_);
       } else if (d == kNear && !overlaps(m)) {
@@ -302,11 +263,25 @@ class SampleSolver {
   const PathBody& low_;
   double length_, kappa_, aging_, tol_, step_;
   bool hulls_;
+  bool high_turns_on_spot_;
   std::vector<double> breaks_;
   std::vector<Witness> witnesses_;
   shapes::Placement high_ = shapes::Placement::Identity();
   double t_ = 0.0;
 };
+
+// Boolean checks must be finer than the bodies' thinnest extent: a twentieth of it, at most
+// options.interior_step.
+GeneralRegionOptions scaled_options(GeneralRegionOptions options, const shapes::Body& a,
+                                    const shapes::Body& b) {
+  auto thinnest = [](const shapes::Body& body) {
+    const shapes::Bounds x = body.local_bounds();
+    return (x.max - x.min).minCoeff();
+  };
+  const double extent = std::min(thinnest(a), thinnest(b));
+  if (extent > 0.0) options.interior_step = std::min(options.interior_step, extent / 20.0);
+  return options;
+}
 
 void check_low(const PathBody& low) {
   if (!low.path || !low.body) throw InvalidInput("general region: the low path and body are required");
@@ -323,7 +298,9 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
   const double high_speed = high.timing()->max_speed() *
                             point_speed_per_length(*high.path(), high.heading(), high_body);
-  SampleSolver solver(query, low, kappa, high_speed, options);
+  const bool corners = high.heading().along_tangent && !high.path()->linear_vertices().empty();
+  SampleSolver solver(query, low, kappa, high_speed, scaled_options(options, high_body, *low.body),
+                      corners);
   std::vector<IntervalSet> samples(grid.size());
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const double t = grid.time(k);
@@ -347,7 +324,7 @@ IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& pl
   check_low(low);
   shapes::ProximityQuery query(body, *low.body);
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
-  SampleSolver solver(query, low, kappa, 0.0, options);
+  SampleSolver solver(query, low, kappa, 0.0, scaled_options(options, body, *low.body));
   IntervalSet out = solver.solve(placement, 0.0);
   if (stats) {
     stats->distance_queries += query.distance_queries();
