@@ -302,10 +302,10 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
       out.optimal.vector = best;
       out.optimal.distance = best.norm();
       out.optimal.certificate = c.certify(c.moved(best));
-      const Vec2 safe = continuous.nearest_free();
-      if (safe.norm() <= options.max_translation && c.certify(c.moved(safe)).certified) {
-        out.optimal.certified_vector = safe;
-      }
+      // Certified: the optimal direction, pushed out of the continuous-time area's superset.
+      const Vec2 dir = best.norm() > 0.0 ? Vec2(best.normalized()) : Vec2(1.0, 0.0);
+      const auto safe = continuous.ray_exit(dir, options.max_translation);
+      if (safe && c.certify(c.moved(*safe * dir)).certified) out.optimal.certified_vector = *safe * dir;
     } else {
       out.optimal.reason = no_translation_reason(options.max_translation);
     }

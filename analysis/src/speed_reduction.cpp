@@ -29,6 +29,7 @@ namespace {
 using internal::Polygon;
 
 constexpr double kThin = 1e-6;  // m and m/s: how far thinning may move a reachable set
+constexpr std::size_t kMaxVertices = 2048;  // per convex piece
 using Pieces = std::vector<Polygon>;
 
 // The reachable set of (s, v) at one sample as a union of convex pieces.
@@ -59,7 +60,11 @@ struct Chain {
       if (q.empty()) continue;
       // Keep the vertex count small: the inner set may only shrink, the outer one is grown
       // back by what thinning took off, so each stays on its side of the true set.
-      const double lost = internal::thin(q, kThin);
+      double lost = internal::thin(q, kThin);
+      // A bound on the work and memory: very fine polygons are thinned harder.
+      for (double tol = 10.0 * kThin; q.size() > kMaxVertices && tol < 1e-2; tol *= 10.0) {
+        lost = std::max(lost, internal::thin(q, tol));
+      }
       if (outer && lost > 0.0) {
         q = internal::minkowski_segment(q, Vec2(lost, 0.0));
         q = internal::minkowski_segment(q, Vec2(0.0, lost));
@@ -157,12 +162,23 @@ double deepest(const Polygon& p, const Vec2& x0, const Vec2& w, double lo, doubl
   best_depth = depth(mid);
   if (best_depth >= 1e3 * kTol) return mid;
   const double scale = w.norm();
+  // Golden-section search: one depth evaluation per step.
+  constexpr double kGolden = 0.6180339887498949;
+  double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
+  double da = depth(a), db = depth(b);
   for (int i = 0; i < 80 && (hi - lo) * scale > 1e-15; ++i) {
-    const double a = lo + (hi - lo) / 3.0, b = hi - (hi - lo) / 3.0;
-    if (depth(a) < depth(b)) {
+    if (da < db) {
       lo = a;
+      a = b;
+      da = db;
+      b = lo + kGolden * (hi - lo);
+      db = depth(b);
     } else {
       hi = b;
+      b = a;
+      db = da;
+      a = hi - kGolden * (hi - lo);
+      da = depth(a);
     }
   }
   const double u = 0.5 * (lo + hi);
