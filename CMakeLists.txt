@@ -5,6 +5,8 @@ project(collmap VERSION 0.1.0 LANGUAGES CXX)
 option(COLLMAP_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(COLLMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COLLMAP_BUILD_BENCHMARKS "Build collmap_bench (Google Benchmark)" ON)
+option(COLLMAP_INSTALL "Generate the install rules and the collmap package config"
+  ${PROJECT_IS_TOP_LEVEL})
 
 set(CMAKE_CXX_STANDARD 17)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -19,6 +21,7 @@ if(COLLMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${COLLMAP_CCACHE}")
 endif()
 
+include(GNUInstallDirs)
 include(cmake/CollmapDependencies.cmake)
 
 # Warnings for our own code, through one interface target.
@@ -42,6 +45,32 @@ target_link_libraries(collmap_collmap INTERFACE collmap::core collmap::paths col
   collmap::analysis)
 
 add_subdirectory(apps)
+
+# The installed package: public headers, the four static libraries and the umbrella target,
+# exported as collmap::core, ::paths, ::shapes, ::analysis and ::collmap, so that a consumer needs
+# only find_package(collmap) and target_link_libraries(... collmap::collmap).
+if(COLLMAP_INSTALL)
+  include(CMakePackageConfigHelpers)
+  set(COLLMAP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/collmap)
+  install(DIRECTORY core/include/ paths/include/ shapes/include/ analysis/include/
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
+    FILES_MATCHING PATTERN "*.hpp")
+  install(TARGETS collmap_core collmap_paths collmap_shapes collmap_analysis collmap_collmap
+    EXPORT collmapTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(TARGETS collmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(EXPORT collmapTargets
+    NAMESPACE collmap::
+    DESTINATION ${COLLMAP_INSTALL_CMAKEDIR})
+  configure_package_config_file(cmake/collmapConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/collmapConfig.cmake
+    INSTALL_DESTINATION ${COLLMAP_INSTALL_CMAKEDIR})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/collmapConfigVersion.cmake
+    COMPATIBILITY SameMajorVersion)
+  install(FILES ${PROJECT_BINARY_DIR}/collmapConfig.cmake
+                ${PROJECT_BINARY_DIR}/collmapConfigVersion.cmake
+    DESTINATION ${COLLMAP_INSTALL_CMAKEDIR})
+endif()
 
 if(COLLMAP_BUILD_TESTS)
   enable_testing()

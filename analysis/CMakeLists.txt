@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(collmap_analysis
   src/certificate.cpp
+  src/collision_area.cpp
   src/collision_box.cpp
   src/collision_region.cpp
   src/convex_polygon.cpp
@@ -20,6 +21,11 @@ add_library(collmap::analysis ALIAS collmap_analysis)
 set_target_properties(collmap_analysis PROPERTIES EXPORT_NAME analysis OUTPUT_NAME collmap_analysis)
 target_include_directories(collmap_analysis PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# CGAL's exact kernel needs GMP and MPFR at link time, so CGAL::CGAL is exported (and found by
+# collmapConfig.cmake). OMPL is build-only: library_versions.cpp reads its version macros and
+# nothing else, so the library has no undefined OMPL symbol (tests/install/run_install_test.cmake
+# checks this with nm). Code that calls OMPL must export it and find it in collmapConfig.cmake.in.
 target_link_libraries(collmap_analysis PUBLIC collmap::core collmap::paths collmap::shapes
-  PRIVATE CGAL::CGAL collmap_dep::ompl Threads::Threads collmap_warnings)
+  PRIVATE CGAL::CGAL $<BUILD_INTERFACE:collmap_dep::ompl> Threads::Threads
+          $<BUILD_INTERFACE:collmap_warnings>)

@@ -12,5 +12,6 @@ add_library(collmap::core ALIAS collmap_core)
 set_target_properties(collmap_core PROPERTIES EXPORT_NAME core OUTPUT_NAME collmap_core)
 target_include_directories(collmap_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(collmap_core PUBLIC Eigen3::Eigen PRIVATE yaml-cpp collmap_warnings)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(collmap_core PUBLIC Eigen3::Eigen
+  PRIVATE yaml-cpp $<BUILD_INTERFACE:collmap_warnings>)

@@ -14,5 +14,6 @@ add_library(collmap::paths ALIAS collmap_paths)
 set_target_properties(collmap_paths PROPERTIES EXPORT_NAME paths OUTPUT_NAME collmap_paths)
 target_include_directories(collmap_paths PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
-target_link_libraries(collmap_paths PUBLIC collmap::core PRIVATE collmap_warnings)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_link_libraries(collmap_paths PUBLIC collmap::core
+  PRIVATE $<BUILD_INTERFACE:collmap_warnings>)

@@ -12,6 +12,6 @@ add_library(collmap::shapes ALIAS collmap_shapes)
 set_target_properties(collmap_shapes PROPERTIES EXPORT_NAME shapes OUTPUT_NAME collmap_shapes)
 target_include_directories(collmap_shapes PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:include>)
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_link_libraries(collmap_shapes PUBLIC collmap::core
-  PRIVATE collmap_dep::fcl assimp::assimp collmap_warnings)
+  PRIVATE collmap_dep::fcl assimp::assimp $<BUILD_INTERFACE:collmap_warnings>)

@@ -19,3 +19,24 @@ add_subdirectory(paths)
 add_subdirectory(shapes)
 add_subdirectory(analysis)
 add_subdirectory(apps)
+
+# The installed package as a consumer sees it: at test time, install this build into a prefix
+# under the build folder, build tests/install against it and run its app
+# (tests/install/run_install_test.cmake).
+option(COLLMAP_TEST_INSTALL "Test the installed package with the tests/install consumer" ON)
+if(COLLMAP_TEST_INSTALL AND COLLMAP_INSTALL)
+  string(REPLACE ";" "|" _collmap_deps_prefix_path "${CMAKE_PREFIX_PATH}")
+  add_test(NAME collmap.install_consumer
+    COMMAND ${CMAKE_COMMAND}
+      -DCOLLMAP_BUILD_DIR=${PROJECT_BINARY_DIR}
+      -DCOLLMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+      -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/install_test
+      -DCONFIG=$<CONFIG>
+      -DCXX_COMPILER=${CMAKE_CXX_COMPILER}
+      -DGENERATOR=${CMAKE_GENERATOR}
+      -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
+      -DNM=${CMAKE_NM}
+      -DDEPS_PREFIX_PATH=${_collmap_deps_prefix_path}
+      -P ${PROJECT_SOURCE_DIR}/tests/install/run_install_test.cmake)
+  set_tests_properties(collmap.install_consumer PROPERTIES TIMEOUT 300 LABELS install)
+endif()

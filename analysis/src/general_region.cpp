@@ -103,6 +103,36 @@ class SampleSolver {
         continue;
       }
       const double d = clearance(pos);
+      if (d == kNear) {
+        // The hulls of meshes touch. A mesh-mesh distance costs up to ~200 boolean queries (the
+        // shipped TurtleBot3 against the RB-KAIROS frame), so march with boolean queries until
+        // the meshes overlap or the hulls part again: an overlap narrower than the step may be
+        // missed here (see GeneralRegionOptions::interior_step).
+        double a = pos;
+        double b = pos;
+        bool hit = overlaps(pos);
+        if (hit && free_before >= 0.0) a = free_before;
+        while (!hit && a < length_) {
+          b = std::min(length_, a + step_);
+          hit = overlaps(b);
+          if (!hit) {
+            a = b;
+            if (clearance(a) != kNear) break;
+          }
+        }
+        free_before = -1.0;
+        if (!hit) {
+          pos = a;
+          if (pos >= length_) break;
+          continue;
+        }
+        const double lo = b > a ? boundary_from_free(a, b) : b;
+        const double hi = interval_end(b);
+        out.add(lo, hi);
+        pos = hi;
+        if (pos >= length_) break;
+        continue;
+      }
       if (d == 0.0) {
         // Overlap at pos; free just before it (or pos is the start of the path).
         const double lo = free_before >= 0.0 ? boundary_from_free(free_before, pos) : pos;
@@ -185,30 +215,17 @@ class SampleSolver {
     return std::min(e, p1);
   }
 
-  // Exact clearance, recorded as a proof when > 0: for meshes the hulls' distance when they are
-  // apart, else the meshes' own (0 when they touch). Narrow features of a mesh (propeller blades,
-  // thin frames) are found only by distances: boolean queries at intervals would step over them.
+  // Clearance, recorded as a proof when > 0: exact for primitives (0 when they overlap); for
+  // meshes the hulls' distance, or kNear when the hulls touch (the meshes may or may not: boolean
+  // queries decide there).
   double clearance(double s) {
     const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
-    const double d = query_.clearance_bound(high_, low);
+    const double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
     if (d > 0.0) {
       witnesses_.push_back(Witness{s, d, t_});
       return d;
     }
-    return 0.0;
-  }
-
-  // Cheap clearance for the bisections at interval ends: as clearance() for primitives; for
-  // meshes the hulls' distance, or kNear when the hulls touch (boolean queries decide there).
-  double bound(double s) {
-    if (!hulls_) return clearance(s);
-    const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
-    const double d = query_.hull_clearance(high_, low);
-    if (d > 0.0) {
-      witnesses_.push_back(Witness{s, d, t_});
-      return d;
-    }
-    return kNear;
+    return hulls_ ? kNear : 0.0;
   }
 
   bool overlaps(double s) {
@@ -220,7 +237,7 @@ class SampleSolver {
   double boundary_from_free(double a, double b) {
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
-      const double d = bound(m);
+      const double d = clearance(m);
       if (d > 0.0) {
         a = std::min(b, m + std::max(0.0, proven(d)) / kappa_);
       } else if (d == kNear && !overlaps(m)) {
@@ -246,7 +263,7 @@ class SampleSolver {
     double a = inside, b = probe;  // a overlaps, b is free
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
-      const double d = bound(m);
+      const double d = clearance(m);
       if (d > 0.0) {
         b = std::max(a, m - std::max(0.0, proven(d)) / kappa_);
       } else if (d == kNear && !overlaps(m)) {

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 // collmap_bench: the figures the README quotes. Names follow DESIGN.md's Benchmarks section.
+#include <collmap/analysis/collision_area.hpp>
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>
 #include <collmap/shapes/proximity_query.hpp>
@@ -136,5 +137,28 @@ BENCHMARK_CAPTURE(region_mesh, crazyflies_3d, std::string("crazyflies_3d"))
     ->Name("region_mesh/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(region_dense, crazyflies_3d, std::string("crazyflies_3d"))
     ->Name("region_dense/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(1);
+
+namespace {
+
+// The collision and non-collision areas of robots 0 and 1 (CGAL), area_tolerance 1e-3 m.
+void areas(benchmark::State& state, const std::string& name, double dt) {
+  const Scenario s = load(name, dt);
+  const std::vector<analysis::Robot> robots = analysis::make_robots(s);
+  const TimeGrid grid = analysis::scenario_grid(s, robots);
+  std::size_t sums = 0;
+  for (auto _ : state) {
+    auto area = analysis::compute_collision_area(robots[0], robots[1], grid);
+    sums = area.sums;
+    benchmark::DoNotOptimize(area);
+  }
+  state.counters["sums"] = static_cast<double>(sums);
+}
+
+}  // namespace
+
+BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01)
+    ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01)
+    ->Name("areas/mir100_vs_jackal")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

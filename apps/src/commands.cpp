@@ -1,9 +1,13 @@
 // SPDX-License-Identifier: MIT
 #include "commands.hpp"
 
+#include "areas_command.hpp"
 #include "cli.hpp"
+#include "plot_figures.hpp"
 #include "report_json.hpp"
+#include "report_reader.hpp"
 #include "summary.hpp"
+#include "view_page.hpp"
 
 #include <collmap/analysis/library_versions.hpp>
 #include <collmap/analysis/pair_analysis.hpp>
@@ -95,6 +99,7 @@ std::string write_output(const std::string& dir, const std::string& name, const 
 }
 
 void Commands::add_to(CLI::App& app) {
+  add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
   auto* analyze = app.add_subcommand("analyze", "Analyse every pair of a scenario file");
   analyze->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();
@@ -114,6 +119,27 @@ void Commands::add_to(CLI::App& app) {
   velocity->add_option("--pair", pair_, "HIGH,LOW robot names (default: the first two)");
   velocity->add_option("--out", study_out_, "Folder for study.csv and study.json")->capture_default_str();
   velocity->callback([this] { selected_ = [this] { return this->study_velocity(); }; });
+
+  auto* plot = app.add_subcommand(
+      "plot", "Draw a figure of a report (paths, collision map) or of a velocity study as SVG");
+  plot->add_option("input", plot_.input,
+                   "report.json (paths, map), or study.json of `collmap study velocity` (study)")
+      ->required();
+  plot->add_option("--figure", plot_.figure,
+                   "paths: the robots' paths and the translations of the low robot's path; "
+                   "map: the collision map; study: distances against the speed factor")
+      ->check(CLI::IsMember({"paths", "map", "study"}))
+      ->capture_default_str();
+  plot->add_option("--pair", plot_.pair, "HIGH,LOW robot names (default: the report's first pair)");
+  plot->add_option("-o,--output", plot_.output, "The SVG file to write (default: FIGURE.svg)");
+  plot->callback([this] { selected_ = [this] { return this->plot(); }; });
+
+  auto* view = app.add_subcommand(
+      "view", "Write a self-contained HTML page that animates a report and its avoidance results");
+  view->add_option("input", view_.input, "report.json")->required();
+  view->add_option("--pair", view_.pair, "HIGH,LOW robot names shown first (default: the first pair)");
+  view->add_option("-o,--output", view_.output, "The HTML file to write")->capture_default_str();
+  view->callback([this] { selected_ = [this] { return this->view(); }; });
 
   auto* version = app.add_subcommand("version", "Print the versions of collmap and its libraries");
   version->callback([this] { selected_ = [this] { return this->version(); }; });
@@ -139,8 +165,26 @@ int Commands::demo() {
   const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
   const std::string path = write_output(demo_out_, "report.json", report_json(scenario, result));
   write_output(demo_out_, "scenario.yaml", default_scenario_text());
+  // The figures and the viewer are drawn from the report as written, as `plot` and `view` do.
+  const Report report = read_report(path);
+  const std::string paths = write_output(demo_out_, "paths.svg", paths_figure(report, 0));
+  const std::string map = write_output(demo_out_, "map.svg", map_figure(report, 0));
+  const std::string page = write_output(demo_out_, "view.html", view_page(report, 0));
   out_ << "collmap demo: the paper's simulation (Table 1), built in\n\n"
-       << summary_text(scenario, result) << "\nreport: " << path << "\n";
+       << summary_text(scenario, result) << "\nreport: " << path << "\npaths figure: " << paths
+       << "\ncollision map: " << map << "\nviewer: " << page << "\n";
+  return kExitDone;
+}
+
+int Commands::plot() {
+  const std::string path = run_plot(plot_);
+  out_ << "figure: " << path << "\n";
+  return kExitDone;
+}
+
+int Commands::view() {
+  const std::string path = run_view(view_);
+  out_ << "viewer: " << path << "\n";
   return kExitDone;
 }
 

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include "cmd_plot.hpp"
+
 #include <functional>
 #include <iosfwd>
 #include <string>
@@ -26,6 +28,8 @@ class Commands {
  private:
   int analyze();
   int demo();
+  int plot();
+  int view();
   int study_velocity();
   int version();
 
@@ -39,6 +43,8 @@ class Commands {
   bool json_ = false;
   std::string factors_ = "0.5,0.75,1,1.25,1.5";
   std::string pair_;
+  PlotOptions plot_;
+  ViewOptions view_;
 };
 
 /// Writes text to dir/name (creating dir); throws IoError on failure. Returns the path written.

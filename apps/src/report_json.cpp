@@ -110,9 +110,63 @@ json pair_json(const PairAnalysis& p) {
   return j;
 }
 
+json rings_json(const AreaPolygon& p, const Vec2& shift, bool with_holes) {
+  json outer = json::array(), holes = json::array();
+  for (const Vec2& v : p.outer) outer.push_back(vec(v + shift));
+  if (!with_holes) return outer;
+  for (const auto& h : p.holes) {
+    json ring = json::array();
+    for (const Vec2& v : h) ring.push_back(vec(v + shift));
+    holes.push_back(std::move(ring));
+  }
+  return {{"outer", std::move(outer)}, {"holes", std::move(holes)}};
+}
+
+json areas_json(const CollisionArea& a, const Vec2& low_start) {
+  json j;
+  j["frame"] = "translation";
+  j["status"] = a.status == AreaStatus::Computed ? "computed" : "not_planar";
+  if (a.status != AreaStatus::Computed) j["reason"] = a.reason;
+  j["window"] = json::array({a.window[0], a.window[1], a.window[2], a.window[3]});
+  j["tolerance"] = a.tolerance;
+  json collision = json::array(), free = json::array();
+  for (const AreaPolygon& p : a.collision) collision.push_back(rings_json(p, Vec2::Zero(), true));
+  for (const FreeArea& f : a.free) {
+    json item = rings_json(f.polygon, Vec2::Zero(), true);
+    item["passes_first"] = to_string(f.passes_first);
+    item["sample"] = vec(f.sample);
+    item["start_points"] = rings_json(f.polygon, low_start, false);
+    free.push_back(std::move(item));
+  }
+  j["collision"] = std::move(collision);
+  j["free"] = std::move(free);
+  j["collision_size"] = a.collision_size();
+  j["free_size"] = a.free_size();
+  j["optimal_translation"] = vec(a.nearest_free());
+  return j;
+}
+
+json report(const Scenario& scenario, const ScenarioAnalysis& result);
+
 }  // namespace
 
 std::string report_json(const Scenario& scenario, const ScenarioAnalysis& result) {
+  return report(scenario, result).dump(1) + "\n";
+}
+
+std::string report_json(const Scenario& scenario, const ScenarioAnalysis& result,
+                        const std::vector<std::optional<CollisionArea>>& areas,
+                        const std::vector<Vec2>& low_starts) {
+  json j = report(scenario, result);
+  for (std::size_t i = 0; i < areas.size() && i < j["pairs"].size(); ++i) {
+    if (areas[i]) j["pairs"][i]["areas"] = areas_json(*areas[i], low_starts.at(i));
+  }
+  return j.dump(1) + "\n";
+}
+
+namespace {
+
+json report(const Scenario& scenario, const ScenarioAnalysis& result) {
   json j;
   j["schema"] = "collmap.report/1";
   j["scenario"] = scenario.source;
@@ -139,8 +193,10 @@ std::string report_json(const Scenario& scenario, const ScenarioAnalysis& result
   json pairs = json::array();
   for (const PairAnalysis& p : result.pairs) pairs.push_back(pair_json(p));
   j["pairs"] = std::move(pairs);
-  return j.dump(1) + "\n";
+  return j;
 }
+
+}  // namespace
 
 std::string study_json(const Scenario& scenario, const std::string& high, const std::string& low,
                        const std::vector<VelocityStudyRow>& rows) {

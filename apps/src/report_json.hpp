@@ -1,10 +1,12 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <collmap/analysis/collision_area.hpp>
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/analysis/velocity_study.hpp>
 #include <collmap/core/scenario.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -12,6 +14,13 @@ namespace collmap::cli {
 
 /// The report of a scenario analysis as JSON text, schema "collmap.report/1" (DESIGN.md).
 std::string report_json(const Scenario& scenario, const analysis::ScenarioAnalysis& result);
+
+/// The same report with pairs[i].areas from areas[i] (same order as result.pairs; an area of
+/// std::nullopt adds no key); low_starts[i] is pair i's low robot's start (xy, m), for the free
+/// areas' start_points.
+std::string report_json(const Scenario& scenario, const analysis::ScenarioAnalysis& result,
+                        const std::vector<std::optional<analysis::CollisionArea>>& areas,
+                        const std::vector<Vec2>& low_starts);
 
 /// A velocity study as JSON text (schema "collmap.study/1").
 std::string study_json(const Scenario& scenario, const std::string& high, const std::string& low,

@@ -2,11 +2,13 @@
 collmap_add_test_suite(collmap_analysis_tests
   SOURCES
     certificate_test.cpp
+    collision_area_test.cpp
     collision_box_test.cpp
     collision_region_test.cpp
     disc_collision_area_test.cpp
     disc_region_test.cpp
     general_region_test.cpp
+    mesh_scenarios_test.cpp
     pair_analysis_test.cpp
     time_delay_test.cpp
     speed_reduction_test.cpp

@@ -8,6 +8,8 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
@@ -462,6 +464,41 @@ TEST(CliTest, RefusesAnOutputFolderThatIsAFile) {
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_THAT(r.err, StartsWith("collmap: " + blocker + ": cannot create the output folder ("));
   EXPECT_EQ(r.out, "");
+}
+
+}  // namespace
+}  // namespace collmap::cli
+
+namespace collmap::cli {
+namespace {
+
+TEST(CliAreasTest, AreasWritesAValidReportWithCollisionAndFreeAreas) {
+  const TempFolder dir("apps_areas");
+  const std::string out_dir = dir.file("out");
+  const CliRun r = run_collmap({"areas", scenario_file("paper_table1.yaml"), "--out", out_dir});
+  ASSERT_EQ(r.code, kExitDone) << r.err;
+  EXPECT_NE(r.out.find("collision area"), std::string::npos) << r.out;
+  const json report = read_json_file((fs::path(out_dir) / "report.json").string());
+  EXPECT_EQ(schema_errors(report, report_schema()), std::vector<std::string>{});
+  const json& areas = report.at("pairs").at(0).at("areas");
+  EXPECT_EQ(areas.at("frame"), "translation");
+  ASSERT_FALSE(areas.at("collision").empty());
+  EXPECT_EQ(areas.at("free").size(), 2u);  // the paper's areas B and C
+  // The area's optimal translation agrees with the exact disc search (0.565 m) within the
+  // area tolerance.
+  const json& v = areas.at("optimal_translation");
+  const double d = std::hypot(v.at(0).get<double>(), v.at(1).get<double>());
+  const double exact = report.at("pairs").at(0).at("avoidance").at("optimal_translation").at(
+      "distance").get<double>();
+  EXPECT_NEAR(d, exact, 1e-3);
+}
+
+TEST(CliAreasTest, AreasRefusesABadWindow) {
+  const TempFolder dir("apps_areas_bad");
+  const CliRun r = run_collmap({"areas", scenario_file("paper_table1.yaml"), "--window", "1,2,3",
+                                "--out", dir.file("out")});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_NE(r.err.find("--window"), std::string::npos) << r.err;
 }
 
 }  // namespace

@@ -219,7 +219,7 @@ TEST(ReportSchemaTest, AcceptsNullWhereAValueMayNotExistAndKeysAddedLater) {
   pair["avoidance"]["optimal_translation"]["vector"] = nullptr;
   pair["avoidance"]["optimal_translation"]["distance"] = nullptr;
   pair["region"]["samples"] = json::array();
-  pair["areas"] = {{"frame", "translation"}};  // a later key
+  pair["polygons_of_the_future"] = {{"frame", "translation"}};  // a key added later
   report["generator"] = "a future writer";
   EXPECT_EQ(schema_errors(report, schema()), std::vector<std::string>{});
 }

@@ -1,0 +1,603 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/collision_area.hpp>
+
+#include <collmap/core/error.hpp>
+#include <collmap/paths/trajectory.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <iterator>
+#include <limits>
+#include <sstream>
+
+// CGAL stays in this translation unit: exact boolean operations (Polygon_set_2) and the convex
+// decomposition of non-convex footprints. Only convex sums are formed, by hand, so no
+// minkowski_sum_2 is instantiated (it costs ~24 s of compile time).
+// Exact numbers from Boost.Multiprecision instead of GMP/MPFR, so that the installed static
+// library needs no GMP or MPFR symbol (tests/install/run_install_test.cmake checks this).
+#ifndef CGAL_DISABLE_GMP
+#define CGAL_DISABLE_GMP 1
+#endif
+#ifndef CGAL_NO_MPFR
+#define CGAL_NO_MPFR 1
+#endif
+#undef CGAL_USE_GMPXX  // set by the CGAL::CGAL target
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wshadow"
+#pragma GCC diagnostic ignored "-Wconversion"
+#pragma GCC diagnostic ignored "-Wsign-conversion"
+#pragma GCC diagnostic ignored "-Wold-style-cast"
+#pragma GCC diagnostic ignored "-Wuseless-cast"
+#pragma GCC diagnostic ignored "-Wnull-dereference"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#pragma GCC diagnostic ignored "-Wunused-parameter"
+#include <CGAL/Exact_predicates_exact_constructions_kernel.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Polygon_2.h>
+#include <CGAL/Polygon_set_2.h>
+#include <CGAL/Polygon_vertical_decomposition_2.h>
+#include <CGAL/Polygon_with_holes_2.h>
+#include <CGAL/convex_hull_2.h>
+#pragma GCC diagnostic pop
+
+namespace collmap::analysis {
+
+namespace {
+
+using Epeck = CGAL::Exact_predicates_exact_constructions_kernel;
+using Epick = CGAL::Exact_predicates_inexact_constructions_kernel;
+using ExactPolygon = CGAL::Polygon_2<Epeck>;
+using ExactPolygonWithHoles = CGAL::Polygon_with_holes_2<Epeck>;
+using ExactSet = CGAL::Polygon_set_2<Epeck>;
+using Ring = std::vector<Vec2>;
+
+double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
+
+// Counter-clockwise convex hull of points, collinear points dropped; exact predicates.
+Ring convex_hull(const std::vector<Vec2>& points) {
+  std::vector<Epick::Point_2> in;
+  in.reserve(points.size());
+  for (const Vec2& p : points) in.emplace_back(p.x(), p.y());
+  std::vector<Epick::Point_2> out;
+  CGAL::convex_hull_2(in.begin(), in.end(), std::back_inserter(out));
+  Ring ring;
+  ring.reserve(out.size());
+  for (const auto& p : out) ring.emplace_back(p.x(), p.y());
+  return ring;
+}
+
+// a (+) b for convex a and b: the hull of all vertex sums.
+Ring convex_sum(const Ring& a, const Ring& b) {
+  std::vector<Vec2> sums;
+  sums.reserve(a.size() * b.size());
+  for (const Vec2& p : a) {
+    for (const Vec2& q : b) sums.push_back(p + q);
+  }
+  return convex_hull(sums);
+}
+
+Ring rotated(const Ring& ring, double yaw, double sign) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Ring out;
+  out.reserve(ring.size());
+  for (const Vec2& p : ring) out.emplace_back(sign * (c * p.x() - s * p.y()), sign * (s * p.x() + c * p.y()));
+  return out;
+}
+
+Ring to_ring(const ExactPolygon& polygon) {
+  Ring out;
+  out.reserve(polygon.size());
+  for (auto v = polygon.vertices_begin(); v != polygon.vertices_end(); ++v) {
+    out.emplace_back(CGAL::to_double(v->x()), CGAL::to_double(v->y()));
+  }
+  return out;
+}
+
+ExactPolygon to_exact(const Ring& ring) {
+  ExactPolygon out;
+  for (const Vec2& p : ring) out.push_back(Epeck::Point_2(p.x(), p.y()));
+  return out;
+}
+
+std::vector<AreaPolygon> to_polygons(const ExactSet& set) {
+  std::vector<ExactPolygonWithHoles> pwh;
+  set.polygons_with_holes(std::back_inserter(pwh));
+  std::vector<AreaPolygon> out;
+  out.reserve(pwh.size());
+  for (const ExactPolygonWithHoles& p : pwh) {
+    AreaPolygon a;
+    a.outer = to_ring(p.outer_boundary());
+    for (auto h = p.holes_begin(); h != p.holes_end(); ++h) a.holes.push_back(to_ring(*h));
+    out.push_back(std::move(a));
+  }
+  return out;
+}
+
+// A body's footprint in its frame: a circle (radius > 0, pieces = {the origin}) or convex pieces.
+struct Footprint {
+  double radius = 0.0;
+  std::vector<Ring> pieces;
+};
+
+bool is_round(const Robot& r) {
+  if (r.disc) return true;
+  const ShapeSpec::Type t = r.body.type();
+  return t == ShapeSpec::Type::Disc || t == ShapeSpec::Type::Cylinder ||
+         t == ShapeSpec::Type::Sphere || t == ShapeSpec::Type::Capsule;
+}
+
+// Union of the mesh's projected triangles, cut into convex pieces.
+std::vector<Ring> projected_mesh_pieces(const shapes::TriangleMesh& mesh) {
+  std::vector<ExactPolygon> triangles;
+  for (const auto& t : mesh.triangles) {
+    Ring tri;
+    for (int i : t) {
+      const Vec3& v = mesh.vertices[static_cast<std::size_t>(i)];
+      tri.emplace_back(v.x(), v.y());
+    }
+    const double twice_area = cross(tri[1] - tri[0], tri[2] - tri[0]);
+    if (std::abs(twice_area) < 1e-14) continue;  // a vertical wall: no area of its own
+    ExactPolygon p = to_exact(tri);
+    if (p.orientation() == CGAL::ZERO) continue;
+    if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+    triangles.push_back(std::move(p));
+  }
+  ExactSet set;
+  set.join(triangles.begin(), triangles.end());
+  std::vector<ExactPolygonWithHoles> pwh;
+  set.polygons_with_holes(std::back_inserter(pwh));
+  std::vector<Ring> out;
+  CGAL::Polygon_vertical_decomposition_2<Epeck> decompose;
+  for (const ExactPolygonWithHoles& p : pwh) {
+    std::vector<ExactPolygon> convex;
+    decompose(p, std::back_inserter(convex));
+    for (const ExactPolygon& c : convex) {
+      Ring r = convex_hull(to_ring(c));  // drops vertices that rounding made collinear
+      if (r.size() >= 3) out.push_back(std::move(r));
+    }
+  }
+  return out;
+}
+
+Footprint footprint_of(const Robot& r, FootprintModel model) {
+  Footprint f;
+  if (is_round(r)) {
+    f.radius = r.disc ? r.disc->radius : r.body.radius_about_z();
+    f.pieces = {Ring{Vec2::Zero()}};
+    return f;
+  }
+  if (model == FootprintModel::MeshProjection && !r.body.mesh().triangles.empty()) {
+    f.pieces = projected_mesh_pieces(r.body.mesh());
+  }
+  if (f.pieces.empty()) f.pieces = {r.body.footprint_hull()};
+  return f;
+}
+
+// The regular n-gon circumscribing the circle of radius r whose distance to the circle,
+// r (1 / cos(pi / n) - 1), is at most gap; returns that distance in *used.
+Ring circumscribed_polygon(double r, double gap, double* used) {
+  int n = 8;
+  while (r * (1.0 / std::cos(M_PI / n) - 1.0) > gap && n < (1 << 20)) n = n * 5 / 4 + 1;
+  const double rv = r / std::cos(M_PI / n);  // vertex radius: the edges touch the circle
+  Ring out;
+  for (int i = 0; i < n; ++i) {
+    const double a = 2.0 * M_PI * i / n;
+    out.emplace_back(rv * std::cos(a), rv * std::sin(a));
+  }
+  *used = rv - r;
+  return out;
+}
+
+// One kept sample: relative offset, yaws and the robots' xy positions.
+struct Sample {
+  Vec2 c, ph, pl;
+  double yaw_h = 0.0, yaw_l = 0.0;
+  bool meets = true;
+};
+
+// How far S (+) [0, d] reaches beyond S u (S + d), per unit |d| / 2, for convex pieces S: the
+// notch between the copies at a vertex with exterior angle theta is (|d| / 2) tan(theta / 2) deep
+// at most, and never more than |d| / 2 from a copy. The largest over all vertices, capped at 1.
+double notch_factor(const std::vector<Ring>& pieces) {
+  double f = 0.0;
+  for (const Ring& r : pieces) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Vec2 a = r[i] - r[(i + r.size() - 1) % r.size()];
+      const Vec2 b = r[(i + 1) % r.size()] - r[i];
+      const double theta = std::atan2(std::abs(cross(a, b)), a.dot(b));
+      f = std::max(f, theta >= 0.5 * M_PI ? 1.0 : std::tan(0.5 * theta));
+    }
+  }
+  return std::min(f, 1.0);
+}
+
+// A bound on how far S (+) conv(c[a..b]) reaches beyond the union of the S + c_i: with w the
+// largest distance of a c_i from the line c_a c_b and g the largest gap between their sorted
+// projections on it, the hull lies within w of the projected centers' segment, those within w of
+// the c_i, and the sweep along the line within notch(g) of the copies: notch(g) + 2 w, where
+// notch(g) = factor g / 2 for polygons and sqrt(R^2 + g^2 / 4) - R for a circle of radius R
+// (radius > 0: S is that circle's circumscribed polygon, already within the circle's budget).
+double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b, double factor,
+                   double radius) {
+  const Vec2 base = s[a].c;
+  const Vec2 axis = s[b].c - base;
+  const double len = axis.norm();
+  if (len < 1e-15) {
+    double w = 0.0;
+    for (std::size_t i = a; i <= b; ++i) w = std::max(w, (s[i].c - base).norm());
+    return 2.0 * w;
+  }
+  const Vec2 u = axis / len;
+  double w = 0.0;
+  std::vector<double> t;
+  t.reserve(b - a + 1);
+  for (std::size_t i = a; i <= b; ++i) {
+    const Vec2 d = s[i].c - base;
+    w = std::max(w, std::abs(cross(u, d)));
+    t.push_back(d.dot(u));
+  }
+  std::sort(t.begin(), t.end());
+  double gap = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) gap = std::max(gap, t[i] - t[i - 1]);
+  double notch = factor * 0.5 * gap;
+  if (radius > 0.0) notch = std::min(notch, std::sqrt(radius * radius + 0.25 * gap * gap) - radius);
+  return notch + 2.0 * w;
+}
+
+// A point strictly inside a polygon with holes: the middle of the widest inside stretch of a
+// horizontal line through it that avoids the vertices.
+std::optional<Vec2> interior_point(const AreaPolygon& p) {
+  std::vector<const Ring*> rings{&p.outer};
+  for (const Ring& h : p.holes) rings.push_back(&h);
+  std::vector<double> ys;
+  for (const Ring* r : rings) {
+    for (const Vec2& v : *r) ys.push_back(v.y());
+  }
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+  if (ys.size() < 2) return std::nullopt;
+  // Try the lines halfway between the neighbouring vertex heights with the widest gaps first.
+  std::vector<std::size_t> order(ys.size() - 1);
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return ys[a + 1] - ys[a] > ys[b + 1] - ys[b]; });
+  double best_width = 0.0;
+  Vec2 best = Vec2::Zero();
+  for (std::size_t n = 0; n < std::min<std::size_t>(order.size(), 16); ++n) {
+    const double y = 0.5 * (ys[order[n]] + ys[order[n] + 1]);
+    std::vector<double> xs;
+    for (const Ring* r : rings) {
+      for (std::size_t i = 0; i < r->size(); ++i) {
+        const Vec2& a = (*r)[i];
+        const Vec2& b = (*r)[(i + 1) % r->size()];
+        if ((a.y() < y) != (b.y() < y)) xs.push_back(a.x() + (y - a.y()) / (b.y() - a.y()) * (b.x() - a.x()));
+      }
+    }
+    std::sort(xs.begin(), xs.end());
+    for (std::size_t i = 0; i + 1 < xs.size(); i += 2) {
+      if (xs[i + 1] - xs[i] > best_width) {
+        best_width = xs[i + 1] - xs[i];
+        best = Vec2(0.5 * (xs[i] + xs[i + 1]), y);
+      }
+    }
+  }
+  if (best_width <= 0.0) return std::nullopt;
+  return best;
+}
+
+PassOrder pass_order(const std::vector<Sample>& s, const Vec2& delta) {
+  double best = std::numeric_limits<double>::infinity();
+  PassOrder out = PassOrder::Undecided;
+  for (std::size_t i = 0; i + 1 < s.size(); ++i) {
+    const Vec2 dh = s[i + 1].ph - s[i].ph, dl = s[i + 1].pl - s[i].pl;
+    const double nh = dh.norm(), nl = dl.norm();
+    if (nh < 1e-12 || nl < 1e-12) continue;
+    const Vec2 uh = dh / nh, ul = dl / nl;
+    if (std::abs(cross(uh, ul)) < 0.05) continue;
+    const Vec2 a = s[i].c, tau = s[i + 1].c - a;
+    const double len2 = tau.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((delta - a).dot(tau) / len2, 0.0, 1.0) : 0.0;
+    const double dist = (delta - (a + t * tau)).norm();
+    if (dist >= best) continue;
+    best = dist;
+    const double side = cross(tau, delta - a) * cross(tau, uh + ul);
+    out = side > 0.0 ? PassOrder::Low : side < 0.0 ? PassOrder::High : PassOrder::Undecided;
+  }
+  return out;
+}
+
+// A thin rectangle of half-width h along the ray from p in unit direction u, length len.
+ExactPolygon strip(const Vec2& p, const Vec2& u, double len, double h) {
+  const Vec2 n(-u.y(), u.x());
+  return to_exact({p - h * n, p + len * u - h * n, p + len * u + h * n, p + h * n});
+}
+
+bool ring_contains(const Ring& r, const Vec2& p, bool* on_boundary) {
+  bool inside = false;
+  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
+    const Vec2& a = r[i];
+    const Vec2& b = r[j];
+    // On the edge (within rounding of the coordinates)?
+    const Vec2 ab = b - a;
+    const double l2 = ab.squaredNorm();
+    const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
+    if ((p - (a + t * ab)).norm() <= 1e-12) *on_boundary = true;
+    if ((a.y() > p.y()) != (b.y() > p.y()) &&
+        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
+      inside = !inside;
+    }
+  }
+  return inside;
+}
+
+double ring_area(const Ring& r) {
+  double a = 0.0;
+  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) a += cross(r[j], r[i]);
+  return 0.5 * a;
+}
+
+template <class F>
+void for_each_edge(const std::vector<AreaPolygon>& polygons, F&& f) {
+  for (const AreaPolygon& p : polygons) {
+    auto ring = [&](const Ring& r) {
+      for (std::size_t i = 0; i < r.size(); ++i) f(r[i], r[(i + 1) % r.size()]);
+    };
+    ring(p.outer);
+    for (const Ring& h : p.holes) ring(h);
+  }
+}
+
+}  // namespace
+
+const char* to_string(PassOrder order) {
+  switch (order) {
+    case PassOrder::High: return "high";
+    case PassOrder::Low: return "low";
+    case PassOrder::Undecided: break;
+  }
+  return "undecided";
+}
+
+double AreaPolygon::size() const {
+  double a = ring_area(outer);
+  for (const Ring& h : holes) a += ring_area(h);  // clockwise: negative
+  return a;
+}
+
+bool AreaPolygon::contains(const Vec2& p) const {
+  bool boundary = false;
+  if (!ring_contains(outer, p, &boundary)) return boundary;
+  for (const Ring& h : holes) {
+    bool hole_boundary = false;
+    if (ring_contains(h, p, &hole_boundary) && !hole_boundary) return false;
+    if (hole_boundary) return true;
+  }
+  return true;
+}
+
+bool CollisionArea::contains(const Vec2& delta) const {
+  return std::any_of(collision.begin(), collision.end(),
+                     [&](const AreaPolygon& p) { return p.contains(delta); });
+}
+
+double CollisionArea::collision_size() const {
+  double a = 0.0;
+  for (const AreaPolygon& p : collision) a += p.size();
+  return a;
+}
+
+double CollisionArea::free_size() const {
+  double a = 0.0;
+  for (const FreeArea& f : free) a += f.polygon.size();
+  return a;
+}
+
+std::optional<double> CollisionArea::ray_exit(const Vec2& direction, double max_distance) const {
+  if (!contains(Vec2::Zero())) return 0.0;
+  // Crossings of the ray with every edge, in order; the first one past which the ray is free.
+  std::vector<double> ts;
+  for_each_edge(collision, [&](const Vec2& a, const Vec2& b) {
+    const Vec2 e = b - a;
+    const double den = cross(direction, e);
+    if (std::abs(den) < 1e-300) return;
+    const double t = cross(a, e) / den;       // along the ray
+    const double u = cross(a, direction) / den;  // along the edge
+    if (t >= 0.0 && u >= -1e-12 && u <= 1.0 + 1e-12) ts.push_back(t);
+  });
+  std::sort(ts.begin(), ts.end());
+  for (std::size_t i = 0; i < ts.size(); ++i) {
+    if (ts[i] > max_distance) break;
+    const double next = i + 1 < ts.size() ? ts[i + 1] : ts[i] + 1.0;
+    if (next - ts[i] < 1e-12) continue;
+    if (!contains((0.5 * (ts[i] + next)) * direction)) return ts[i] + 1e-9;
+  }
+  return std::nullopt;
+}
+
+Vec2 CollisionArea::nearest_free() const {
+  if (!contains(Vec2::Zero())) return Vec2::Zero();
+  double best = std::numeric_limits<double>::infinity();
+  Vec2 out = Vec2::Zero();
+  for_each_edge(collision, [&](const Vec2& a, const Vec2& b) {
+    const Vec2 e = b - a;
+    const double l2 = e.squaredNorm();
+    const double t = l2 > 0.0 ? std::clamp(-a.dot(e) / l2, 0.0, 1.0) : 0.0;
+    const Vec2 q = a + t * e;
+    if (q.norm() < best) {
+      best = q.norm();
+      out = q;
+    }
+  });
+  return best > 0.0 ? Vec2(out * (1.0 + 1e-9 / best)) : out;
+}
+
+CollisionArea compute_collision_area(const Robot& high, const Robot& low, const TimeGrid& grid,
+                                     const AreaOptions& options) {
+  const double tol = options.area_tolerance;
+  if (!std::isfinite(tol) || tol <= 0.0) {
+    std::ostringstream os;
+    os << "area_tolerance: expected a finite number > 0, got " << tol;
+    throw InvalidInput(os.str());
+  }
+  if (options.window) {
+    const auto& w = *options.window;
+    if (!(w[0] < w[2]) || !(w[1] < w[3])) {
+      std::ostringstream os;
+      os << "window: expected xmin < xmax and ymin < ymax, got [" << w[0] << ", " << w[1] << ", "
+         << w[2] << ", " << w[3] << "]";
+      throw InvalidInput(os.str());
+    }
+  }
+  CollisionArea out;
+  out.tolerance = tol;
+
+  // Sample the poses; keep the samples whose relative pose changed.
+  const paths::Trajectory th = high.trajectory(), tl = low.trajectory();
+  const shapes::Bounds bh = high.body.local_bounds(), bl = low.body.local_bounds();
+  std::vector<Sample> samples;
+  double z_h = 0.0, z_l = 0.0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const double t = grid.time(k);
+    const paths::Pose ph = th.pose(t), pl = tl.pose(t);
+    if (k == 0) {
+      z_h = ph.position.z();
+      z_l = pl.position.z();
+    } else if (ph.position.z() != z_h || pl.position.z() != z_l) {
+      out.status = AreaStatus::NotPlanar;
+      std::ostringstream os;
+      os << "the pair is not planar: " << (ph.position.z() != z_h ? high.name : low.name)
+         << " changes height (z) at t = " << t
+         << " s; the translation plane's footprint model needs constant heights";
+      out.reason = os.str();
+      return out;
+    }
+    Sample s;
+    s.ph = ph.position.head<2>();
+    s.pl = pl.position.head<2>();
+    s.c = s.ph - s.pl;
+    s.yaw_h = ph.yaw;
+    s.yaw_l = pl.yaw;
+    s.meets = ph.position.z() + bh.min.z() <= pl.position.z() + bl.max.z() &&
+              pl.position.z() + bl.min.z() <= ph.position.z() + bh.max.z();
+    if (!samples.empty()) {
+      const Sample& b = samples.back();
+      if (b.ph == s.ph && b.pl == s.pl && b.yaw_h == s.yaw_h && b.yaw_l == s.yaw_l) continue;
+    }
+    samples.push_back(s);
+  }
+
+  // The relative shape S(yaw_h, yaw_l) = R_h F_H (+) (-R_l F_L) (+) circle polygon, as pieces.
+  const Footprint fh = footprint_of(high, options.footprint);
+  const Footprint fl = footprint_of(low, options.footprint);
+  const double radius = fh.radius + fl.radius;
+  double circle_error = 0.0;
+  const Ring circle = radius > 0.0 ? circumscribed_polygon(radius, 0.5 * tol, &circle_error) : Ring{};
+  const double chain_budget = tol - circle_error;
+  auto shape = [&](double yaw_h, double yaw_l) {
+    std::vector<Ring> pieces;
+    for (const Ring& p : fh.pieces) {
+      const Ring a = rotated(p, yaw_h, 1.0);
+      for (const Ring& q : fl.pieces) {
+        Ring s = convex_sum(a, rotated(q, yaw_l, -1.0));
+        if (!circle.empty()) s = convex_sum(s, circle);
+        if (s.size() >= 3) pieces.push_back(std::move(s));
+      }
+    }
+    return pieces;
+  };
+
+  // Runs of consecutive meeting samples with the same yaws, merged while the hull of their
+  // offsets stays within the budget of their union.
+  const bool pure_circle = fh.radius > 0.0 && fl.radius > 0.0;
+  std::vector<ExactPolygon> sums;
+  std::vector<Ring> cached;
+  double factor = 1.0;
+  double cached_h = std::numeric_limits<double>::quiet_NaN(), cached_l = cached_h;
+  for (std::size_t a = 0; a < samples.size();) {
+    if (!samples[a].meets) {
+      ++a;
+      continue;
+    }
+    if (!(samples[a].yaw_h == cached_h && samples[a].yaw_l == cached_l)) {
+      cached = shape(samples[a].yaw_h, samples[a].yaw_l);
+      factor = notch_factor(cached);
+      cached_h = samples[a].yaw_h;
+      cached_l = samples[a].yaw_l;
+    }
+    std::size_t b = a;
+    while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets &&
+           samples[b + 1].yaw_h == samples[a].yaw_h && samples[b + 1].yaw_l == samples[a].yaw_l &&
+           chain_error(samples, a, b + 1, factor, pure_circle ? radius : 0.0) <= chain_budget) {
+      ++b;
+    }
+    std::vector<Vec2> offsets;
+    for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
+    const Ring hull = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
+    for (const Ring& piece : cached) {
+      const Ring s = convex_sum(piece, hull.empty() ? Ring{offsets.front()} : hull);
+      if (s.size() >= 3) sums.push_back(to_exact(s));
+    }
+    a = b + 1;
+  }
+  out.sums = sums.size();
+  ExactSet area;
+  area.join(sums.begin(), sums.end());
+  out.collision = to_polygons(area);
+  if (!options.free_areas) return out;
+
+  // The window and the free areas.
+  if (options.window) {
+    out.window = *options.window;
+  } else {
+    double x0 = std::numeric_limits<double>::infinity(), y0 = x0, x1 = -x0, y1 = -x0;
+    auto grow = [&](const Vec2& p) {
+      x0 = std::min(x0, p.x());
+      y0 = std::min(y0, p.y());
+      x1 = std::max(x1, p.x());
+      y1 = std::max(y1, p.y());
+    };
+    for (const AreaPolygon& p : out.collision) {
+      for (const Vec2& v : p.outer) grow(v);
+    }
+    if (out.collision.empty()) {
+      for (const Sample& s : samples) grow(s.c);
+    }
+    out.window = {x0 - 1.0, y0 - 1.0, x1 + 1.0, y1 + 1.0};
+  }
+  const auto& w = out.window;
+  ExactSet free_set(to_exact({Vec2(w[0], w[1]), Vec2(w[2], w[1]), Vec2(w[2], w[3]), Vec2(w[0], w[3])}));
+  free_set.difference(area);
+  // Cut along the rays that extend the offset curve beyond its first and last points.
+  const double reach = 2.0 * std::hypot(w[2] - w[0], w[3] - w[1]) +
+                       (samples.empty() ? 0.0 : samples.front().c.norm() + samples.back().c.norm());
+  std::vector<ExactPolygon> cuts;
+  for (int end = 0; end < 2 && samples.size() >= 2; ++end) {
+    const Vec2 tip = end == 0 ? samples.front().c : samples.back().c;
+    for (std::size_t i = 1; i < samples.size(); ++i) {
+      const Vec2 next = end == 0 ? samples[i].c : samples[samples.size() - 1 - i].c;
+      const Vec2 d = tip - next;
+      if (d.norm() > 1e-9) {
+        cuts.push_back(strip(tip, d / d.norm(), reach, 1e-6));
+        break;
+      }
+    }
+  }
+  if (!cuts.empty()) {
+    ExactSet cut_set;
+    cut_set.join(cuts.begin(), cuts.end());
+    free_set.difference(cut_set);
+  }
+  for (AreaPolygon& p : to_polygons(free_set)) {
+    FreeArea f;
+    const std::optional<Vec2> inside = interior_point(p);
+    if (inside) {
+      f.sample = *inside;
+      f.passes_first = pass_order(samples, *inside);
+    }
+    f.polygon = std::move(p);
+    out.free.push_back(std::move(f));
+  }
+  return out;
+}
+
+}  // namespace collmap::analysis

@@ -1,0 +1,124 @@
+// SPDX-License-Identifier: MIT
+#include "areas_command.hpp"
+
+#include "cli.hpp"
+#include "commands.hpp"
+#include "report_json.hpp"
+
+#include <collmap/analysis/collision_area.hpp>
+#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/core/error.hpp>
+#include <collmap/core/scenario.hpp>
+
+#include <CLI/CLI.hpp>
+
+#include <array>
+#include <cmath>
+#include <memory>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+namespace collmap::cli {
+namespace {
+
+struct AreasOptions {
+  std::string scenario;
+  std::string window;
+  double tolerance = 1e-3;
+  std::string out = "collmap-out";
+};
+
+// "xmin,ymin,xmax,ymax" -> the four numbers.
+std::array<double, 4> parse_window(const std::string& text) {
+  std::array<double, 4> w{};
+  std::size_t begin = 0;
+  for (std::size_t i = 0; i < 4; ++i) {
+    const std::size_t comma = i < 3 ? text.find(',', begin) : text.size();
+    bool ok = comma != std::string::npos;
+    if (ok) {
+      const std::string item = text.substr(begin, comma - begin);
+      std::size_t used = 0;
+      try {
+        w[i] = std::stod(item, &used);
+      } catch (const std::exception&) {
+        used = 0;
+      }
+      ok = used != 0 && used == item.size() && std::isfinite(w[i]);
+      begin = comma + 1;
+    }
+    if (!ok) {
+      throw InvalidInput("--window: expected xmin,ymin,xmax,ymax (four numbers), got '" + text + "'");
+    }
+  }
+  if (!(w[0] < w[2]) || !(w[1] < w[3])) {
+    throw InvalidInput("--window: expected xmin < xmax and ymin < ymax, got '" + text + "'");
+  }
+  return w;
+}
+
+int run_areas(const AreasOptions& o, std::ostream& out) {
+  if (!std::isfinite(o.tolerance) || o.tolerance <= 0.0) {
+    throw InvalidInput("--tolerance: expected a number > 0, got " + std::to_string(o.tolerance));
+  }
+  analysis::AreaOptions options;
+  options.area_tolerance = o.tolerance;
+  if (!o.window.empty()) options.window = parse_window(o.window);
+
+  const Scenario scenario = read_scenario(o.scenario);
+  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  const TimeGrid grid = analysis::scenario_grid(scenario, robots);
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+
+  std::vector<std::optional<analysis::CollisionArea>> areas;
+  std::vector<Vec2> starts;
+  for (const analysis::PairAnalysis& p : result.pairs) {
+    areas.push_back(analysis::compute_collision_area(robots[p.high], robots[p.low], grid, options));
+    const Vec3 s = robots[p.low].path->point(0.0);
+    starts.emplace_back(s.x(), s.y());
+    const analysis::CollisionArea& a = *areas.back();
+    out << p.high_name << " vs " << p.low_name << ": ";
+    if (a.status != analysis::AreaStatus::Computed) {
+      out << "no areas (" << a.reason << ")\n";
+      continue;
+    }
+    const Vec2 best = a.nearest_free();
+    out << "collision area " << a.collision_size() << " m^2 in " << a.collision.size()
+        << " component(s); free " << a.free_size() << " m^2 in " << a.free.size()
+        << " component(s) within [" << a.window[0] << ", " << a.window[1] << ", " << a.window[2]
+        << ", " << a.window[3] << "]";
+    for (const analysis::FreeArea& f : a.free) {
+      out << (&f == &a.free.front() ? " (" : ", ") << f.polygon.size() << " m^2 "
+          << analysis::to_string(f.passes_first) << " first";
+    }
+    out << (a.free.empty() ? "" : ")") << "; optimal translation [" << best.x() << ", "
+        << best.y() << "] (" << best.norm() << " m)\n";
+  }
+  const std::string path =
+      write_output(o.out, "report.json", report_json(scenario, result, areas, starts));
+  out << "wrote " << path << "\n";
+  return kExitDone;
+}
+
+}  // namespace
+
+void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> select,
+                       std::ostream& out) {
+  auto options = std::make_shared<AreasOptions>();
+  auto* areas = app.add_subcommand(
+      "areas", "Collision and non-collision areas of every pair in the translation plane");
+  areas->add_option("scenario", options->scenario, "Scenario file (YAML, collmap: 1)")->required();
+  areas->add_option("--window", options->window,
+                    "xmin,ymin,xmax,ymax of the non-collision areas, m (default: the collision "
+                    "area's bounding box grown by 1 m)");
+  areas->add_option("--tolerance", options->tolerance,
+                    "Distance (m) within which the polygons approximate the collision area")
+      ->capture_default_str();
+  areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
+  areas->callback([options, select, &out] {
+    select([options, &out] { return run_areas(*options, out); });
+  });
+}
+
+}  // namespace collmap::cli

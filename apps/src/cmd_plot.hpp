@@ -1,0 +1,34 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+namespace collmap::cli {
+
+/// Options of `collmap plot`.
+struct PlotOptions {
+  std::string input;            //!< report.json, or study.json for the study figure
+  std::string figure = "paths"; //!< "paths", "map" or "study"
+  std::string pair;             //!< "HIGH,LOW"; "" = the report's first pair
+  std::string output;           //!< the SVG file; "" = "<figure>.svg"
+};
+
+/// Runs `collmap plot`: reads the input, draws the figure and writes it. Returns the path written.
+/// Throws IoError when a file cannot be read or written and InvalidInput for bad input.
+std::string run_plot(const PlotOptions& options);
+
+/// Options of `collmap view`.
+struct ViewOptions {
+  std::string input;               //!< report.json
+  std::string pair;                //!< "HIGH,LOW" shown first; "" = the report's first pair
+  std::string output = "view.html"; //!< the HTML file
+};
+
+/// Runs `collmap view`: writes the self-contained viewer page of a report. Returns the path
+/// written. Throws as run_plot.
+std::string run_view(const ViewOptions& options);
+
+/// Writes text to the file path, creating its folder; throws IoError on failure.
+void write_text_file(const std::string& path, const std::string& text);
+
+}  // namespace collmap::cli

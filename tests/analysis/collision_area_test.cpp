@@ -1,0 +1,403 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/collision_area.hpp>
+
+#include <gtest/gtest.h>
+
+#include <collmap/analysis/disc_collision_area.hpp>
+#include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/general_region.hpp>
+#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/core/error.hpp>
+#include <collmap/core/scenario.hpp>
+#include <collmap/paths/translated_path.hpp>
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "support/temp_folder.hpp"
+
+namespace collmap::analysis {
+namespace {
+
+struct Built {
+  std::vector<Robot> robots;
+  TimeGrid grid;
+};
+
+Built build(const Scenario& s) {
+  std::vector<Robot> robots = make_robots(s);
+  const TimeGrid grid = scenario_grid(s, robots);
+  return Built{std::move(robots), grid};
+}
+
+Built build_file(const std::string& name) {
+  return build(read_scenario(std::string(COLLMAP_DATA_DIR) + "/scenarios/" + name));
+}
+
+AreaOptions with_tolerance(double tol) {
+  AreaOptions o;
+  o.area_tolerance = tol;
+  return o;
+}
+
+// Distance from p to the boundary of the collision polygons, m.
+double boundary_distance(const CollisionArea& a, const Vec2& p) {
+  double best = std::numeric_limits<double>::infinity();
+  auto ring = [&](const std::vector<Vec2>& r) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Vec2 e = r[(i + 1) % r.size()] - r[i];
+      const double t = std::clamp((p - r[i]).dot(e) / e.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (p - (r[i] + t * e)).norm());
+    }
+  };
+  for (const AreaPolygon& poly : a.collision) {
+    ring(poly.outer);
+    for (const auto& h : poly.holes) ring(h);
+  }
+  return best;
+}
+
+// The disc centers c_k = p_H(t_k) - p_L(t_k) on the grid.
+std::vector<Vec2> centers(const Built& b) {
+  const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
+  std::vector<Vec2> out;
+  for (std::size_t k = 0; k < b.grid.size(); ++k) {
+    const Vec3 d = th.position(b.grid.time(k)) - tl.position(b.grid.time(k));
+    out.emplace_back(d.x(), d.y());
+  }
+  return out;
+}
+
+// Region-based test: the low path translated by delta, its region and TLVSTC.
+bool disc_pair_collides(const Built& b, const Vec2& delta) {
+  const Robot& h = b.robots[0];
+  const Robot& l = b.robots[1];
+  const paths::PathPtr moved = paths::translate(l.path, Vec3(delta.x(), delta.y(), 0.0));
+  const CollisionRegion r = build_disc_region(h.trajectory(), *h.disc, *moved, *l.disc, b.grid);
+  return collides(r, *l.profile);
+}
+
+void expect_rings_oriented(const CollisionArea& a) {
+  auto signed_area = [](const std::vector<Vec2>& r) {
+    double s = 0.0;
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Vec2& p = r[i];
+      const Vec2& q = r[(i + 1) % r.size()];
+      s += p.x() * q.y() - p.y() * q.x();
+    }
+    return 0.5 * s;
+  };
+  for (const AreaPolygon& p : a.collision) {
+    EXPECT_GT(signed_area(p.outer), 0.0);
+    for (const auto& h : p.holes) EXPECT_LT(signed_area(h), 0.0);
+  }
+  for (const FreeArea& f : a.free) {
+    EXPECT_GT(signed_area(f.polygon.outer), 0.0);
+    for (const auto& h : f.polygon.holes) EXPECT_LT(signed_area(h), 0.0);
+  }
+}
+
+TEST(CollisionAreaTest, DiscPairIsTheUnionOfDiscsUpToTheTolerance) {
+  const Built b = build_file("paper_table1.yaml");
+  const double tol = 1e-3;
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, with_tolerance(tol));
+  ASSERT_EQ(area.status, AreaStatus::Computed);
+  ASSERT_EQ(area.collision.size(), 1u);
+  expect_rings_oriented(area);
+  const double r = b.robots[0].disc->radius + b.robots[1].disc->radius;
+  const DiscCollisionArea exact(centers(b), r);
+  const DiscCollisionArea grown(centers(b), r + tol);
+  // Every vertex is within the tolerance of the union of discs; every center's disc is inside.
+  for (const AreaPolygon& p : area.collision) {
+    for (const Vec2& v : p.outer) EXPECT_TRUE(grown.contains(v)) << v.transpose();
+  }
+  std::mt19937 rng(20240611);
+  std::uniform_real_distribution<double> ux(area.window[0], area.window[2]);
+  std::uniform_real_distribution<double> uy(area.window[1], area.window[3]);
+  int inside = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Vec2 p(ux(rng), uy(rng));
+    const bool in = area.contains(p);
+    if (exact.contains(p)) {
+      EXPECT_TRUE(in) << p.transpose();
+    }
+    if (in) {
+      EXPECT_TRUE(grown.contains(p)) << p.transpose();
+    }
+    inside += in;
+  }
+  EXPECT_GT(inside, 1000);
+  // The size lies between the union's and the grown union's (estimated on a fine grid).
+  double exact_size = 0.0, grown_size = 0.0;
+  const double h = 0.01;
+  for (double x = area.window[0]; x < area.window[2]; x += h) {
+    for (double y = area.window[1]; y < area.window[3]; y += h) {
+      exact_size += exact.contains(Vec2(x, y)) ? h * h : 0.0;
+      grown_size += grown.contains(Vec2(x, y)) ? h * h : 0.0;
+    }
+  }
+  EXPECT_NEAR(area.collision_size(), exact_size, 0.02 * exact_size);
+  EXPECT_LE(area.collision_size(), grown_size + 0.02 * exact_size);
+}
+
+TEST(CollisionAreaTest, MembershipAgreesWithTheRegionBasedCollisionTest) {
+  const Built b = build_file("paper_table1.yaml");
+  const double tol = 1e-3;
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, with_tolerance(tol));
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> ux(area.window[0], area.window[2]);
+  std::uniform_real_distribution<double> uy(area.window[1], area.window[3]);
+  int checked = 0, collide = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const Vec2 p(ux(rng), uy(rng));
+    if (boundary_distance(area, p) <= tol) continue;
+    const bool c = disc_pair_collides(b, p);
+    EXPECT_EQ(area.contains(p), c) << p.transpose();
+    ++checked;
+    collide += c;
+  }
+  EXPECT_GT(checked, 9500);
+  EXPECT_GT(collide, 500);
+}
+
+TEST(CollisionAreaTest, TranslationsAgreeWithThePairAnalysisAndAreConfirmedFree) {
+  const Built b = build_file("paper_table1.yaml");
+  const double tol = 1e-3;
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, with_tolerance(tol));
+  const PairAnalysis pa = analyze_pair(b.robots, {}, 0, 1, b.grid);
+  ASSERT_TRUE(pa.collides);
+  ASSERT_TRUE(area.contains(Vec2::Zero()));
+  for (const TranslationAvoidance& t : pa.translations) {
+    const auto d = area.ray_exit(t.direction, 10.0);
+    ASSERT_TRUE(d && t.exact_distance) << case_number(t.which);
+    // A contains the exact area and lies within tol of it; the region search refines to 1e-4.
+    EXPECT_GE(*d, *t.exact_distance - 1e-4) << case_number(t.which);
+    EXPECT_LE(*d, *t.exact_distance + tol + 1e-4) << case_number(t.which);
+    EXPECT_FALSE(disc_pair_collides(b, *d * t.direction)) << case_number(t.which);
+  }
+  const Vec2 best = area.nearest_free();
+  ASSERT_TRUE(pa.optimal.found);
+  EXPECT_GE(best.norm(), pa.optimal.distance - 1e-4);
+  EXPECT_LE(best.norm(), pa.optimal.distance + tol);
+  EXPECT_FALSE(disc_pair_collides(b, best));
+
+  // Brute force: the smallest |delta| of a free point on a 2 mm grid around the origin.
+  const DiscCollisionArea exact(centers(b), b.robots[0].disc->radius + b.robots[1].disc->radius);
+  double brute = std::numeric_limits<double>::infinity();
+  const double h = 2e-3, reach = best.norm() + 0.01;
+  for (double x = -reach; x <= reach; x += h) {
+    for (double y = -reach; y <= reach; y += h) {
+      const Vec2 p(x, y);
+      if (p.norm() < brute && !exact.contains(p)) brute = p.norm();
+    }
+  }
+  EXPECT_GE(best.norm(), brute - h);
+  EXPECT_LE(best.norm(), brute + tol);
+}
+
+TEST(CollisionAreaTest, FreeAreasAreTheComplementInTheWindowAndLabelledByPassingOrder) {
+  const Built b = build_file("paper_table1.yaml");
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);
+  const auto& w = area.window;
+  const double window = (w[2] - w[0]) * (w[3] - w[1]);
+  // The cuts remove strips 2e-6 m wide.
+  EXPECT_NEAR(area.collision_size() + area.free_size(), window, 1e-4);
+  ASSERT_EQ(area.free.size(), 2u);
+  EXPECT_NE(area.free[0].passes_first, area.free[1].passes_first);
+  const Robot& h = b.robots[0];
+  const Robot& l = b.robots[1];
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> ux(w[0], w[2]), uy(w[1], w[3]);
+  for (const FreeArea& f : area.free) {
+    ASSERT_TRUE(f.polygon.contains(f.sample));
+    ASSERT_FALSE(area.contains(f.sample));
+    ASSERT_NE(f.passes_first, PassOrder::Undecided);
+    // Free points of the component whose translated paths still meet the high robot's: the
+    // TLVSTC passes below the region (high first) or above it (low first).
+    int checked = 0;
+    for (int i = 0; i < 200000 && checked < 20; ++i) {
+      const Vec2 p(ux(rng), uy(rng));
+      if (!f.polygon.contains(p) || boundary_distance(area, p) > 0.2) continue;
+      const paths::PathPtr moved = paths::translate(l.path, Vec3(p.x(), p.y(), 0.0));
+      const CollisionRegion r = build_disc_region(h.trajectory(), *h.disc, *moved, *l.disc, b.grid);
+      if (r.empty()) continue;
+      int below = 0, above = 0;
+      for (std::size_t k = 0; k < r.samples().size(); ++k) {
+        const IntervalSet& s = r.samples()[k];
+        if (s.empty()) continue;
+        const double sl = l.profile->position(b.grid.time(k));
+        below += sl < s.intervals().front().lo;
+        above += sl > s.intervals().back().hi;
+      }
+      ASSERT_GT(below + above, 0) << p.transpose();
+      EXPECT_EQ(f.passes_first, below > above ? PassOrder::High : PassOrder::Low)
+          << p.transpose() << " below " << below << " above " << above;
+      ++checked;
+    }
+    EXPECT_EQ(checked, 20) << to_string(f.passes_first);
+  }
+}
+
+// An L-shaped prism (the square [0, 1]^2 without [0.5, 1]^2), 0.5 m high, as an OBJ mesh.
+std::string write_l_shape(const std::string& dir) {
+  const std::vector<Vec2> outline = {{0, 0}, {1, 0}, {1, 0.5}, {0.5, 0.5}, {0.5, 1}, {0, 1}};
+  std::ofstream f(dir + "/l_shape.obj");
+  for (double z : {0.0, 0.5}) {
+    for (const Vec2& p : outline) f << "v " << p.x() - 0.5 << " " << p.y() - 0.5 << " " << z << "\n";
+  }
+  // Bottom and top as fans around vertex 0 (the outline is star-shaped from (0, 0)), walls.
+  for (int i = 1; i + 1 < 6; ++i) {
+    f << "f 1 " << i + 2 << " " << i + 1 << "\n";
+    f << "f 7 " << i + 7 << " " << i + 8 << "\n";
+  }
+  for (int i = 0; i < 6; ++i) {
+    const int a = i + 1, c = (i + 1) % 6 + 1;
+    f << "f " << a << " " << c << " " << c + 6 << "\n";
+    f << "f " << a << " " << c + 6 << " " << a + 6 << "\n";
+  }
+  return dir + "/l_shape.obj";
+}
+
+Scenario l_shape_scenario(const std::string& dir) {
+  write_l_shape(dir);
+  const std::string text = R"(collmap: 1
+servo_period: 0.01
+robots:
+  - name: ell
+    shape: {type: mesh, file: l_shape.obj}
+    path: {type: line, points: [[0, 0], [4, 0]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+  - name: puck
+    shape: {type: disc, radius: 0.1}
+    path: {type: line, points: [[0, 3], [4, 3]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+)";
+  return parse_scenario(text, dir + "/l.yaml");
+}
+
+// Distance from p to the L shape (frame of the shape, centred at (0.5, 0.5) of the outline).
+double l_distance(const Vec2& p) {
+  auto box = [&](double x0, double y0, double x1, double y1) {
+    const double dx = std::max({x0 - p.x(), 0.0, p.x() - x1});
+    const double dy = std::max({y0 - p.y(), 0.0, p.y() - y1});
+    return std::hypot(dx, dy);
+  };
+  return std::min(box(-0.5, -0.5, 0.5, 0.0), box(-0.5, -0.5, 0.0, 0.5));
+}
+
+TEST(CollisionAreaTest, NonConvexFootprintFromTheMeshProjection) {
+  test_support::TempFolder dir("collision_area");
+  const Built b = build(l_shape_scenario(dir.path().string()));
+  const double tol = 1e-3;
+  AreaOptions options;
+  options.area_tolerance = tol;
+  options.footprint = FootprintModel::MeshProjection;
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+  ASSERT_EQ(area.status, AreaStatus::Computed);
+  options.footprint = FootprintModel::ConvexHull;
+  const CollisionArea hull = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+  EXPECT_LT(area.collision_size(), hull.collision_size() - 0.01);
+  // Both move side by side with the same timing: A is the L (+) the disc, whose notch stays free.
+  // Oracle: the disc (radius 0.1) meets the L at sample k when its center is within 0.1.
+  const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
+  std::vector<Vec2> rel;  // p_L(t_k) - p_H(t_k), the heading fixed at yaw 0
+  for (std::size_t k = 0; k < b.grid.size(); ++k) {
+    const Vec3 d = tl.position(b.grid.time(k)) - th.position(b.grid.time(k));
+    rel.emplace_back(d.x(), d.y());
+  }
+  auto distance = [&](const Vec2& delta) {
+    double best = std::numeric_limits<double>::infinity();
+    for (const Vec2& r : rel) best = std::min(best, l_distance(r + delta));
+    return best;
+  };
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> ux(area.window[0], area.window[2]);
+  std::uniform_real_distribution<double> uy(area.window[1], area.window[3]);
+  int checked = 0, in_notch = 0;
+  for (int i = 0; i < 4000; ++i) {
+    const Vec2 p(ux(rng), uy(rng));
+    const double d = distance(p) - 0.1;  // <= 0: collides
+    if (std::abs(d) <= tol) continue;
+    EXPECT_EQ(area.contains(p), d < 0.0) << p.transpose() << " d " << d;
+    in_notch += d > 0.0 && hull.contains(p);
+    ++checked;
+  }
+  EXPECT_GT(checked, 3800);
+  EXPECT_GT(in_notch, 10);  // free points that the convex hull model wrongly calls colliding
+}
+
+TEST(CollisionAreaTest, MeshPairAgreesWithTheRegionSearches) {
+  const Built b = build_file("mir100_vs_jackal.yaml");
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);
+  ASSERT_EQ(area.status, AreaStatus::Computed);
+  const PairAnalysis pa = analyze_pair(b.robots, {}, 0, 1, b.grid);
+  ASSERT_TRUE(pa.collides);
+  // The convex hulls of the footprints contain the meshes' projections: exits are never
+  // shorter than the direct searches' (step 5 mm, refined to 1e-4 m). The footprint model is
+  // conservative for these meshes (their 3-D shapes meet less than their hulled outlines):
+  // within 12 cm.
+  for (const TranslationAvoidance& t : pa.translations) {
+    const auto d = area.ray_exit(t.direction, 10.0);
+    ASSERT_TRUE(d && t.exact_distance) << case_number(t.which);
+    EXPECT_GE(*d, *t.exact_distance - 1e-4) << case_number(t.which);
+    EXPECT_LE(*d, *t.exact_distance + 0.12) << case_number(t.which);
+  }
+  const Vec2 best = area.nearest_free();
+  EXPECT_GE(best.norm(), pa.optimal.distance - 1e-3);
+  EXPECT_LE(best.norm(), pa.optimal.distance + 0.12);
+  // The general region builder confirms the optimal translation collision-free.
+  const Robot& l = b.robots[1];
+  const paths::PathPtr moved = paths::translate(l.path, Vec3(best.x(), best.y(), 0.0));
+  const CollisionRegion r = build_general_region(b.robots[0].trajectory(), b.robots[0].body,
+                                                 PathBody{moved.get(), l.heading, &l.body}, b.grid);
+  EXPECT_FALSE(collides(r, *l.profile));
+}
+
+TEST(CollisionAreaTest, ThreeDimensionalPairIsReportedNotPlanar) {
+  const Built b = build_file("crazyflies_3d.yaml");
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);
+  EXPECT_EQ(area.status, AreaStatus::NotPlanar);
+  EXPECT_TRUE(area.collision.empty());
+  EXPECT_TRUE(area.free.empty());
+  EXPECT_NE(area.reason.find("the pair is not planar"), std::string::npos) << area.reason;
+}
+
+TEST(CollisionAreaTest, BadOptionsAreRefusedWithTheirValue) {
+  const Built b = build_file("paper_table1.yaml");
+  AreaOptions o;
+  o.area_tolerance = 0.0;
+  try {
+    compute_collision_area(b.robots[0], b.robots[1], b.grid, o);
+    FAIL() << "no throw";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "area_tolerance: expected a finite number > 0, got 0");
+  }
+  o = AreaOptions{};
+  o.window = std::array<double, 4>{1, 0, 1, 2};
+  try {
+    compute_collision_area(b.robots[0], b.robots[1], b.grid, o);
+    FAIL() << "no throw";
+  } catch (const InvalidInput& e) {
+    EXPECT_STREQ(e.what(), "window: expected xmin < xmax and ymin < ymax, got [1, 0, 1, 2]");
+  }
+}
+
+TEST(CollisionAreaTest, PaperPairIsFast) {
+  const Built b = build_file("paper_table1.yaml");
+  const auto t0 = std::chrono::steady_clock::now();
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);
+  const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  EXPECT_FALSE(area.collision.empty());
+  // 100 ms on the reference machine; generous for loaded CI machines.
+  EXPECT_LT(s, 1.0) << s << " s, " << area.sums << " sums";
+}
+
+}  // namespace
+}  // namespace collmap::analysis

@@ -1,0 +1,555 @@
+// SPDX-License-Identifier: MIT
+// `collmap plot` and the figures of `collmap demo`: well-formed SVG (parsed by tinyxml2) with the
+// elements each figure promises, the region outline, and the messages for bad inputs.
+#include "plot_figures.hpp"
+
+#include "apps/cli_run.hpp"
+#include "report_reader.hpp"
+#include "svg_writer.hpp"
+#include "support/temp_folder.hpp"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <functional>
+#include <memory>
+#include <random>
+#include <sstream>
+#include <string>
+#include <vector>
+
+namespace collmap::cli {
+namespace {
+
+using nlohmann::json;
+using test_support::read_text_file;
+using test_support::TempFolder;
+using ::testing::HasSubstr;
+
+namespace fs = std::filesystem;
+namespace xml = tinyxml2;
+
+/// The outputs of one `collmap demo` run and a small velocity study, made once for the suite.
+struct DemoOutputs {
+  TempFolder dir{"apps_plot"};
+  CliRun demo;
+  CliRun study;
+  std::string folder() const { return dir.file("demo"); }
+  std::string file(const std::string& name) const { return (fs::path(folder()) / name).string(); }
+  std::string study_json() const { return dir.file("study/study.json"); }
+};
+
+const DemoOutputs& outputs() {
+  static const std::unique_ptr<DemoOutputs> o = [] {
+    auto d = std::make_unique<DemoOutputs>();
+    d->demo = run_collmap({"demo", "--out", d->folder()});
+    d->study = run_collmap({"study", "velocity", scenario_file("paper_table1.yaml"), "--factors",
+                            "0.9,1,1.1", "--out", d->dir.file("study")});
+    return d;
+  }();
+  return *o;
+}
+
+/// A parsed SVG file; fails the test when it is not well-formed XML.
+struct SvgFile {
+  xml::XMLDocument doc;
+  explicit SvgFile(const std::string& path) {
+    const std::string text = read_text_file(path);
+    EXPECT_EQ(doc.Parse(text.c_str(), text.size()), xml::XML_SUCCESS)
+        << path << ": " << doc.ErrorStr();
+  }
+  const xml::XMLElement* root() const { return doc.RootElement(); }
+};
+
+/// Every element under (and including) e, in document order.
+void visit(const xml::XMLElement* e, const std::function<void(const xml::XMLElement&)>& f) {
+  if (!e) return;
+  f(*e);
+  for (const xml::XMLElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement()) visit(c, f);
+}
+
+/// The elements named name whose class attribute holds the word cls ("" = any).
+std::vector<const xml::XMLElement*> find_all(const SvgFile& svg, const std::string& name,
+                                             const std::string& cls = "") {
+  std::vector<const xml::XMLElement*> out;
+  visit(svg.root(), [&](const xml::XMLElement& e) {
+    if (name != e.Name()) return;
+    if (!cls.empty()) {
+      const char* c = e.Attribute("class");
+      if (!c) return;
+      std::istringstream words(c);
+      bool has = false;
+      for (std::string w; words >> w;) has = has || w == cls;
+      if (!has) return;
+    }
+    out.push_back(&e);
+  });
+  return out;
+}
+
+std::vector<std::string> texts(const SvgFile& svg) {
+  std::vector<std::string> out;
+  for (const xml::XMLElement* t : find_all(svg, "text")) out.push_back(t->GetText() ? t->GetText() : "");
+  return out;
+}
+
+/// Plain SVG: an <svg> root in the SVG namespace with a title, no scripts, no event handlers,
+/// no references to other files, every font at least 12 px.
+void expect_plain_svg(const SvgFile& svg) {
+  ASSERT_NE(svg.root(), nullptr);
+  EXPECT_STREQ(svg.root()->Name(), "svg");
+  EXPECT_STREQ(svg.root()->Attribute("xmlns"), "http://www.w3.org/2000/svg");
+  ASSERT_NE(svg.root()->FirstChildElement("title"), nullptr);
+  EXPECT_NE(svg.root()->FirstChildElement("title")->GetText(), nullptr);
+  visit(svg.root(), [](const xml::XMLElement& e) {
+    EXPECT_STRNE(e.Name(), "script");
+    EXPECT_STRNE(e.Name(), "image");
+    EXPECT_STRNE(e.Name(), "foreignObject");
+    for (const xml::XMLAttribute* a = e.FirstAttribute(); a; a = a->Next()) {
+      EXPECT_NE(std::string(a->Name()).rfind("on", 0), 0U) << e.Name() << " " << a->Name();
+      EXPECT_STRNE(a->Name(), "href");
+      EXPECT_STRNE(a->Name(), "xlink:href");
+      if (std::string(a->Name()) == "font-size") {
+        EXPECT_GE(a->DoubleValue(), 12.0) << e.Name();
+      }
+    }
+  });
+}
+
+/// The points of a points="x,y x,y" attribute.
+std::vector<Vec2> parse_points(const char* text) {
+  std::vector<Vec2> out;
+  std::istringstream is(text ? text : "");
+  for (std::string item; is >> item;) {
+    const auto comma = item.find(',');
+    out.emplace_back(std::stod(item.substr(0, comma)), std::stod(item.substr(comma + 1)));
+  }
+  return out;
+}
+
+// --- demo -----------------------------------------------------------------------------------------
+
+TEST(PlotTest, DemoWritesTheFiguresAndTheViewerAndSaysWhere) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  EXPECT_EQ(o.demo.err, "");
+  EXPECT_THAT(o.demo.out, HasSubstr("\nreport: " + o.file("report.json") + "\npaths figure: " +
+                                    o.file("paths.svg") + "\ncollision map: " + o.file("map.svg") +
+                                    "\nviewer: " + o.file("view.html") + "\n"));
+  for (const char* name : {"paths.svg", "map.svg", "view.html"}) {
+    EXPECT_TRUE(fs::exists(o.file(name))) << name;
+  }
+}
+
+TEST(PlotTest, PlotWritesTheSameFiguresAsTheDemo) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const TempFolder dir("apps_plot_same");
+  for (const std::string figure : {"paths", "map"}) {
+    const std::string out = dir.file("sub/" + figure + ".svg");
+    const CliRun r = run_collmap({"plot", o.file("report.json"), "--figure", figure, "-o", out});
+    ASSERT_EQ(r.code, kExitDone) << r.err;
+    EXPECT_EQ(r.out, "figure: " + out + "\n");
+    EXPECT_EQ(r.err, "");
+    EXPECT_EQ(read_text_file(out), read_text_file(o.file(figure + ".svg"))) << figure;
+  }
+  // --pair names the same (only) pair.
+  const std::string out = dir.file("pair.svg");
+  ASSERT_EQ(run_collmap({"plot", o.file("report.json"), "--figure", "map", "--pair", "r1,r2", "-o",
+                         out}).code,
+            kExitDone);
+  EXPECT_EQ(read_text_file(out), read_text_file(o.file("map.svg")));
+}
+
+TEST(PlotTest, MapFigureDrawsTheRegionBoxAndTheThreeCurves) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const SvgFile svg(o.file("map.svg"));
+  expect_plain_svg(svg);
+  const auto region = find_all(svg, "path", "region");
+  ASSERT_EQ(region.size(), 1U);
+  EXPECT_THAT(region[0]->Attribute("d"), HasSubstr("Z"));
+  EXPECT_EQ(find_all(svg, "rect", "box").size(), 1U);
+  EXPECT_EQ(find_all(svg, "polyline", "tlvstc").size(), 1U);
+  EXPECT_EQ(find_all(svg, "polyline", "tlvstc-delayed").size(), 1U);
+  EXPECT_EQ(find_all(svg, "polyline", "tlvstc-speed-reduction").size(), 1U);
+  EXPECT_EQ(find_all(svg, "circle", "collision").size(), 1U);
+  const std::vector<std::string> t = texts(svg);
+  EXPECT_THAT(t, ::testing::Contains("servo time t (s)"));
+  EXPECT_THAT(t, ::testing::Contains("traveled length s (m)"));
+  EXPECT_THAT(t, ::testing::Contains("Collision map of r2 (low) against r1 (high)"));
+  EXPECT_THAT(t, ::testing::Contains(HasSubstr("time delay 0.71 s")));
+  EXPECT_THAT(t, ::testing::Contains(HasSubstr("collision box: t 2.88")));
+
+  // The delayed curve is the original one shifted by the minimal delay: compare the x pixel of
+  // their last points (both end at L's goal), 0.71 s apart.
+  const std::vector<Vec2> original = parse_points(find_all(svg, "polyline", "tlvstc")[0]->Attribute("points"));
+  const std::vector<Vec2> delayed =
+      parse_points(find_all(svg, "polyline", "tlvstc-delayed")[0]->Attribute("points"));
+  ASSERT_FALSE(original.empty());
+  ASSERT_FALSE(delayed.empty());
+  EXPECT_NEAR(delayed.back().y(), original.back().y(), 0.01);
+  EXPECT_GT(delayed.back().x(), original.back().x() + 30.0);
+}
+
+TEST(PlotTest, PathsFigureDrawsPathsOutlinesAndTranslationsAtEqualScale) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const SvgFile svg(o.file("paths.svg"));
+  expect_plain_svg(svg);
+  const auto r1 = find_all(svg, "polyline", "robot-r1");
+  const auto r2 = find_all(svg, "polyline", "robot-r2");
+  ASSERT_EQ(r1.size(), 1U);
+  ASSERT_EQ(r2.size(), 1U);
+  for (int c = 1; c <= 4; ++c) {
+    EXPECT_EQ(find_all(svg, "polyline", "case-" + std::to_string(c)).size(), 1U) << c;
+  }
+  EXPECT_EQ(find_all(svg, "polyline", "optimal").size(), 1U);
+  for (const auto* e : find_all(svg, "polyline", "translation")) {
+    EXPECT_NE(e->Attribute("stroke-dasharray"), nullptr);
+  }
+  EXPECT_EQ(find_all(svg, "polygon", "outline").size(), 4U);  // 2 robots x (t_start, t_end)
+  EXPECT_EQ(find_all(svg, "circle", "start").size(), 2U + 5U);
+  const std::vector<std::string> t = texts(svg);
+  EXPECT_THAT(t, ::testing::Contains("x (m)"));
+  EXPECT_THAT(t, ::testing::Contains("y (m)"));
+  EXPECT_THAT(t, ::testing::Contains(HasSubstr("case 1 (+u_H), 0.781 m")));
+
+  // Metres map to the same number of pixels on both axes (y pointing up).
+  const Report report = read_report(o.file("report.json"));
+  for (const auto& [e, robot] : {std::pair{r1[0], 0}, std::pair{r2[0], 1}}) {
+    const std::vector<Vec2> px = parse_points(e->Attribute("points"));
+    const std::vector<Vec2>& m = report.robots[static_cast<std::size_t>(robot)].path;
+    ASSERT_EQ(px.size(), m.size());
+    const double sx = (px.back().x() - px.front().x()) / (m.back().x() - m.front().x());
+    const double sy = -(px.back().y() - px.front().y()) / (m.back().y() - m.front().y());
+    EXPECT_GT(sx, 0.0);
+    EXPECT_NEAR(sx / sy, 1.0, 0.01) << "robot " << robot;
+  }
+}
+
+TEST(PlotTest, FigureLabelsDoNotOverlap) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const SvgFile svg(o.file("paths.svg"));
+  struct Box {
+    double x0, y0, x1, y1;
+  };
+  std::vector<Box> boxes;
+  for (const auto* t : find_all(svg, "text", "label")) {
+    const double x = t->DoubleAttribute("x"), y = t->DoubleAttribute("y");
+    const double size = t->DoubleAttribute("font-size");
+    boxes.push_back({x, y - 0.78 * size, x + estimated_text_width(t->GetText(), size), y + 0.24 * size});
+  }
+  EXPECT_GE(boxes.size(), 4U);
+  for (std::size_t i = 0; i < boxes.size(); ++i) {
+    for (std::size_t j = i + 1; j < boxes.size(); ++j) {
+      const Box& a = boxes[i];
+      const Box& b = boxes[j];
+      EXPECT_FALSE(a.x0 < b.x1 && b.x0 < a.x1 && a.y0 < b.y1 && b.y0 < a.y1) << i << " " << j;
+    }
+  }
+}
+
+TEST(PlotTest, StudyFigureDrawsExactAndPaperDistancesPerCase) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.study.code, kExitDone) << o.study.err;
+  const TempFolder dir("apps_plot_study");
+  const std::string out = dir.file("study.svg");
+  const CliRun r = run_collmap({"plot", o.study_json(), "--figure", "study", "-o", out});
+  ASSERT_EQ(r.code, kExitDone) << r.err;
+  const SvgFile svg(out);
+  expect_plain_svg(svg);
+  for (int c = 1; c <= 4; ++c) {
+    const auto exact = find_all(svg, "polyline", "exact");
+    const auto paper = find_all(svg, "polyline", "paper");
+    const auto exact_c = find_all(svg, "polyline", "case-" + std::to_string(c));
+    EXPECT_EQ(exact_c.size(), 2U) << c;  // exact and paper
+    EXPECT_EQ(exact.size(), 4U);
+    ASSERT_EQ(paper.size(), 4U);
+    for (const auto* p : paper) EXPECT_NE(p->Attribute("stroke-dasharray"), nullptr);
+    for (const auto* e : exact_c) EXPECT_EQ(parse_points(e->Attribute("points")).size(), 3U);
+  }
+  const std::vector<std::string> t = texts(svg);
+  EXPECT_THAT(t, ::testing::Contains("speed factor f of r1"));
+  EXPECT_THAT(t, ::testing::Contains("translation distance (m)"));
+}
+
+TEST(PlotTest, FiguresOfEveryDataScenarioAreWellFormed) {
+  const TempFolder dir("apps_plot_all");
+  std::size_t count = 0;
+  // An obstacle, mesh footprints, no collision, curved 3-D paths (turtlebot_under_rbkairos is
+  // left out: its analysis alone takes 20 s).
+  for (const char* name :
+       {"detour_around_box", "mir100_vs_jackal", "no_collision", "crazyflies_3d"}) {
+    SCOPED_TRACE(name);
+    const std::string out = dir.file(name);
+    ASSERT_EQ(run_collmap({"analyze", scenario_file(std::string(name) + ".yaml"), "--out", out}).code,
+              kExitDone);
+    for (const std::string figure : {"paths", "map"}) {
+      const std::string svg_path = out + "/" + figure + ".svg";
+      const CliRun r = run_collmap({"plot", out + "/report.json", "--figure", figure, "-o", svg_path});
+      ASSERT_EQ(r.code, kExitDone) << r.err;
+      const SvgFile svg(svg_path);
+      expect_plain_svg(svg);
+      ++count;
+    }
+  }
+  EXPECT_EQ(count, 8U);
+}
+
+// --- the region outline ---------------------------------------------------------------------------
+
+double area(const std::vector<std::array<double, 2>>& poly) {
+  double a = 0.0;
+  for (std::size_t i = 0; i < poly.size(); ++i) {
+    const auto& p = poly[i];
+    const auto& q = poly[(i + 1) % poly.size()];
+    a += p[0] * q[1] - q[0] * p[1];
+  }
+  return a / 2;
+}
+
+TEST(RegionOutlineTest, TwoOverlappingSamplesMakeOneStaircase) {
+  const auto polys = region_outlines({{0.0, {{1.0, 2.0}}}, {0.01, {{1.5, 2.5}}}}, 0.01);
+  ASSERT_EQ(polys.size(), 1U);
+  const std::vector<std::array<double, 2>> expected = {{-0.005, 1.0}, {0.005, 1.0}, {0.005, 1.5},
+                                                       {0.015, 1.5},  {0.015, 2.5}, {0.005, 2.5},
+                                                       {0.005, 2.0},  {-0.005, 2.0}};
+  ASSERT_EQ(polys[0].size(), expected.size());
+  for (std::size_t i = 0; i < expected.size(); ++i) {
+    EXPECT_NEAR(polys[0][i][0], expected[i][0], 1e-12) << i;
+    EXPECT_NEAR(polys[0][i][1], expected[i][1], 1e-12) << i;
+  }
+  EXPECT_NEAR(area(polys[0]), 0.02, 1e-12);  // two bars of 0.01 s x 1 m
+}
+
+TEST(RegionOutlineTest, GapsInTimeAndSplitsStartNewPolygons) {
+  // t = 0: two intervals; t = 0.01: one interval over both (a merge); t = 0.03: after a gap.
+  const auto polys = region_outlines(
+      {{0.0, {{0.0, 1.0}, {2.0, 3.0}}}, {0.01, {{0.5, 2.5}}}, {0.03, {{0.0, 1.0}}}}, 0.01);
+  EXPECT_EQ(polys.size(), 4U);
+  for (const auto& p : polys) EXPECT_GT(area(p), 0.0);  // all counter-clockwise in (t, s)
+}
+
+TEST(RegionOutlineTest, AreaOfTheOutlinesIsTheAreaOfTheBars) {
+  std::mt19937 rng(20240611);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  for (int trial = 0; trial < 50; ++trial) {
+    std::vector<ReportRegionSample> region;
+    double bars = 0.0;
+    for (int k = 0; k < 60; ++k) {
+      if (u(rng) < 0.1) continue;  // empty samples leave gaps
+      ReportRegionSample s;
+      s.t = k * 0.01;
+      double at = u(rng);
+      const int n = 1 + static_cast<int>(u(rng) * 3);
+      for (int i = 0; i < n; ++i) {
+        const double lo = at + u(rng) * 0.5, hi = lo + u(rng);
+        s.intervals.push_back({lo, hi});
+        bars += (hi - lo) * 0.01;
+        at = hi + 0.01;
+      }
+      region.push_back(s);
+    }
+    double sum = 0.0;
+    for (const auto& p : region_outlines(region, 0.01)) sum += area(p);
+    EXPECT_NEAR(sum, bars, 1e-9) << "trial " << trial;
+  }
+}
+
+// --- bad inputs -----------------------------------------------------------------------------------
+
+/// The demo's report as JSON, to be broken by a test.
+json demo_report_json() {
+  return json::parse(read_text_file(outputs().file("report.json")));
+}
+
+/// Writes report, runs `plot --figure map` and `view` on it, and expects exit code 2, nothing on
+/// stdout, no output file, and exactly "collmap: <file><message>" on stderr.
+void expect_bad_text(const std::string& text, const std::string& message) {
+  const TempFolder dir("apps_plot_bad");
+  const std::string file = dir.write("report.json", text);
+  const std::string expected = "collmap: " + file + message + "\n";
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"plot", file, "--figure", "map", "-o", dir.file("out.svg")},
+        std::vector<std::string>{"plot", file, "--figure", "paths", "-o", dir.file("out.svg")},
+        std::vector<std::string>{"view", file, "-o", dir.file("out.html")}}) {
+    SCOPED_TRACE(args[0] + " " + args[2]);
+    const CliRun r = run_collmap(args);
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_EQ(r.err, expected);
+    EXPECT_EQ(r.out, "");
+  }
+  EXPECT_FALSE(fs::exists(dir.file("out.svg")));
+  EXPECT_FALSE(fs::exists(dir.file("out.html")));
+}
+
+void expect_bad_report(const json& report, const std::string& message) {
+  expect_bad_text(report.dump(1), message);
+}
+
+TEST(PlotTest, MissingReportFileIsAnIoError) {
+  const TempFolder dir("apps_plot_missing");
+  const std::string file = dir.file("nowhere.json");
+  const CliRun r = run_collmap({"plot", file, "--figure", "map", "-o", dir.file("out.svg")});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_EQ(r.err, "collmap: " + file + ": cannot read the report file (No such file or directory)\n");
+  const CliRun s = run_collmap({"plot", file, "--figure", "study", "-o", dir.file("out.svg")});
+  EXPECT_EQ(s.code, kExitBadInput);
+  EXPECT_EQ(s.err, "collmap: " + file + ": cannot read the study file (No such file or directory)\n");
+  const CliRun v = run_collmap({"view", file, "-o", dir.file("out.html")});
+  EXPECT_EQ(v.code, kExitBadInput);
+  EXPECT_EQ(v.err, "collmap: " + file + ": cannot read the report file (No such file or directory)\n");
+  EXPECT_FALSE(fs::exists(dir.file("out.svg")));
+}
+
+TEST(PlotTest, TextThatIsNotJsonNamesLineAndColumn) {
+  expect_bad_text("{\n  \"schema\": \"collmap.report/1\",\n  \"robots\": [1, 2,]\n}\n",
+                  ":3:19: not valid JSON");
+  expect_bad_text("", ":1:1: not valid JSON");
+}
+
+TEST(PlotTest, WrongValuesNameTheirJsonPointerAndValue) {
+  {
+    json r = demo_report_json();
+    r["schema"] = "collmap.study/1";
+    expect_bad_report(r, ": /schema: expected \"collmap.report/1\", got \"collmap.study/1\"");
+  }
+  {
+    json r = demo_report_json();
+    r["robots"][1].erase("trajectory");
+    expect_bad_report(r, ": /robots/1/trajectory: missing");
+  }
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["box"]["t_start"] = "2.88";
+    expect_bad_report(r, ": /pairs/0/box/t_start: expected a number, got \"2.88\"");
+  }
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["region"]["samples"][3]["s"][0] = json::array({2.5, 1.0});
+    expect_bad_report(r, ": /pairs/0/region/samples/3/s/0: expected an interval [lo, hi] with lo <= hi, got [2.5,1.0]");
+  }
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["low"] = "r9";
+    expect_bad_report(r, ": /pairs/0/low: no robot named \"r9\" in /robots");
+  }
+  {
+    json r = demo_report_json();
+    r["robots"][0]["trajectory"][5][0] = 0.03;
+    expect_bad_report(r, ": /robots/0/trajectory/5/0: expected a time later than the previous sample's 0.04, got 0.03");
+  }
+  {
+    json r = demo_report_json();
+    r["servo_period"] = 0;
+    expect_bad_report(r, ": /servo_period: expected a number > 0, got 0");
+  }
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["avoidance"]["translations"][0]["direction"] = json::array({1.0});
+    expect_bad_report(r, ": /pairs/0/avoidance/translations/0/direction: expected an array of 2 items, got [1.0]");
+  }
+  {
+    json r = demo_report_json();
+    r["robots"][1]["name"] = "r1";
+    expect_bad_report(r, ": /robots/1/name: duplicate robot name \"r1\"");
+  }
+  expect_bad_report(json::array({1, 2}), ": (root): expected an object, got [1,2]");
+}
+
+TEST(PlotTest, BadOptionsAreUsageErrors) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const TempFolder dir("apps_plot_options");
+  const std::string report = o.file("report.json");
+  const std::string out = dir.file("out.svg");
+  {
+    const CliRun r = run_collmap({"plot", report, "--figure", "areas", "-o", out});
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_THAT(r.err, HasSubstr("--figure"));
+  }
+  {
+    const CliRun r = run_collmap({"plot", report, "--figure", "map", "--pair", "r1,r9", "-o", out});
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_EQ(r.err, "collmap: --pair: no robot named 'r9' in " + report + "\n");
+  }
+  {
+    const CliRun r = run_collmap({"plot", report, "--figure", "map", "--pair", "r2,r1", "-o", out});
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_EQ(r.err, "collmap: --pair: " + report +
+                         " holds no pair with 'r2' as the high robot and 'r1' as the low one\n");
+  }
+  {
+    const CliRun r = run_collmap({"plot", report, "--figure", "map", "--pair", "r1", "-o", out});
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_EQ(r.err, "collmap: --pair: expected HIGH,LOW (two robot names), got 'r1'\n");
+  }
+  {
+    // --figure study reads a study, not a report.
+    const CliRun r = run_collmap({"plot", report, "--figure", "study", "-o", out});
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_EQ(r.err, "collmap: " + report +
+                         ": /schema: expected \"collmap.study/1\", got \"collmap.report/1\"\n");
+  }
+  {
+    const CliRun r = run_collmap({"plot", o.study_json(), "--figure", "study", "--pair", "r1,r2", "-o", out});
+    EXPECT_EQ(r.code, kExitBadInput);
+    EXPECT_EQ(r.err, "collmap: --pair: a study holds one pair; --pair applies to --figure paths and map\n");
+  }
+  {
+    // A report without pairs has nothing to plot.
+    json r = demo_report_json();
+    r["pairs"] = json::array();
+    const std::string file = dir.write("nopairs.json", r.dump());
+    const CliRun c = run_collmap({"plot", file, "--figure", "map", "-o", out});
+    EXPECT_EQ(c.code, kExitBadInput);
+    EXPECT_EQ(c.err, "collmap: " + file + ": /pairs: the report holds no pair of robots to plot\n");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(PlotTest, BadStudyValuesNameTheirJsonPointer) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.study.code, kExitDone) << o.study.err;
+  json study = json::parse(read_text_file(o.study_json()));
+  study["rows"][1]["exact_distances"][2] = "far";
+  const TempFolder dir("apps_plot_bad_study");
+  const std::string file = dir.write("study.json", study.dump());
+  const CliRun r = run_collmap({"plot", file, "--figure", "study", "-o", dir.file("out.svg")});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_EQ(r.err, "collmap: " + file +
+                       ": /rows/1/exact_distances/2: expected a number or null, got \"far\"\n");
+}
+
+// --- the writer -------------------------------------------------------------------------------------
+
+TEST(SvgWriterTest, EscapesTextAndFormatsNumbers) {
+  EXPECT_EQ(xml_escape("a<b & \"c\" 'd'>"), "a&lt;b &amp; &quot;c&quot; &apos;d&apos;&gt;");
+  EXPECT_EQ(svg_number(1.5), "1.5");
+  EXPECT_EQ(svg_number(2.0), "2");
+  EXPECT_EQ(svg_number(-0.001), "0");
+  EXPECT_EQ(svg_number(-1.256), "-1.26");
+  EXPECT_EQ(svg_number(std::nan("")), "0");
+  SvgWriter w(100, 50, "a <title>");
+  w.open("g", {{"class", "x\"y"}});
+  w.text(1, 2, "r1 & r2", 13);
+  std::string doc = w.finish();
+  xml::XMLDocument parsed;
+  ASSERT_EQ(parsed.Parse(doc.c_str(), doc.size()), xml::XML_SUCCESS) << doc;
+  EXPECT_STREQ(parsed.RootElement()->FirstChildElement("title")->GetText(), "a <title>");
+  EXPECT_STREQ(parsed.RootElement()->FirstChildElement("g")->Attribute("class"), "x\"y");
+  EXPECT_STREQ(parsed.RootElement()->FirstChildElement("g")->FirstChildElement("text")->GetText(),
+               "r1 & r2");
+  EXPECT_THROW(w.close(), std::logic_error);
+}
+
+}  // namespace
+}  // namespace collmap::cli

@@ -1,0 +1,154 @@
+# SPDX-License-Identifier: MIT
+# Tests the installed package the way a user meets it (CTest: collmap.install_consumer):
+#   1. cmake --install the build into <WORK_DIR>/prefix;
+#   2. checks the installed headers include only std, Eigen and collmap headers, and the installed
+#      libraries need no OMPL or Boost symbol (the package config does not find those packages);
+#   3. configures and builds tests/install against the prefix (Release, the same compiler,
+#      warnings as errors) and checks that the public-headers unit read no FCL, CGAL, OMPL,
+#      assimp, yaml-cpp or nlohmann_json header and no header from the source tree;
+#   4. runs the consumer app, which checks the analysis of a two-disc scenario.
+# Usage: cmake -DCOLLMAP_BUILD_DIR=... -DCOLLMAP_SOURCE_DIR=... -DWORK_DIR=... [-DCONFIG=Release]
+#   [-DCXX_COMPILER=...] [-DGENERATOR=...] [-DMAKE_PROGRAM=...] [-DNM=...]
+#   [-DDEPS_PREFIX_PATH=a|b] -P run_install_test.cmake
+cmake_minimum_required(VERSION 3.21)
+
+foreach(var IN ITEMS COLLMAP_BUILD_DIR COLLMAP_SOURCE_DIR WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "run_install_test.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+if(NOT CONFIG)
+  set(CONFIG Release)
+endif()
+set(prefix ${WORK_DIR}/prefix)
+set(consumer ${WORK_DIR}/consumer)
+
+# Runs a command; on failure prints its output and stops with `what`.
+function(run what)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE out)
+  if(NOT rc EQUAL 0)
+    message("${out}")
+    message(FATAL_ERROR "${what} failed (${rc})")
+  endif()
+  set(run_output "${out}" PARENT_SCOPE)
+endfunction()
+
+# `text` with the regular-expression specials escaped, in ${out}.
+function(regex_escape out text)
+  string(REGEX REPLACE "([][.*+?^$()|\\])" "\\\\\\1" text "${text}")
+  set(${out} "${text}" PARENT_SCOPE)
+endfunction()
+regex_escape(prefix_re ${prefix})
+regex_escape(source_re ${COLLMAP_SOURCE_DIR})
+
+file(REMOVE_RECURSE ${WORK_DIR})
+
+# 1. Install.
+run("cmake --install" ${CMAKE_COMMAND} --install ${COLLMAP_BUILD_DIR} --prefix ${prefix}
+    --config ${CONFIG})
+message(STATUS "Installed ${COLLMAP_BUILD_DIR} into ${prefix}")
+
+# 2a. Installed headers: collmap's own, including only std, Eigen and collmap headers.
+file(GLOB_RECURSE installed_headers LIST_DIRECTORIES false ${prefix}/include/*)
+if(NOT installed_headers)
+  message(FATAL_ERROR "no headers installed in ${prefix}/include")
+endif()
+set(bad_includes "")
+foreach(header IN LISTS installed_headers)
+  if(NOT header MATCHES
+     "^${prefix_re}/include/collmap/(core|paths|shapes|analysis)/[a-z0-9_]+\\.hpp$")
+    string(APPEND bad_includes "  ${header}: not a collmap public header\n")
+    continue()
+  endif()
+  file(STRINGS ${header} includes REGEX "^[ \t]*#[ \t]*include")
+  foreach(line IN LISTS includes)
+    if(NOT line MATCHES
+       "^[ \t]*#[ \t]*include[ \t]*<(collmap/[a-z0-9_/]+\\.hpp|Eigen/[A-Za-z]+|[a-z_]+)>")
+      string(APPEND bad_includes "  ${header}: ${line}\n")
+    endif()
+  endforeach()
+endforeach()
+if(bad_includes)
+  message(FATAL_ERROR "installed headers may include only std, Eigen and collmap headers:\n"
+                      "${bad_includes}")
+endif()
+list(LENGTH installed_headers header_count)
+message(STATUS "${header_count} installed headers include only std, Eigen and collmap headers")
+
+# 2b. Installed libraries: no undefined OMPL or Boost symbols (collmapConfig.cmake does not find
+# those packages; see analysis/CMakeLists.txt).
+if(NM)
+  file(GLOB libraries ${prefix}/lib*/libcollmap_*.a)
+  list(LENGTH libraries library_count)
+  if(NOT library_count EQUAL 4)
+    message(FATAL_ERROR "expected 4 installed libraries, found: ${libraries}")
+  endif()
+  foreach(library IN LISTS libraries)
+    run("nm ${library}" ${NM} -C -u ${library})
+    string(REGEX MATCHALL "[^\n]*(ompl::|boost::)[^\n]*" undefined "${run_output}")
+    if(undefined)
+      list(REMOVE_DUPLICATES undefined)
+      list(JOIN undefined "\n" undefined)
+      message(FATAL_ERROR "${library} needs OMPL/Boost symbols, but collmapConfig.cmake does "
+                          "not find those packages:\n${undefined}")
+    endif()
+  endforeach()
+  message(STATUS "The installed libraries need no OMPL or Boost symbol")
+else()
+  message(STATUS "No nm given: skipping the undefined-symbol check")
+endif()
+
+# 3. Configure and build the consumer against the prefix only.
+set(prefix_path ${prefix})
+if(DEPS_PREFIX_PATH)
+  string(REPLACE "|" ";" deps "${DEPS_PREFIX_PATH}")
+  list(APPEND prefix_path ${deps})
+endif()
+list(JOIN prefix_path "\\;" prefix_path_arg)
+set(configure_args -S ${COLLMAP_SOURCE_DIR}/tests/install -B ${consumer}
+  -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix_path}"
+  -DCOLLMAP_CONSUMER_WERROR=ON -DCOLLMAP_CONSUMER_LIST_INCLUDES=ON)
+if(GENERATOR)
+  list(APPEND configure_args -G ${GENERATOR})
+endif()
+if(MAKE_PROGRAM)
+  list(APPEND configure_args -DCMAKE_MAKE_PROGRAM=${MAKE_PROGRAM})
+endif()
+if(CXX_COMPILER)
+  list(APPEND configure_args -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+endif()
+run("configuring tests/install" ${CMAKE_COMMAND} ${configure_args})
+file(STRINGS ${consumer}/CMakeCache.txt collmap_dir REGEX "^collmap_DIR:")
+if(NOT collmap_dir MATCHES "^collmap_DIR:PATH=${prefix_re}/lib[^/]*/cmake/collmap$")
+  message(FATAL_ERROR "tests/install found collmap elsewhere: ${collmap_dir}")
+endif()
+message(STATUS "Configured tests/install against ${prefix}")
+
+run("building tests/install" ${CMAKE_COMMAND} --build ${consumer} --config Release)
+# The -H lines ('. /path/header', one dot per nesting level) of the public-headers unit.
+string(REGEX MATCHALL "(^|\n)\\.+ [^\n]+" included "${run_output}")
+string(REGEX MATCHALL "[^\n]*${prefix_re}/include/collmap/[^\n]*" from_prefix "${included}")
+if(NOT from_prefix)
+  message("${run_output}")
+  message(FATAL_ERROR "the public-headers unit read no header from ${prefix}/include/collmap "
+                      "(no -H output?)")
+endif()
+set(forbidden_re "/(fcl|CGAL|ompl[^/]*|assimp|yaml-cpp|nlohmann|ccd|octomap|boost)/")
+string(APPEND forbidden_re "|${source_re}/(core|paths|shapes|analysis)/include/")
+string(REGEX MATCHALL "[^\n]*(${forbidden_re})[^\n]*" forbidden "${included}")
+if(forbidden)
+  list(JOIN forbidden "\n" forbidden)
+  message(FATAL_ERROR "the public headers read headers they must not:\n${forbidden}")
+endif()
+message(STATUS "Built tests/install; the public headers read collmap headers from the prefix "
+               "and no FCL, CGAL, OMPL, assimp, yaml-cpp or nlohmann_json header")
+
+# 4. Run the consumer (multi-config generators put it in a Release folder).
+set(app ${consumer}/app)
+if(NOT EXISTS ${app})
+  set(app ${consumer}/Release/app)
+endif()
+execute_process(COMMAND ${app} RESULT_VARIABLE rc)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tests/install app failed (${rc})")
+endif()
