@@ -94,7 +94,6 @@ Polygon clip(const Polygon& p, const Vec2& n, double c) {
       out.push_back(p[0] + (p[1] - p[0]) * (da / (da - db)));
     }
     if (db <= 0.0) out.push_back(p[1]);
-    simplify(out);
     return out;
   }
   for (std::size_t i = 0; i < edges; ++i) {
@@ -106,7 +105,8 @@ Polygon clip(const Polygon& p, const Vec2& n, double c) {
       out.push_back(a + (b - a) * (da / (da - db)));
     }
   }
-  simplify(out);
+  // Repeated vertices (a vertex on the line) are harmless here: the next Minkowski sum
+  // simplifies.
   return out;
 }
 

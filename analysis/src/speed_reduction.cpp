@@ -166,7 +166,7 @@ double deepest(const Polygon& p, const Vec2& x0, const Vec2& w, double lo, doubl
   constexpr double kGolden = 0.6180339887498949;
   double a = hi - kGolden * (hi - lo), b = lo + kGolden * (hi - lo);
   double da = depth(a), db = depth(b);
-  for (int i = 0; i < 80 && (hi - lo) * scale > 1e-15; ++i) {
+  for (int i = 0; i < 48 && (hi - lo) * scale > 1e-15; ++i) {
     if (da < db) {
       lo = a;
       a = b;
