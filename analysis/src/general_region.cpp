@@ -94,6 +94,7 @@ class SampleSolver {
     // proven free (pos was reached by a step of the tolerance): an overlap found at pos starts
     // there at the earliest.
     double free_before = -1.0;
+    int short_steps = 0;  // consecutive steps shorter than kShortStep * step_
     while (true) {
       const double e = covered_end(pos);
       if (e > pos) {
@@ -108,28 +109,9 @@ class SampleSolver {
         // shipped TurtleBot3 against the RB-KAIROS frame), so march with boolean queries until
         // the meshes overlap or the hulls part again: an overlap narrower than the step may be
         // missed here (see GeneralRegionOptions::interior_step).
-        double a = pos;
-        double b = pos;
-        bool hit = overlaps(pos);
-        if (hit && free_before >= 0.0) a = free_before;
-        while (!hit && a < length_) {
-          b = std::min(length_, a + step_);
-          hit = overlaps(b);
-          if (!hit) {
-            a = b;
-            if (clearance(a) != kNear) break;
-          }
-        }
+        pos = march(pos, free_before, 0.0, out);
         free_before = -1.0;
-        if (!hit) {
-          pos = a;
-          if (pos >= length_) break;
-          continue;
-        }
-        const double lo = b > a ? boundary_from_free(a, b) : b;
-        const double hi = interval_end(b);
-        out.add(lo, hi);
-        pos = hi;
+        short_steps = 0;
         if (pos >= length_) break;
         continue;
       }
@@ -140,14 +122,28 @@ class SampleSolver {
         out.add(lo, hi);
         pos = hi;
         free_before = -1.0;
+        short_steps = 0;
         if (pos >= length_) break;
         continue;
       }
-      if (std::max(0.0, proven(d)) / kappa_ < tol_) {
-        // Nearly touching: near a contact the proofs shrink as fast as they advance, and bodies
-        // that slide past each other keep them tiny. Step by the tolerance, unproven: an overlap
-        // that begins in the step is found at its end and reported from the step's start, and
-        // only an overlap narrower than the tolerance can fall between two steps.
+      const double r = std::max(0.0, proven(d)) / kappa_;
+      short_steps = r < kShortStep * step_ ? short_steps + 1 : 0;
+      if (short_steps > kShortSteps) {
+        // Bodies that slide past each other keep the proofs short for good (a contact ahead is
+        // reached in fewer steps unless it is approached at a grazing angle): march with boolean
+        // queries until they overlap or a proof reaches a quarter step. An overlap narrower than
+        // the step may be missed here.
+        pos = march(pos, free_before, 0.25 * step_, out);
+        free_before = -1.0;
+        short_steps = 0;
+        if (pos >= length_) break;
+        continue;
+      }
+      if (r < tol_) {
+        // Nearly touching: near a contact the proofs shrink as fast as they advance. Step by the
+        // tolerance, unproven: an overlap that begins in the step is found at its end and
+        // reported from the step's start; only one narrower than the tolerance can fall between
+        // two steps.
         if (pos >= length_) break;
         free_before = pos;
         pos = std::min(length_, pos + tol_);
@@ -171,6 +167,11 @@ class SampleSolver {
     double x, d, t;
   };
   static constexpr double kNear = -1.0;
+  // After this many consecutive steps shorter than kShortStep * interior_step, the bodies are
+  // taken to slide past each other (a contact approached at more than ~1 degree is reached in
+  // fewer), and boolean queries take over.
+  static constexpr int kShortSteps = 256;
+  static constexpr double kShortStep = 1.0 / 16.0;
 
   // FCL's distances of curved primitives come from GJK (run to 1e-12 by ProximityQuery): a
   // proof keeps a little in reserve.
@@ -230,6 +231,30 @@ class SampleSolver {
 
   bool overlaps(double s) {
     return query_.overlaps(high_, placement_at(*low_.path, low_.heading, s));
+  }
+
+  // March from `from` (free, or overlapping when the hulls touch; free_before as in solve())
+  // with boolean queries every step until the bodies overlap (the interval found is added to
+  // out) or a clearance proves more than min_proof (m). Returns where the scan goes on.
+  double march(double from, double free_before, double min_proof, IntervalSet& out) {
+    double a = from;
+    double b = from;
+    bool hit = hulls_ && overlaps(from);
+    if (hit && free_before >= 0.0) a = free_before;
+    while (!hit && a < length_) {
+      b = std::min(length_, a + step_);
+      hit = overlaps(b);
+      if (!hit) {
+        a = b;
+        const double d = clearance(a);
+        if (d > 0.0 && std::max(0.0, proven(d)) / kappa_ >= min_proof) break;
+      }
+    }
+    if (!hit) return a;
+    const double lo = b > a ? boundary_from_free(a, b) : b;
+    const double hi = interval_end(b);
+    out.add(lo, hi);
+    return hi;
   }
 
   // a is free, b overlaps: the start of the interval, reported on the free side (the region

@@ -17,6 +17,7 @@
 #include <memory>
 #include <optional>
 #include <ostream>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -67,18 +68,41 @@ int run_areas(const AreasOptions& o, std::ostream& out) {
   if (!o.window.empty()) options.window = parse_window(o.window);
 
   const Scenario scenario = read_scenario(o.scenario);
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  const ScenarioAreas areas = compute_scenario_areas(scenario, result, options);
+  out << areas_summary(result, areas);
+  const std::string path =
+      write_output(o.out, "report.json", report_json_with_areas(scenario, result, areas));
+  out << "wrote " << path << "\n";
+  return kExitDone;
+}
+
+}  // namespace
+
+ScenarioAreas compute_scenario_areas(const Scenario& scenario,
+                                     const analysis::ScenarioAnalysis& result,
+                                     const analysis::AreaOptions& options) {
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
   const TimeGrid grid = analysis::scenario_grid(scenario, robots);
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
-
-  std::vector<std::optional<analysis::CollisionArea>> areas;
-  std::vector<Vec2> starts;
+  ScenarioAreas out;
   for (const analysis::PairAnalysis& p : result.pairs) {
-    areas.push_back(analysis::compute_collision_area(robots[p.high], robots[p.low], grid, options));
+    out.areas.push_back(analysis::compute_collision_area(robots[p.high], robots[p.low], grid, options));
     const Vec3 s = robots[p.low].path->point(0.0);
-    starts.emplace_back(s.x(), s.y());
-    const analysis::CollisionArea& a = *areas.back();
+    out.low_starts.emplace_back(s.x(), s.y());
+  }
+  return out;
+}
+
+std::string areas_summary(const analysis::ScenarioAnalysis& result, const ScenarioAreas& areas) {
+  std::ostringstream out;
+  for (std::size_t i = 0; i < result.pairs.size() && i < areas.areas.size(); ++i) {
+    const analysis::PairAnalysis& p = result.pairs[i];
     out << p.high_name << " vs " << p.low_name << ": ";
+    if (!areas.areas[i]) {
+      out << "no areas\n";
+      continue;
+    }
+    const analysis::CollisionArea& a = *areas.areas[i];
     if (a.status != analysis::AreaStatus::Computed) {
       out << "no areas (" << a.reason << ")\n";
       continue;
@@ -95,13 +119,14 @@ int run_areas(const AreasOptions& o, std::ostream& out) {
     out << (a.free.empty() ? "" : ")") << "; optimal translation [" << best.x() << ", "
         << best.y() << "] (" << best.norm() << " m)\n";
   }
-  const std::string path =
-      write_output(o.out, "report.json", report_json(scenario, result, areas, starts));
-  out << "wrote " << path << "\n";
-  return kExitDone;
+  return out.str();
 }
 
-}  // namespace
+std::string report_json_with_areas(const Scenario& scenario,
+                                   const analysis::ScenarioAnalysis& result,
+                                   const ScenarioAreas& areas) {
+  return report_json(scenario, result, areas.areas, areas.low_starts);
+}
 
 void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> select,
                        std::ostream& out) {

@@ -1,14 +1,44 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <collmap/analysis/collision_area.hpp>
+#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/core/scenario.hpp>
+
 #include <functional>
 #include <iosfwd>
+#include <optional>
+#include <string>
+#include <vector>
 
 namespace CLI {
 class App;
 }
 
 namespace collmap::cli {
+
+/// The collision and non-collision areas of every pair of an analysed scenario.
+struct ScenarioAreas {
+  /// areas[i] of result.pairs[i] (compute_collision_area of its high and low robot).
+  std::vector<std::optional<analysis::CollisionArea>> areas;
+  /// low_starts[i]: the start (xy, m) of pair i's low robot.
+  std::vector<Vec2> low_starts;
+};
+
+/// Computes the areas of every pair of result (the analysis of scenario) with options.
+/// Throws InvalidInput for bad options (see analysis::compute_collision_area).
+ScenarioAreas compute_scenario_areas(const Scenario& scenario,
+                                     const analysis::ScenarioAnalysis& result,
+                                     const analysis::AreaOptions& options = {});
+
+/// One line per pair: the sizes (m^2) and components of the collision and free areas, which
+/// robot passes first in each free area, and the optimal translation; or why there are none.
+std::string areas_summary(const analysis::ScenarioAnalysis& result, const ScenarioAreas& areas);
+
+/// The report (schema collmap.report/1) of result with pairs[].areas.
+std::string report_json_with_areas(const Scenario& scenario,
+                                   const analysis::ScenarioAnalysis& result,
+                                   const ScenarioAreas& areas);
 
 /// Adds `areas SCENARIO [--window xmin,ymin,xmax,ymax] [--tolerance 1e-3] [--out DIR]` to app:
 /// every pair's collision and non-collision areas in the translation plane (CGAL), written to

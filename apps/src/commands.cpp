@@ -83,6 +83,19 @@ std::vector<double> parse_factors(const std::string& text) {
   return out;
 }
 
+// The velocity study of the pair (high, low) of scenario at the speed factors of its high robot.
+std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
+                                                   const std::vector<analysis::Robot>& robots,
+                                                   std::size_t high, std::size_t low,
+                                                   const std::vector<double>& factors) {
+  return analysis::velocity_study(robots, high, low, scenario.servo_period, factors, 10.0,
+                                  analysis::make_obstacles(scenario));
+}
+
+// The speed factors of the demo's velocity study: around the paper's standard situation (f = 1),
+// slower and faster, as in its Figs. 10-15.
+const std::vector<double> kDemoFactors = {0.85, 0.9, 1.0, 1.1, 1.2};
+
 }  // namespace
 
 std::string write_output(const std::string& dir, const std::string& name, const std::string& text) {
@@ -121,14 +134,17 @@ void Commands::add_to(CLI::App& app) {
   velocity->callback([this] { selected_ = [this] { return this->study_velocity(); }; });
 
   auto* plot = app.add_subcommand(
-      "plot", "Draw a figure of a report (paths, collision map) or of a velocity study as SVG");
+      "plot",
+      "Draw a figure of a report (paths, collision map, areas) or of a velocity study as SVG");
   plot->add_option("input", plot_.input,
-                   "report.json (paths, map), or study.json of `collmap study velocity` (study)")
+                   "report.json (paths, map; areas: written by `collmap areas`), or study.json "
+                   "of `collmap study velocity` (study)")
       ->required();
   plot->add_option("--figure", plot_.figure,
                    "paths: the robots' paths and the translations of the low robot's path; "
-                   "map: the collision map; study: distances against the speed factor")
-      ->check(CLI::IsMember({"paths", "map", "study"}))
+                   "map: the collision map; areas: the collision and non-collision areas of the "
+                   "low robot's start point; study: distances against the speed factor")
+      ->check(CLI::IsMember({"paths", "map", "areas", "study"}))
       ->capture_default_str();
   plot->add_option("--pair", plot_.pair, "HIGH,LOW robot names (default: the report's first pair)");
   plot->add_option("-o,--output", plot_.output, "The SVG file to write (default: FIGURE.svg)");
@@ -163,16 +179,32 @@ int Commands::analyze() {
 int Commands::demo() {
   const Scenario scenario = parse_scenario(default_scenario_text(), "paper_table1.yaml");
   const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
-  const std::string path = write_output(demo_out_, "report.json", report_json(scenario, result));
+  // The report holds the areas of the pair, as `collmap areas` writes them.
+  const ScenarioAreas areas = compute_scenario_areas(scenario, result);
+  const std::string path =
+      write_output(demo_out_, "report.json", report_json_with_areas(scenario, result, areas));
   write_output(demo_out_, "scenario.yaml", default_scenario_text());
-  // The figures and the viewer are drawn from the report as written, as `plot` and `view` do.
+  // The velocity study of the pair, as `collmap study velocity` writes it.
+  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  const auto [high, low] = pick_pair(scenario, "");
+  const std::string study_path = write_output(
+      demo_out_, "study.json",
+      study_json(scenario, robots[high].name, robots[low].name,
+                 study_rows(scenario, robots, high, low, kDemoFactors)));
+  // The figures and the viewer are drawn from the files as written, as `plot` and `view` do.
   const Report report = read_report(path);
   const std::string paths = write_output(demo_out_, "paths.svg", paths_figure(report, 0));
   const std::string map = write_output(demo_out_, "map.svg", map_figure(report, 0));
+  const std::string areas_svg = write_output(demo_out_, "areas.svg", areas_figure(report, 0));
+  const std::string study_svg =
+      write_output(demo_out_, "study.svg", study_figure(read_study(study_path)));
   const std::string page = write_output(demo_out_, "view.html", view_page(report, 0));
   out_ << "collmap demo: the paper's simulation (Table 1), built in\n\n"
-       << summary_text(scenario, result) << "\nreport: " << path << "\npaths figure: " << paths
-       << "\ncollision map: " << map << "\nviewer: " << page << "\n";
+       << summary_text(scenario, result) << "\n"
+       << areas_summary(result, areas) << "\nreport: " << path << "\npaths figure: " << paths
+       << "\ncollision map: " << map << "\nareas figure: " << areas_svg
+       << "\nvelocity study: " << study_path << "\nstudy figure: " << study_svg
+       << "\nviewer: " << page << "\n";
   return kExitDone;
 }
 
@@ -193,8 +225,7 @@ int Commands::study_velocity() {
   const std::vector<double> factors = parse_factors(factors_);
   const auto [high, low] = pick_pair(scenario, pair_);
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-  const auto rows = analysis::velocity_study(robots, high, low, scenario.servo_period, factors,
-                                             10.0, analysis::make_obstacles(scenario));
+  const auto rows = study_rows(scenario, robots, high, low, factors);
   const std::string& hn = robots[high].name;
   const std::string& ln = robots[low].name;
   const std::string csv = write_output(study_out_, "study.csv", study_csv(rows));

@@ -23,6 +23,15 @@ std::string paths_figure(const Report& report, std::size_t pair);
 /// and traveled length s (m). pair must be a valid index.
 std::string map_figure(const Report& report, std::size_t pair);
 
+/// The collision and non-collision areas of report.pairs[pair] as SVG text (the paper's Fig. 9),
+/// in the plane of the low robot's start point (its start + the translation delta): the
+/// collision area A filled, the non-collision areas labelled "B: <high> passes first" and
+/// "C: <low> passes first", the original start, the start points of cases 1-4 (start + exact
+/// distance x direction) and of the optimal translation, both paths faintly, the window of the
+/// areas; metres on both axes at the same scale. pair must be a valid index whose areas were
+/// computed (pairs[pair].areas->status == "computed"); throws std::invalid_argument otherwise.
+std::string areas_figure(const Report& report, std::size_t pair);
+
 /// A velocity study as SVG text: the exact (solid) and paper (dashed) distances of the four
 /// translation cases against the high robot's speed factor f.
 std::string study_figure(const Study& study);

@@ -234,6 +234,46 @@ std::vector<std::array<double, 2>> read_curve(const Node& n) {
   return out;
 }
 
+ReportPolygon read_polygon(const Node& n) {
+  ReportPolygon p;
+  p.outer = n.at("outer").points(3);
+  for (const Node& hole : n.at("holes").items()) p.holes.push_back(hole.points(3));
+  return p;
+}
+
+ReportAreas read_areas(const Node& n) {
+  ReportAreas a;
+  const Node status = n.at("status");
+  a.status = status.string();
+  if (a.status != "computed" && a.status != "not_planar") {
+    status.expected("\"computed\" or \"not_planar\"");
+  }
+  if (n.has("reason")) a.reason = n.at("reason").string();
+  const Node window = n.at("window");
+  a.window = window.numbers<4>();
+  if (a.status == "computed" && !(a.window[0] < a.window[2] && a.window[1] < a.window[3])) {
+    window.expected("[xmin, ymin, xmax, ymax] with xmin < xmax and ymin < ymax");
+  }
+  a.tolerance = n.at("tolerance").positive();
+  for (const Node& p : n.at("collision").items()) a.collision.push_back(read_polygon(p));
+  for (const Node& f : n.at("free").items()) {
+    ReportFreeArea area;
+    area.polygon = read_polygon(f);
+    const Node order = f.at("passes_first");
+    area.passes_first = order.string();
+    if (area.passes_first != "high" && area.passes_first != "low" &&
+        area.passes_first != "undecided") {
+      order.expected("\"high\", \"low\" or \"undecided\"");
+    }
+    area.sample = f.at("sample").point();
+    a.free.push_back(std::move(area));
+  }
+  a.collision_size = n.at("collision_size").number_at_least(0.0);
+  a.free_size = n.at("free_size").number_at_least(0.0);
+  a.optimal = n.at("optimal_translation").point();
+  return a;
+}
+
 ReportPair read_pair(const Report& report, const Node& n) {
   ReportPair p;
   const Node high = n.at("high"), low = n.at("low");
@@ -295,6 +335,7 @@ ReportPair read_pair(const Report& report, const Node& n) {
     const Node certified = optimal.at("certified_vector");
     if (!certified.is_null()) p.optimal_certified = certified.point();
   }
+  if (n.has("areas")) p.areas = read_areas(n.at("areas"));
   return p;
 }
 

@@ -51,6 +51,33 @@ struct ReportTranslation {
   std::optional<double> certified_distance;   //!< m; none when absent
 };
 
+/// A polygon with holes of the translation plane: outer ring counter-clockwise, holes clockwise.
+struct ReportPolygon {
+  std::vector<Vec2> outer;               //!< m
+  std::vector<std::vector<Vec2>> holes;  //!< m
+};
+
+/// A non-collision area: a component of the window minus the collision area.
+struct ReportFreeArea {
+  ReportPolygon polygon;      //!< m, translation plane
+  std::string passes_first;   //!< "high", "low" or "undecided"
+  Vec2 sample = Vec2::Zero(); //!< a translation strictly inside it, m
+};
+
+/// The collision and non-collision areas of a pair (pairs[].areas, written by `collmap areas`),
+/// in the translation plane delta: the low robot starts at its start + delta.
+struct ReportAreas {
+  std::string status;                    //!< "computed" or "not_planar"
+  std::string reason;                    //!< why nothing was computed ("" when computed)
+  std::array<double, 4> window{};        //!< [xmin, ymin, xmax, ymax] of the free areas, m
+  double tolerance = 0.0;                //!< m
+  std::vector<ReportPolygon> collision;  //!< components of the collision area A
+  std::vector<ReportFreeArea> free;      //!< the non-collision areas
+  double collision_size = 0.0;           //!< m^2
+  double free_size = 0.0;                //!< m^2
+  Vec2 optimal = Vec2::Zero();           //!< the shortest translation out of A, m
+};
+
 /// The analysis of one pair (high robot H, low robot L).
 struct ReportPair {
   std::string high;                                 //!< H's name
@@ -69,6 +96,7 @@ struct ReportPair {
   std::vector<ReportTranslation> translations;      //!< cases 1..4 in order
   std::optional<Vec2> optimal;                      //!< shortest translation, m
   std::optional<Vec2> optimal_certified;            //!< certified shortest translation, m
+  std::optional<ReportAreas> areas;                 //!< none when the report has no areas
 };
 
 /// What `collmap plot` and `collmap view` read from a report.json.

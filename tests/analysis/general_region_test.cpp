@@ -7,11 +7,9 @@
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/analysis/robot.hpp>
-#include <collmap/core/error.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/line_path.hpp>
-#include <collmap/paths/polyline_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "support/disc_scenarios.hpp"
@@ -83,7 +81,7 @@ ShapeSpec mesh_spec(const std::string& name, const Vec3& offset = Vec3::Zero(),
 }
 
 // ---------------------------------------------------------------------------------------------
-// 1. Disc pairs: the general builder (FCL cylinders) equals the closed form (eq. 4)
+// Disc pairs: the general builder (FCL cylinders) equals the closed form (eq. 4)
 
 TEST(GeneralRegionTest, DiscPairsMatchTheClosedFormWithinTheTolerance) {
   std::mt19937 rng(41017);
@@ -94,7 +92,7 @@ TEST(GeneralRegionTest, DiscPairsMatchTheClosedFormWithinTheTolerance) {
   // FCL's cylinders are exact (GJK run to 1e-12 m): the builder's ends lie within the tolerance
   // of the closed form's, plus rounding.
   const double tol = kTolerance + 1e-9;
-  int scenarios = 0, tangent = 0, polylines = 0;
+  int tangent = 0, polylines = 0;
   std::size_t intervals = 0;
   for (int n = 0; n < 32; ++n) {
     Scenario sc = test_support::random_crossing_pair(rng, options);
@@ -120,9 +118,7 @@ TEST(GeneralRegionTest, DiscPairsMatchTheClosedFormWithinTheTolerance) {
       EXPECT_TRUE(diff.empty()) << "scenario " << n << " sample " << k << ": " << diff;
       intervals += closed.at(k).intervals().size();
     }
-    ++scenarios;
   }
-  EXPECT_EQ(scenarios, 32);
   // The scenarios exercise what they should: many intervals, both headings, polylines.
   EXPECT_GT(intervals, 500u);
   EXPECT_GE(tangent, 8);
@@ -130,7 +126,7 @@ TEST(GeneralRegionTest, DiscPairsMatchTheClosedFormWithinTheTolerance) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// 2. Axis-aligned boxes: overlap iff the x, y and z extents overlap
+// Axis-aligned boxes: overlap iff the x, y and z extents overlap
 
 // The s in [0, length] with lo <= c + k s <= hi, as [first, second]; nullopt when none.
 std::optional<std::pair<double, double>> linear_window(double c, double k, double lo, double hi,
@@ -207,8 +203,28 @@ TEST(GeneralRegionTest, AxisAlignedBoxesMatchTheExtentsClosedForm) {
   EXPECT_GT(intervals, 500u);
 }
 
+// Boxes side by side, their faces parallel and a hair apart: the proofs stay as short as the gap
+// along the whole stretch they pass each other. The builder must still answer, with few queries.
+TEST(GeneralRegionTest, BoxesSlidingPastEachOtherAtAHairsBreadthAreSolvedWithFewQueries) {
+  const paths::LinePath path(Vec3(0, 0, 0), Vec3(2, 0, 0));
+  const shapes::Body low_body = shapes::Body::from_spec(box_spec(Vec3(0.04, 0.2, 0.5)));
+  const shapes::Body wall = shapes::Body::from_spec(box_spec(Vec3(0.06, 0.2, 0.5)));
+  const PathBody low{&path, paths::Heading{}, &low_body};
+  for (double gap : {0.0, 1e-12, 1e-8, 3e-7, 2e-6, 4e-5}) {
+    // The low box's side is at y = 0.1, the wall's at y = 0.1 + gap, side by side for
+    // |x - 1| <= 0.05.
+    RegionStats stats;
+    const IntervalSet got =
+        static_overlap(wall, shapes::placement(Vec3(1.0, 0.2 + gap, 0.0), 0.0), low, {}, &stats);
+    IntervalSet expected;
+    if (gap == 0.0) expected.add(0.95, 1.05);  // touching counts
+    EXPECT_EQ(compare_sets(got, expected, kTolerance + 1e-9), "") << "gap " << gap;
+    EXPECT_LT(stats.distance_queries + stats.collision_queries, 1000) << "gap " << gap;
+  }
+}
+
 // ---------------------------------------------------------------------------------------------
-// 3. Meshes: regions against dense sampling with direct overlap queries
+// Meshes: regions against dense sampling with direct overlap queries
 
 // A random pair of mesh bodies: the high one sweeps along a short line through a point X of the
 // low one's path (a line or an arc), so that they meet at some samples.
@@ -374,10 +390,16 @@ TEST(GeneralRegionTest, MeshRegionsMatchDenseSamplingCrazyflies) {
   check_mesh_pairs(obj, dae, 0.1, 0.02, 3042, 6, tally);
   EXPECT_GT(tally.overlapping, 300);
   EXPECT_GT(tally.intervals, 20);
+  // Where the hulls touch the builder marches with boolean queries (a mesh-mesh distance costs
+  // ~200 of them): two propeller-blade contacts that only one 1 mm sample sees (seed 3041 case
+  // 2 sample 7 at s = 0.300 m, seed 3042 case 4 sample 7 at s = 0.248 m) fall between its
+  // 1.355 mm steps (a twentieth of the Crazyflie's 27.1 mm height), as the header allows. More
+  // would mean the march got coarser.
+  EXPECT_LE(tally.missed_runs, 2);
 }
 
 // ---------------------------------------------------------------------------------------------
-// 4. Static obstacles: time-invariant intervals
+// Static obstacles: time-invariant intervals
 
 // A box robot (yaw 0) on a line, a box obstacle (yaw 0) and a box crossing robot of higher
 // priority; the obstacle's intervals come from the extents closed form.
@@ -441,7 +463,7 @@ TEST(GeneralRegionTest, StaticObstaclesAddTheSameIntervalsAtEverySample) {
 }
 
 // ---------------------------------------------------------------------------------------------
-// 6. The certificate sees a contact between two samples
+// The certificate sees a contact between two samples
 
 // A box robot waiting at the origin (low) and a fast box (high) that passes over it between two
 // servo samples.

@@ -18,6 +18,7 @@
 #include <cstring>
 #include <filesystem>
 #include <functional>
+#include <limits>
 #include <memory>
 #include <random>
 #include <sstream>
@@ -139,10 +140,16 @@ TEST(PlotTest, DemoWritesTheFiguresAndTheViewerAndSaysWhere) {
   const DemoOutputs& o = outputs();
   ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
   EXPECT_EQ(o.demo.err, "");
-  EXPECT_THAT(o.demo.out, HasSubstr("\nreport: " + o.file("report.json") + "\npaths figure: " +
-                                    o.file("paths.svg") + "\ncollision map: " + o.file("map.svg") +
-                                    "\nviewer: " + o.file("view.html") + "\n"));
-  for (const char* name : {"paths.svg", "map.svg", "view.html"}) {
+  EXPECT_THAT(o.demo.out,
+              HasSubstr("\nreport: " + o.file("report.json") + "\npaths figure: " +
+                        o.file("paths.svg") + "\ncollision map: " + o.file("map.svg") +
+                        "\nareas figure: " + o.file("areas.svg") + "\nvelocity study: " +
+                        o.file("study.json") + "\nstudy figure: " + o.file("study.svg") +
+                        "\nviewer: " + o.file("view.html") + "\n"));
+  // The summary of the areas, as `collmap areas` prints it.
+  EXPECT_THAT(o.demo.out, HasSubstr("\nr1 vs r2: collision area "));
+  for (const char* name :
+       {"report.json", "paths.svg", "map.svg", "areas.svg", "study.json", "study.svg", "view.html"}) {
     EXPECT_TRUE(fs::exists(o.file(name))) << name;
   }
 }
@@ -472,7 +479,7 @@ TEST(PlotTest, BadOptionsAreUsageErrors) {
   const std::string report = o.file("report.json");
   const std::string out = dir.file("out.svg");
   {
-    const CliRun r = run_collmap({"plot", report, "--figure", "areas", "-o", out});
+    const CliRun r = run_collmap({"plot", report, "--figure", "region", "-o", out});
     EXPECT_EQ(r.code, kExitBadInput);
     EXPECT_THAT(r.err, HasSubstr("--figure"));
   }
@@ -502,7 +509,8 @@ TEST(PlotTest, BadOptionsAreUsageErrors) {
   {
     const CliRun r = run_collmap({"plot", o.study_json(), "--figure", "study", "--pair", "r1,r2", "-o", out});
     EXPECT_EQ(r.code, kExitBadInput);
-    EXPECT_EQ(r.err, "collmap: --pair: a study holds one pair; --pair applies to --figure paths and map\n");
+    EXPECT_EQ(r.err, "collmap: --pair: a study holds one pair; --pair applies to --figure paths, "
+                     "map and areas\n");
   }
   {
     // A report without pairs has nothing to plot.
@@ -527,6 +535,236 @@ TEST(PlotTest, BadStudyValuesNameTheirJsonPointer) {
   EXPECT_EQ(r.code, kExitBadInput);
   EXPECT_EQ(r.err, "collmap: " + file +
                        ": /rows/1/exact_distances/2: expected a number or null, got \"far\"\n");
+}
+
+// --- the areas figure -----------------------------------------------------------------------------
+
+/// The centre of a marker element (circle, or the polygon of a diamond), in pixels.
+Vec2 marker_centre(const xml::XMLElement& e) {
+  if (std::string(e.Name()) == "circle") return {e.DoubleAttribute("cx"), e.DoubleAttribute("cy")};
+  Vec2 c = Vec2::Zero();
+  const std::vector<Vec2> pts = parse_points(e.Attribute("points"));
+  for (const Vec2& p : pts) c += p;
+  return c / static_cast<double>(pts.size());
+}
+
+/// The distance from p to the nearest edge of the closed ring.
+double ring_distance(const json& ring, const Vec2& p) {
+  double d = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < ring.size(); ++i) {
+    const Vec2 a(ring[i][0].get<double>(), ring[i][1].get<double>());
+    const Vec2 b(ring[(i + 1) % ring.size()][0].get<double>(),
+                 ring[(i + 1) % ring.size()][1].get<double>());
+    const double t = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+    d = std::min(d, (p - (a + t * (b - a))).norm());
+  }
+  return d;
+}
+
+/// The areas of the demo's pair as JSON.
+json demo_areas_json() {
+  return json::parse(read_text_file(outputs().file("report.json"))).at("pairs").at(0).at("areas");
+}
+
+TEST(PlotTest, AreasFigureDrawsTheAreasLabelledAndTheStartPointsOfTheCases) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const SvgFile svg(o.file("areas.svg"));
+  expect_plain_svg(svg);
+  const auto collision = find_all(svg, "path", "collision-area");
+  ASSERT_EQ(collision.size(), 1U);
+  EXPECT_THAT(collision[0]->Attribute("d"), HasSubstr("Z"));
+  EXPECT_EQ(find_all(svg, "path", "free-area").size(), 2U);  // the paper's B and C
+  EXPECT_EQ(find_all(svg, "path", "area-B").size(), 1U);
+  EXPECT_EQ(find_all(svg, "path", "area-C").size(), 1U);
+  const std::vector<std::string> t = texts(svg);
+  EXPECT_THAT(t, ::testing::Contains("Collision and non-collision areas of r2\u2019s start point"));
+  EXPECT_THAT(t, ::testing::Contains("x (m)"));
+  EXPECT_THAT(t, ::testing::Contains("y (m)"));
+  EXPECT_THAT(t, ::testing::Contains(HasSubstr("A: collision area, 8.41 m\u00b2")));
+  EXPECT_THAT(t, ::testing::Contains(HasSubstr("B: r1 passes first")));
+  EXPECT_THAT(t, ::testing::Contains(HasSubstr("C: r2 passes first")));
+  EXPECT_THAT(t, ::testing::Contains("start of case 1 (+u_H), 0.781 m"));
+  EXPECT_THAT(t, ::testing::Contains("start of optimal, 0.565 m"));
+  // The areas' labels in the plot (not only in the legend).
+  for (const char* cls : {"area-A", "area-B", "area-C"}) {
+    const auto label = find_all(svg, "text", cls);
+    ASSERT_EQ(label.size(), 1U) << cls;
+    EXPECT_EQ(std::string(label[0]->GetText()).substr(0, 1), std::string(cls).substr(5)) << cls;
+  }
+
+  // The start points: the original one and those of cases 1-4 and the optimal translation, at
+  // start + exact distance x direction on the same scale on both axes.
+  const Report report = read_report(o.file("report.json"));
+  const ReportPair& pair = report.pairs[0];
+  const auto original = find_all(svg, "circle", "original");
+  ASSERT_EQ(original.size(), 1U);
+  const Vec2 s0 = marker_centre(*original[0]);
+  const auto r2 = find_all(svg, "polyline", "robot-r2");
+  ASSERT_EQ(r2.size(), 1U);
+  const std::vector<Vec2> px = parse_points(r2[0]->Attribute("points"));
+  const std::vector<Vec2>& m = report.robots[1].path;
+  ASSERT_EQ(px.size(), m.size());
+  EXPECT_NEAR((px.front() - s0).norm(), 0.0, 0.02);  // r2's path starts at the original start
+  const double sx = (px.back().x() - px.front().x()) / (m.back().x() - m.front().x());
+  const double sy = -(px.back().y() - px.front().y()) / (m.back().y() - m.front().y());
+  EXPECT_NEAR(sx / sy, 1.0, 0.01);
+  std::vector<const xml::XMLElement*> starts = find_all(svg, "circle", "case-start");
+  ASSERT_EQ(starts.size(), 4U);
+  const auto optimal = find_all(svg, "polygon", "optimal");
+  ASSERT_EQ(optimal.size(), 1U);
+  starts.push_back(optimal[0]);
+  const json areas = demo_areas_json();
+  for (std::size_t c = 0; c < 5; ++c) {
+    SCOPED_TRACE(c + 1);
+    const Vec2 delta = c < 4 ? Vec2(pair.translations[c].direction *
+                                    pair.translations[c].exact_distance.value())
+                             : pair.optimal.value();
+    if (c < 4) {
+      EXPECT_NE(std::string(starts[c]->Attribute("class")).find("case-" + std::to_string(c + 1)),
+                std::string::npos);
+    }
+    const Vec2 at = marker_centre(*starts[c]);
+    EXPECT_NEAR(at.x(), s0.x() + sx * delta.x(), 0.05);
+    EXPECT_NEAR(at.y(), s0.y() - sx * delta.y(), 0.05);
+    // On the boundary of A: the paper's s-type curves.
+    EXPECT_LT(ring_distance(areas.at("collision").at(0).at("outer"), delta), 2e-3);
+  }
+}
+
+TEST(PlotTest, PlotDrawsTheAreasOfTheDemoAndOfCollmapAreas) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const TempFolder dir("apps_plot_areas");
+  const std::string out = dir.file("sub/areas.svg");
+  const CliRun r = run_collmap({"plot", o.file("report.json"), "--figure", "areas", "--pair",
+                                "r1,r2", "-o", out});
+  ASSERT_EQ(r.code, kExitDone) << r.err;
+  EXPECT_EQ(r.out, "figure: " + out + "\n");
+  EXPECT_EQ(r.err, "");
+  EXPECT_EQ(read_text_file(out), read_text_file(o.file("areas.svg")));
+
+  // `collmap areas` writes the same areas for the same scenario.
+  ASSERT_EQ(run_collmap({"areas", scenario_file("paper_table1.yaml"), "--out", dir.file("areas")})
+                .code,
+            kExitDone);
+  const std::string from_areas = dir.file("from_areas.svg");
+  const CliRun a = run_collmap(
+      {"plot", dir.file("areas/report.json"), "--figure", "areas", "-o", from_areas});
+  ASSERT_EQ(a.code, kExitDone) << a.err;
+  const SvgFile svg(from_areas);
+  expect_plain_svg(svg);
+  EXPECT_EQ(find_all(svg, "path", "collision-area").size(), 1U);
+  EXPECT_EQ(find_all(svg, "path", "free-area").size(), 2U);
+}
+
+TEST(PlotTest, AreasFigureWithoutACollisionShowsNoTranslation) {
+  const TempFolder dir("apps_plot_areas_free");
+  ASSERT_EQ(run_collmap({"areas", scenario_file("no_collision.yaml"), "--out", dir.file("a")}).code,
+            kExitDone);
+  const std::string out = dir.file("areas.svg");
+  const CliRun r = run_collmap({"plot", dir.file("a/report.json"), "--figure", "areas", "-o", out});
+  ASSERT_EQ(r.code, kExitDone) << r.err;
+  const SvgFile svg(out);
+  expect_plain_svg(svg);
+  EXPECT_EQ(find_all(svg, "path", "collision-area").size(), 1U);
+  EXPECT_EQ(find_all(svg, "path", "free-area").size(), 2U);
+  // Every distance is 0: no start points of the cases, and the original start lies in B.
+  EXPECT_EQ(find_all(svg, "circle", "case-start").size(), 0U);
+  EXPECT_EQ(find_all(svg, "circle", "original").size(), 1U);
+  const std::vector<std::string> t = texts(svg);
+  EXPECT_THAT(t, ::testing::Contains("original start of r2 (in B)"));
+  EXPECT_THAT(t, ::testing::Contains("no collision: no translation needed"));
+}
+
+TEST(PlotTest, DemoRunsTheVelocityStudyOfThePaper) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const Study study = read_study(o.file("study.json"));
+  EXPECT_EQ(study.high, "r1");
+  EXPECT_EQ(study.low, "r2");
+  std::vector<double> factors;
+  for (const StudyRow& row : study.rows) factors.push_back(row.factor);
+  EXPECT_EQ(factors, (std::vector<double>{0.85, 0.9, 1.0, 1.1, 1.2}));
+  const SvgFile svg(o.file("study.svg"));
+  expect_plain_svg(svg);
+  EXPECT_EQ(find_all(svg, "polyline", "exact").size(), 4U);
+  EXPECT_EQ(find_all(svg, "polyline", "paper").size(), 4U);
+  // The same figure as `collmap plot --figure study` draws from the demo's study.json.
+  const TempFolder dir("apps_plot_demo_study");
+  const std::string out = dir.file("study.svg");
+  ASSERT_EQ(run_collmap({"plot", o.file("study.json"), "--figure", "study", "-o", out}).code,
+            kExitDone);
+  EXPECT_EQ(read_text_file(out), read_text_file(o.file("study.svg")));
+}
+
+TEST(PlotTest, AreasFigureOfAReportWithoutAreasSaysToRunCollmapAreas) {
+  const DemoOutputs& o = outputs();
+  ASSERT_EQ(o.demo.code, kExitDone) << o.demo.err;
+  const TempFolder dir("apps_plot_no_areas");
+  const std::string out = dir.file("out.svg");
+  {
+    json r = demo_report_json();
+    r["pairs"][0].erase("areas");
+    const std::string file = dir.write("report.json", r.dump(1));
+    const CliRun c = run_collmap({"plot", file, "--figure", "areas", "-o", out});
+    EXPECT_EQ(c.code, kExitBadInput);
+    EXPECT_EQ(c.out, "");
+    EXPECT_EQ(c.err, "collmap: " + file +
+                         ": /pairs/0/areas: missing (the areas of r1 and r2); run `collmap areas "
+                         "paper_table1.yaml --out DIR` and plot DIR/report.json\n");
+    // The other figures do not need the areas.
+    EXPECT_EQ(run_collmap({"plot", file, "--figure", "map", "-o", dir.file("map.svg")}).code,
+              kExitDone);
+  }
+  {
+    // The report of `collmap analyze` has no areas.
+    const std::string an = dir.file("an");
+    ASSERT_EQ(run_collmap({"analyze", scenario_file("paper_table1.yaml"), "--out", an}).code,
+              kExitDone);
+    const std::string file = an + "/report.json";
+    const CliRun c = run_collmap({"plot", file, "--figure", "areas", "-o", out});
+    EXPECT_EQ(c.code, kExitBadInput);
+    EXPECT_EQ(c.err, "collmap: " + file + ": /pairs/0/areas: missing (the areas of r1 and r2); "
+                     "run `collmap areas " + scenario_file("paper_table1.yaml") +
+                     " --out DIR` and plot DIR/report.json\n");
+  }
+  {
+    // Areas that could not be computed (3-D paths) say why.
+    json r = demo_report_json();
+    json& a = r["pairs"][0]["areas"];
+    a["status"] = "not_planar";
+    a["reason"] = "r1's z varies";
+    a["collision"] = json::array();
+    a["free"] = json::array();
+    const std::string file = dir.write("flat.json", r.dump(1));
+    const CliRun c = run_collmap({"plot", file, "--figure", "areas", "-o", out});
+    EXPECT_EQ(c.code, kExitBadInput);
+    EXPECT_EQ(c.err, "collmap: " + file +
+                         ": /pairs/0/areas/status: \"not_planar\": no areas to draw (r1's z varies)\n");
+  }
+  EXPECT_FALSE(fs::exists(out));
+}
+
+TEST(PlotTest, WrongAreasValuesNameTheirJsonPointer) {
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["areas"]["free"][1]["passes_first"] = "both";
+    expect_bad_report(r, ": /pairs/0/areas/free/1/passes_first: expected \"high\", \"low\" or "
+                         "\"undecided\", got \"both\"");
+  }
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["areas"]["collision"][0]["outer"] = json::array({json::array({0.0, 0.0})});
+    expect_bad_report(r, ": /pairs/0/areas/collision/0/outer: expected an array of at least 3 "
+                         "items, got [[0.0,0.0]]");
+  }
+  {
+    json r = demo_report_json();
+    r["pairs"][0]["areas"]["window"] = json::array({1.0, 0.0, 0.0, 1.0});
+    expect_bad_report(r, ": /pairs/0/areas/window: expected [xmin, ymin, xmax, ymax] with xmin < "
+                         "xmax and ymin < ymax, got [1.0,0.0,0.0,1.0]");
+  }
 }
 
 // --- the writer -------------------------------------------------------------------------------------

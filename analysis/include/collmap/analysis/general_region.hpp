@@ -20,9 +20,10 @@ struct RegionStats {
 /// Options of the general region builder.
 struct GeneralRegionOptions {
   double tolerance = 1e-6;      //!< m: every interval end lies within this of the true one
-  /// m: where distances say nothing (inside an interval, or where the convex hulls of meshes
-  /// touch) overlap is checked this often — at most a twentieth of the thinnest extent of the
-  /// two bodies. A free gap or an overlap narrower than the step there may be missed.
+  /// m: where distances say nothing (inside an interval, where the convex hulls of meshes touch,
+  /// or where bodies slide past each other closer than a sixteenth of the step) overlap is
+  /// checked this often — at most a twentieth of the thinnest extent of the two bodies. A free
+  /// gap or an overlap narrower than the step there may be missed.
   double interior_step = 5e-3;
 };
 
