@@ -135,19 +135,9 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
 }
 
 double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
-  State& s = *state_;
-  if (!s.bound_a) return clearance(a, b);
-  ++distance_queries_;
-  ++hull_queries_;
-  s.bound_a->setTransform(a * s.body_a.impl().geometry_in_body);
-  s.bound_a->computeAABB();
-  s.bound_b->setTransform(b * s.body_b.impl().geometry_in_body);
-  s.bound_b->computeAABB();
-  s.distance_result.clear();
-  fcl::distance(s.bound_a.get(), s.bound_b.get(), s.distance_request, s.distance_result);
-  const double d = s.distance_result.min_distance;
-  if (d > kShallowOverlap) return d;
-  return clearance(a, b);
+  if (!state_->bound_a) return clearance(a, b);
+  const double d = hull_clearance(a, b);
+  return d > 0.0 ? d : clearance(a, b);
 }
 
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {

@@ -196,7 +196,7 @@ TEST(CliTest, AnalyzeJsonPrintsTheReportItWrites) {
 TEST(CliTest, AnalyzeAndDemoAgreeOnThePaperScenario) {
   const TempFolder dir("apps_agree");
   ASSERT_EQ(run_collmap({"demo", "--out", dir.file("demo")}).code, kExitDone);
-  ASSERT_EQ(run_collmap({"analyze", scenario_file("paper_table1.yaml"), "--out", dir.file("an")})
+  ASSERT_EQ(run_collmap({"areas", scenario_file("paper_table1.yaml"), "--out", dir.file("an")})
                 .code,
             kExitDone);
   json demo = read_json_file(dir.file("demo/report.json"));

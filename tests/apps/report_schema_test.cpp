@@ -277,7 +277,8 @@ TEST(ReportInvariantsTest, NumbersArePlainNumbers) {
   // Strings appear only as names, reasons and labels; every other leaf is a number, a boolean or
   // null (a NaN or an infinity would have made the text unparseable or turned into null).
   const std::set<std::string> text_keys = {"schema", "scenario", "high", "low",
-                                           "name",   "reason",   "method", "shape"};
+                                           "name",   "reason",   "method", "shape",
+                                           "frame",  "status",   "passes_first"};
   std::size_t numbers = 0;
   const std::function<void(const json&, const std::string&, const std::string&)> walk =
       [&](const json& node, const std::string& key, const std::string& where) {
