@@ -39,11 +39,11 @@ struct Chain {
   std::size_t max_pieces = 64;
 
   // One servo period of motion, then the box 0 <= s <= L, 0 <= v <= vmax.
-  Pieces step(const Pieces& in) const {
+  Pieces step(Pieces in) const {
     Pieces out;
     const Vec2 chord(0.5 * accel * dt * dt, accel * dt);  // constant acceleration +-accel
     const Vec2 lens(0.25 * accel * dt * dt, 0.0);          // switching inside the period
-    for (Polygon p : in) {
+    for (Polygon& p : in) {
       internal::shear(p, dt);
       Polygon q = internal::minkowski_segment(p, chord);
       if (outer) q = internal::minkowski_segment(q, lens);
@@ -75,7 +75,7 @@ struct Chain {
   }
 
   // Keeps the parts of the pieces whose s avoids the region's intervals.
-  Pieces avoid(const Pieces& in, const IntervalSet& region) const {
+  Pieces avoid(Pieces in, const IntervalSet& region) const {
     if (region.empty()) return in;
     const double eps = outer ? 0.0 : margin;
     const auto& ivs = region.intervals();
@@ -243,8 +243,8 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
     OuterResult res;
     Pieces r{Polygon{Vec2(0, 0)}};
     for (std::size_t k = 0; k <= horizon; ++k) {
-      if (k > k_outer) r = outer.step(r);
-      r = outer.avoid(r, region.at(k));
+      if (k > k_outer) r = outer.step(std::move(r));
+      r = outer.avoid(std::move(r), region.at(k));
       if (r.empty()) {
         res.emptied = true;
         break;
@@ -265,8 +265,8 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
   {
     Pieces r{Polygon{Vec2(0, 0)}};
     for (std::size_t k = 0; k <= horizon; ++k) {
-      if (k > k_inner) r = inner.step(r);
-      r = inner.avoid(r, region.at(k));
+      if (k > k_inner) r = inner.step(std::move(r));
+      r = inner.avoid(std::move(r), region.at(k));
       sets.push_back(r);
       if (r.empty()) break;
       if (k >= goal_free_from && k > k_inner && reaches_goal(r, length, kGoalTol)) {
