@@ -153,6 +153,24 @@ double deepest(const Polygon& p, const Vec2& x0, const Vec2& w, double lo, doubl
     alpha.push_back(internal::cross(e, x0 - p[i]) / len);
     beta.push_back(internal::cross(e, w) / len);
   }
+  // Lines that stay above the smallest per-line maximum over [lo, hi] can never be the minimum:
+  // drop them (near the boundary only a few lines matter).
+  {
+    double ceiling = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < alpha.size(); ++i) {
+      ceiling = std::min(ceiling, std::max(alpha[i] + beta[i] * lo, alpha[i] + beta[i] * hi));
+    }
+    std::size_t kept = 0;
+    for (std::size_t i = 0; i < alpha.size(); ++i) {
+      if (std::min(alpha[i] + beta[i] * lo, alpha[i] + beta[i] * hi) <= ceiling) {
+        alpha[kept] = alpha[i];
+        beta[kept] = beta[i];
+        ++kept;
+      }
+    }
+    alpha.resize(kept);
+    beta.resize(kept);
+  }
   auto depth = [&](double u) {
     double d = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < alpha.size(); ++i) d = std::min(d, alpha[i] + beta[i] * u);
@@ -225,8 +243,12 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
   inner.length = length;
   inner.margin = options.margin;
   inner.max_pieces = options.max_pieces;
+  // The outer chain moves two periods at a time and checks the region at every other sample:
+  // fewer constraints and a longer step keep it a superset, at half the cost.
+  constexpr std::size_t kOuterStride = 2;
   Chain outer = inner;
   outer.outer = true;
+  outer.dt = static_cast<double>(kOuterStride) * dt;
 
   // The inner chain may start moving at the first sample at or after the start delay; the outer
   // one from the sample before it (rest until the delay is one continuous-time possibility).
@@ -242,8 +264,10 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
   auto run_outer = [&]() {
     OuterResult res;
     Pieces r{Polygon{Vec2(0, 0)}};
-    for (std::size_t k = 0; k <= horizon; ++k) {
-      if (k > k_outer) r = outer.step(std::move(r));
+    // Moving from an earlier sample than the start delay allows only adds states.
+    const std::size_t k_start = k_outer - k_outer % kOuterStride;
+    for (std::size_t k = 0; k <= horizon + kOuterStride; k += kOuterStride) {
+      if (k > k_start) r = outer.step(std::move(r));
       r = outer.avoid(std::move(r), region.at(k));
       if (r.empty()) {
         res.emptied = true;
@@ -285,8 +309,12 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
     out.lower_bound = std::numeric_limits<double>::infinity();
     return out;
   }
-  out.lower_bound = std::max(out.lower_bound,
-                             outer_result.sample > 0 ? grid.time(outer_result.sample - 1) : 0.0);
+  // A timing that arrives by t_j is at (L, 0) at the next checked sample k >= j, so it arrives
+  // after t_{k - stride}.
+  out.lower_bound = std::max(
+      out.lower_bound, outer_result.sample >= kOuterStride
+                           ? grid.time(outer_result.sample - kOuterStride)
+                           : 0.0);
 
   std::shared_ptr<const Timing> servo;
   if (arrival > 0) {
