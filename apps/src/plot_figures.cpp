@@ -244,6 +244,27 @@ void draw_legend(SvgWriter& svg, double x, double y, const std::vector<LegendEnt
   svg.close();
 }
 
+// Width and height of a figure: the plot, the legend to its right, and the title line.
+std::pair<double, double> figure_size(double left, double top, double w, double h, double lw,
+                                      const std::vector<LegendEntry>& legend,
+                                      const std::string& title, const std::string& subtitle) {
+  const double width = std::max(left + w + 24 + lw + 20,
+                                left + std::max(estimated_text_width(title, kTitleFont),
+                                                estimated_text_width(subtitle, kSubtitleFont)) +
+                                    20);
+  const double height = std::max(top + h + 60, top + legend_height(legend) + 20);
+  return {width, height};
+}
+
+// Axes "x (m)" / "y (m)" of an equal-scale plot, with tick counts in proportion to its sides.
+void draw_metric_axes(SvgWriter& svg, const Frame& f) {
+  const double w = f.width, h = f.height;
+  const int ticks = static_cast<int>(std::max(3.0, std::round(std::max(w, h) / 75.0)));
+  draw_axes(svg, f, "x (m)", "y (m)",
+            static_cast<int>(std::max(3.0, std::round(ticks * w / std::max(w, h)))),
+            static_cast<int>(std::max(3.0, std::round(ticks * h / std::max(w, h)))));
+}
+
 void draw_title(SvgWriter& svg, double x, double y, const std::string& title,
                 const std::string& subtitle) {
   svg.text(x, y, title, kTitleFont, "start",
@@ -681,19 +702,12 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
       pair.collides ? low.name + "\u2019s path translated so that it does not collide: cases 1\u20134 "
                                   "at their exact distances, and the optimal translation"
                     : "the original paths do not collide";
-  const double width = std::max(left + w + 24 + lw + 20,
-                                left + std::max(estimated_text_width(title, kTitleFont),
-                                                estimated_text_width(subtitle, kSubtitleFont)) +
-                                    20);
-  const double height = std::max(top + h + 60, top + legend_height(legend) + 20);
+  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
   Frame f{left, top, w, h, xr, yr};
 
   SvgWriter svg(width, height, title);
   draw_title(svg, left, 28, title, subtitle);
-  const int ticks = static_cast<int>(std::max(3.0, std::round(std::max(w, h) / 75.0)));
-  draw_axes(svg, f, "x (m)", "y (m)",
-            static_cast<int>(std::max(3.0, std::round(ticks * w / std::max(w, h)))),
-            static_cast<int>(std::max(3.0, std::round(ticks * h / std::max(w, h)))));
+  draw_metric_axes(svg, f);
 
   LabelPlacer labels({f.left, f.top, f.right(), f.bottom()});
 
@@ -909,10 +923,7 @@ std::string map_figure(const Report& report, std::size_t pair_index) {
       : pair.region.empty() ? "empty collision region: the paths never come close"
                             : "the TLVSTC misses the collision region: no collision";
   const double lw = legend_width(legend);
-  const double width = std::max(left + w + 24 + lw + 20,
-                                left + std::max(estimated_text_width(title, kTitleFont),
-                                                estimated_text_width(subtitle, kSubtitleFont)) + 20);
-  const double height = std::max(top + h + 60, top + legend_height(legend) + 20);
+  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
   Frame f{left, top, w, h, xr, yr};
 
   SvgWriter svg(width, height, title);
@@ -1036,10 +1047,7 @@ std::string study_figure(const Study& study) {
                                " (low), four cases; the paper predicts: faster " + study.high +
                                " \u2192 cases 2/4 need less, slower \u2192 cases 1/3";
   const double lw = legend_width(legend);
-  const double width = std::max(left + w + 24 + lw + 20,
-                                left + std::max(estimated_text_width(title, kTitleFont),
-                                                estimated_text_width(subtitle, kSubtitleFont)) + 20);
-  const double height = std::max(top + h + 60, top + legend_height(legend) + 20);
+  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
   Frame f{left, top, w, h, xr, yr};
 
   SvgWriter svg(width, height, title);
@@ -1402,19 +1410,12 @@ std::string areas_figure(const Report& report, std::size_t pair_index) {
       low.name + "\u2019s path translated to start in A collides with " + high.name +
       "; started in B or C it does not (timing unchanged)";
   const double lw = legend_width(legend);
-  const double width = std::max(left + w + 24 + lw + 20,
-                                left + std::max(estimated_text_width(title, kTitleFont),
-                                                estimated_text_width(subtitle, kSubtitleFont)) +
-                                    20);
-  const double height = std::max(top + h + 60, top + legend_height(legend) + 20);
+  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
   Frame f{left, top, w, h, xr, yr};
 
   SvgWriter svg(width, height, title);
   draw_title(svg, left, 28, title, subtitle);
-  const int ticks = static_cast<int>(std::max(3.0, std::round(std::max(w, h) / 75.0)));
-  draw_axes(svg, f, "x (m)", "y (m)",
-            static_cast<int>(std::max(3.0, std::round(ticks * w / std::max(w, h)))),
-            static_cast<int>(std::max(3.0, std::round(ticks * h / std::max(w, h)))));
+  draw_metric_axes(svg, f);
   LabelPlacer labels({f.left, f.top, f.right(), f.bottom()});
 
   svg.open("g", {{"class", "areas"}});
