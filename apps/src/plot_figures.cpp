@@ -551,39 +551,67 @@ std::vector<std::vector<std::array<double, 2>>> region_outlines(
 
 // --- paths ---------------------------------------------------------------------------------------
 
+// The alternatives of the low robot's path a figure draws: cases 1-4 at their exact distances and
+// the optimal translation (those that move it), and lines for the ones that do not exist.
+struct Alternative {
+  int which = 0;           // 1..4, or 0 for the optimal translation
+  std::string label;       // "1".."4" or "opt"
+  std::string name;        // "case 1 (+u_H)" or "optimal"
+  std::string colour;      // stroke and fill
+  Vec2 offset;             // the translation, m
+  double distance = 0.0;   // |offset|, m
+};
+
+struct Alternatives {
+  std::vector<Alternative> shown;
+  std::vector<std::string> missing;
+};
+
+Alternatives translated_alternatives(const ReportPair& pair) {
+  constexpr double kNoMove = 1e-9;
+  Alternatives out;
+  for (const ReportTranslation& t : pair.translations) {
+    const std::size_t c = static_cast<std::size_t>(t.which - 1);
+    const std::string name = "case " + std::to_string(t.which) + " (" + kCaseNames[c] + ")";
+    if (!t.exact_distance) {
+      out.missing.push_back(name + ": none found");
+      continue;
+    }
+    if (*t.exact_distance <= kNoMove) continue;
+    out.shown.push_back({t.which, std::to_string(t.which), name, kCaseColours[c],
+                         t.direction * *t.exact_distance, *t.exact_distance});
+  }
+  if (pair.optimal && pair.optimal->norm() > kNoMove) {
+    out.shown.push_back({0, "opt", "optimal", kOptimalColour, *pair.optimal, pair.optimal->norm()});
+  } else if (!pair.optimal) {
+    out.missing.push_back("optimal translation: none found");
+  }
+  return out;
+}
+
 std::string paths_figure(const Report& report, std::size_t pair_index) {
   const ReportPair& pair = report.pairs.at(pair_index);
   const ReportRobot& high = report.robots[pair.high_index];
   const ReportRobot& low = report.robots[pair.low_index];
 
   // The alternatives of the low robot's path that are drawn.
-  struct Alternative {
+  struct Drawn {
     std::string label, legend, colour, dash, cls;
     Vec2 offset;
   };
-  std::vector<Alternative> alternatives;
-  std::vector<std::string> missing;
-  constexpr double kNoMove = 1e-9;
-  for (const ReportTranslation& t : pair.translations) {
-    const std::size_t c = static_cast<std::size_t>(t.which - 1);
-    const std::string name = "case " + std::to_string(t.which) + " (" + kCaseNames[c] + ")";
-    if (!t.exact_distance) {
-      missing.push_back(name + ": none found");
-      continue;
+  std::vector<Drawn> alternatives;
+  const Alternatives translated = translated_alternatives(pair);
+  const std::vector<std::string>& missing = translated.missing;
+  for (const Alternative& a : translated.shown) {
+    if (a.which == 0) {
+      alternatives.push_back({a.label,
+                              "optimal (" + fmt(a.offset.x(), 3) + ", " + fmt(a.offset.y(), 3) +
+                                  ") m, " + fmt(a.distance, 3) + " m",
+                              a.colour, "2 4", "translation optimal", a.offset});
+    } else {
+      alternatives.push_back({a.label, a.name + ", " + fmt(a.distance, 3) + " m", a.colour, "9 5",
+                              "translation case-" + a.label, a.offset});
     }
-    if (*t.exact_distance <= kNoMove) continue;
-    alternatives.push_back({std::to_string(t.which), name + ", " + fmt(*t.exact_distance, 3) + " m",
-                            kCaseColours[c], "9 5", "translation case-" + std::to_string(t.which),
-                            t.direction * *t.exact_distance});
-  }
-  if (pair.optimal && pair.optimal->norm() > kNoMove) {
-    alternatives.push_back({"opt",
-                            "optimal (" + fmt(pair.optimal->x(), 3) + ", " +
-                                fmt(pair.optimal->y(), 3) + ") m, " +
-                                fmt(pair.optimal->norm(), 3) + " m",
-                            kOptimalColour, "2 4", "translation optimal", *pair.optimal});
-  } else if (!pair.optimal) {
-    missing.push_back("optimal translation: none found");
   }
 
   // Outline times.
@@ -608,7 +636,7 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
     for (const Vec2& p : r.path) grow(p);
     for (const Vec2& f : r.footprint) reach = std::max(reach, f.norm());
   }
-  for (const Alternative& a : alternatives) {
+  for (const Drawn& a : alternatives) {
     for (const Vec2& p : low.path) grow(p + a.offset);
   }
   for (const ReportObstacle& o : report.obstacles) {
@@ -673,7 +701,7 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
     e.label = "robots " + which + fmt(times[i], 2) + " s";
     legend.push_back(e);
   }
-  for (const Alternative& a : alternatives) {
+  for (const Drawn& a : alternatives) {
     legend.push_back(line_entry(a.colour, low.name + " " + a.legend, a.dash, 2.5));
   }
   auto note = [](const std::string& label) {
@@ -717,7 +745,7 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
                             {"fill", "#BBBBBB"}, {"stroke", "#555555"}, {"stroke-width", "1"}});
   }
   // Translated alternatives under the originals.
-  for (const Alternative& a : alternatives) {
+  for (const Drawn& a : alternatives) {
     const std::vector<Vec2> pts = to_px(f, shifted(low.path, a.offset));
     svg.element("polyline", {{"class", a.cls}, {"points", svg_points(pts)}, {"fill", "none"},
                              {"stroke", a.colour}, {"stroke-width", "2.5"},
@@ -754,7 +782,7 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
     }
   }
   // Start and goal markers; the alternatives' too.
-  for (const Alternative& a : alternatives) {
+  for (const Drawn& a : alternatives) {
     const Vec2 s = f.px(low.path.front() + a.offset), g = f.px(low.path.back() + a.offset);
     draw_marker(svg, "circle", s, 4.5, a.colour, false, "start " + a.cls);
     draw_marker(svg, "square", g, 4.5, a.colour, true, "goal " + a.cls);
@@ -785,7 +813,7 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
       halo_text(svg, *at, r.name, colour, "label robot-" + r.name);
     }
   }
-  for (const Alternative& a : alternatives) {
+  for (const Drawn& a : alternatives) {
     if (auto at = labels.place(f.px(low.path.front() + a.offset), a.label, kLegendFont, 7)) {
       halo_text(svg, *at, a.label, a.colour, "label " + a.cls);
     }
@@ -1284,26 +1312,17 @@ std::string areas_figure(const Report& report, std::size_t pair_index) {
     std::string label, legend, colour, marker, cls;
     Vec2 at;
   };
-  constexpr double kNoMove = 1e-9;
   std::vector<StartPoint> points;
-  std::vector<std::string> missing;
-  for (const ReportTranslation& t : pair.translations) {
-    const std::size_t c = static_cast<std::size_t>(t.which - 1);
-    const std::string name = "case " + std::to_string(t.which) + " (" + kCaseNames[c] + ")";
-    if (!t.exact_distance) {
-      missing.push_back(name + ": none found");
-      continue;
+  const Alternatives translated = translated_alternatives(pair);
+  const std::vector<std::string>& missing = translated.missing;
+  for (const Alternative& a : translated.shown) {
+    if (a.which == 0) {
+      points.push_back({a.label, "optimal, " + fmt(a.distance, 3) + " m", a.colour, "diamond",
+                        "case-start optimal", start + a.offset});
+    } else {
+      points.push_back({a.label, a.name + ", " + fmt(a.distance, 3) + " m", a.colour, "circle",
+                        "case-start case-" + a.label, start + a.offset});
     }
-    if (*t.exact_distance <= kNoMove) continue;
-    points.push_back({std::to_string(t.which), name + ", " + fmt(*t.exact_distance, 3) + " m",
-                      kCaseColours[c], "circle", "case-start case-" + std::to_string(t.which),
-                      start + t.direction * *t.exact_distance});
-  }
-  if (pair.optimal && pair.optimal->norm() > kNoMove) {
-    points.push_back({"opt", "optimal, " + fmt(pair.optimal->norm(), 3) + " m", kOptimalColour,
-                      "diamond", "case-start optimal", start + *pair.optimal});
-  } else if (!pair.optimal) {
-    missing.push_back("optimal translation: none found");
   }
   // The area the original start lies in (delta = 0).
   std::string start_in;
