@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/pair_analysis.hpp>
 
-#include "pair_geometry_internal.hpp"
-
+#include <collmap/analysis/disc_collision_area.hpp>
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>
 #include <collmap/analysis/time_delay.hpp>
@@ -15,10 +14,14 @@
 
 namespace collmap::analysis {
 
-namespace internal {
+namespace {
 
+// The translation-plane collision area of a disc pair, with the high robot on high_timing, at
+// the grid's samples (substeps = 1). With substeps > 1 it is a superset of the continuous-time
+// area: centers every period / substeps, radius grown by how far the relative position can move
+// in half a substep; a translation outside it is collision-free at every time.
 DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const Timing& high_timing,
-                                      const TimeGrid& grid, int substeps) {
+                                      const TimeGrid& grid, int substeps = 1) {
   std::vector<Vec2> centers;
   const std::size_t n = (grid.size() - 1) * static_cast<std::size_t>(substeps) + 1;
   centers.reserve(n);
@@ -40,6 +43,7 @@ DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const
   return DiscCollisionArea(std::move(centers), high.disc->radius + low.disc->radius + grow);
 }
 
+// ray_exit along each direction.
 std::array<std::optional<double>, 4> exact_distances(const DiscCollisionArea& area,
                                                      const std::array<Vec2, 4>& directions,
                                                      double max_translation) {
@@ -48,7 +52,7 @@ std::array<std::optional<double>, 4> exact_distances(const DiscCollisionArea& ar
   return out;
 }
 
-}  // namespace internal
+}  // namespace
 
 namespace {
 
@@ -225,7 +229,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
 
   RegionStats stats;
   PairAnalysis out{high,        low, c.h.name, l.name, c.region(*l.path, &stats), {}, false,
-                   std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, stats};
+                   std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, {}};
   out.region_stats = stats;
   out.tlvstc = tlvstc(*l.profile, grid);
   out.collides = collides(out.region, *l.profile);
@@ -281,10 +285,10 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
   for (std::size_t i = 0; i < 4; ++i) out.translations[i].paper_distance = paper[i];
   if (c.discs && obstacles.empty()) {
     // Exact, from the union of discs in the translation plane.
-    const DiscCollisionArea area = internal::disc_collision_area(c.h, l, *c.h.profile, grid);
+    const DiscCollisionArea area = disc_collision_area(c.h, l, *c.h.profile, grid);
     const DiscCollisionArea continuous =
-        internal::disc_collision_area(c.h, l, *c.h.profile, grid, options.certified_substeps);
-    const auto exact = internal::exact_distances(area, directions, options.max_translation);
+        disc_collision_area(c.h, l, *c.h.profile, grid, options.certified_substeps);
+    const auto exact = exact_distances(area, directions, options.max_translation);
     for (std::size_t i = 0; i < 4; ++i) {
       TranslationAvoidance& t = out.translations[i];
       t.exact_distance = exact[i];
