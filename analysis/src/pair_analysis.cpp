@@ -77,7 +77,7 @@ class PairContext {
         th(high.trajectory()),
         tl(low.trajectory()),
         discs(high.disc && low.disc && low.path->linear_vertices().size() >= 2),
-        high_speed(high.profile->max_speed() *
+        high_speed(high.motion_timing()->max_speed() *
                    point_speed_per_length(*high.path, high.heading, high.body)),
         low_kappa(point_speed_per_length(*low.path, low.heading, low.body)) {}
 
@@ -151,7 +151,7 @@ class TranslationOracle {
   explicit TranslationOracle(const PairContext& c) : c_(c), pair_(c.h.body, c.l.body) {
     for (const Obstacle& o : c.obstacles) fixed_.emplace_back(o.body, c.l.body);
     const std::size_t n =
-        std::max(c.grid.size(), c.grid.first_at_or_after(c.l.profile->arrival_time()) + 1);
+        std::max(c.grid.size(), c.grid.first_at_or_after(c.l.motion_timing()->arrival_time()) + 1);
     for (std::size_t k = 0; k < n; ++k) {
       const double t = c.grid.time(k);
       const paths::Pose ph = c.th.pose(t);
@@ -231,8 +231,8 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
   PairAnalysis out{high,        low, c.h.name, l.name, c.region(*l.path, &stats), {}, false,
                    std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, {}};
   out.region_stats = stats;
-  out.tlvstc = tlvstc(*l.profile, grid);
-  out.collides = collides(out.region, *l.profile);
+  out.tlvstc = tlvstc(*l.motion_timing(), grid);
+  out.collides = collides(out.region, *l.motion_timing());
   out.box = collision_box(out.region);
   out.certificate = c.certify(c.tl);
 
@@ -246,7 +246,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
 
   if (!out.collides) {
     out.delay.minimal = 0.0;
-    out.delay.arrival_time = l.profile->arrival_time();
+    out.delay.arrival_time = l.motion_timing()->arrival_time();
     out.delay.certificate = out.certificate;
     out.speed_reduction = reduce_speed(out.region, *l.profile, nullptr);
     out.speed_reduction_certificate = out.certificate;
@@ -281,13 +281,16 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
   }
 
   // Translations.
-  const std::array<double, 4> paper = paper_distances(*out.box, *c.h.profile, *l.profile);
+  const std::array<double, 4> paper =
+      c.h.timing ? paper_distances(*out.box, *c.h.timing, *l.profile)
+                 : paper_distances(*out.box, *c.h.profile, *l.profile);
   for (std::size_t i = 0; i < 4; ++i) out.translations[i].paper_distance = paper[i];
   if (c.discs && obstacles.empty()) {
     // Exact, from the union of discs in the translation plane.
-    const DiscCollisionArea area = disc_collision_area(c.h, l, *c.h.profile, grid);
+    const Timing& high_timing = *c.h.motion_timing();
+    const DiscCollisionArea area = disc_collision_area(c.h, l, high_timing, grid);
     const DiscCollisionArea continuous =
-        disc_collision_area(c.h, l, *c.h.profile, grid, options.certified_substeps);
+        disc_collision_area(c.h, l, high_timing, grid, options.certified_substeps);
     const auto exact = exact_distances(area, directions, options.max_translation);
     for (std::size_t i = 0; i < 4; ++i) {
       TranslationAvoidance& t = out.translations[i];

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/robot.hpp>
 
+#include <collmap/core/servo_timing.hpp>
 #include <collmap/paths/path_factory.hpp>
 
 #include <algorithm>
@@ -12,7 +13,7 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
   std::vector<Robot> robots;
   robots.reserve(scenario.robots.size());
   for (const RobotSpec& spec : scenario.robots) {
-    Robot r{spec.name, std::nullopt, shapes::Body::from_spec(spec.shape), nullptr, nullptr, {}};
+    Robot r{spec.name, std::nullopt, shapes::Body::from_spec(spec.shape), nullptr, nullptr, {}, nullptr};
     if (spec.shape.type == ShapeSpec::Type::Disc) r.disc = shapes::make_disc(spec.shape);
     r.path = paths::make_path(spec.path);
     try {
@@ -20,6 +21,21 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
                                                     spec.profile.accel, spec.profile.start_delay);
     } catch (const InvalidInput& e) {
       throw_invalid(spec.profile.where, e.what());
+    }
+    if (spec.profile.type == ProfileSpec::Type::Servo) {
+      const ProfileSpec& ps = spec.profile;
+      const double length = r.path->length();
+      if (std::abs(ps.s.back() - length) > 1e-6 * std::max(1.0, length) || ps.v.back() != 0.0) {
+        throw_invalid(ps.where, "a servo profile must end at rest at the path's length " +
+                                    std::to_string(length) + " m, ends at s = " +
+                                    std::to_string(ps.s.back()) + " m, v = " +
+                                    std::to_string(ps.v.back()) + " m/s");
+      }
+      try {
+        r.timing = std::make_shared<ServoTiming>(ps.period, ps.s, ps.v, length);
+      } catch (const InvalidInput& e) {
+        throw_invalid(ps.where, e.what());
+      }
     }
     r.heading.along_tangent = spec.heading.mode == HeadingSpec::Mode::Tangent;
     r.heading.yaw = spec.heading.yaw_deg * M_PI / 180.0;
@@ -39,7 +55,7 @@ std::vector<Obstacle> make_obstacles(const Scenario& scenario) {
 
 TimeGrid scenario_grid(const Scenario& scenario, const std::vector<Robot>& robots) {
   double t_end = 0.0;
-  for (const Robot& r : robots) t_end = std::max(t_end, r.profile->arrival_time());
+  for (const Robot& r : robots) t_end = std::max(t_end, r.motion_timing()->arrival_time());
   try {
     return TimeGrid(scenario.servo_period, t_end);
   } catch (const InvalidInput& e) {

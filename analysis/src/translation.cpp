@@ -21,15 +21,32 @@ std::array<Vec2, 4> translation_directions(const paths::Trajectory& high,
   return {uh, Vec2(-uh), ul, Vec2(-ul)};
 }
 
-std::array<double, 4> paper_distances(const CollisionBox& box, const VelocityProfile& high,
-                                      const Timing& low) {
+namespace {
+
+template <class HighDistance>
+std::array<double, 4> paper_distances_with(const CollisionBox& box, const HighDistance& high,
+                                           const Timing& low) {
   const double dt1 = std::max(0.0, low.time_at(box.s_max) - box.t_start);
   const double dt2 = std::max(0.0, box.t_end - low.time_at(box.s_min));
-  const double d1 = high.distance(box.t_start, box.t_start + dt1);
-  const double d2 = high.distance(std::max(0.0, box.t_end - dt2), box.t_end);
+  const double d1 = high(box.t_start, box.t_start + dt1);
+  const double d2 = high(std::max(0.0, box.t_end - dt2), box.t_end);
   const double d3 = std::max(0.0, box.s_max - low.position(box.t_start));
   const double d4 = std::max(0.0, low.position(box.t_end) - box.s_min);
   return {d1, d2, d3, d4};
+}
+
+}  // namespace
+
+std::array<double, 4> paper_distances(const CollisionBox& box, const VelocityProfile& high,
+                                      const Timing& low) {
+  return paper_distances_with(
+      box, [&](double a, double b) { return high.distance(a, b); }, low);
+}
+
+std::array<double, 4> paper_distances(const CollisionBox& box, const Timing& high,
+                                      const Timing& low) {
+  return paper_distances_with(
+      box, [&](double a, double b) { return high.position(b) - high.position(a); }, low);
 }
 
 }  // namespace collmap::analysis

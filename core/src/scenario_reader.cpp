@@ -23,6 +23,7 @@ namespace collmap {
 namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr std::size_t kMaxServoSamples = 10'000'000;  // a servo profile's samples
 constexpr double kPi = 3.14159265358979323846;
 
 /// A node of the document with the dotted key that leads to it and its 1-based line.
@@ -494,18 +495,46 @@ PathSpec Reader::path(const Value& v) const {
 
 ProfileSpec Reader::profile(const Value& v) const {
   const std::vector<Entry> found = entries(v);
-  check_keys(v, found, {"type", "vmax", "accel", "start_delay"});
   ProfileSpec p;
   p.where = ref(v);
   if (const Entry* e = find(found, "type")) {
     const std::string type = text(e->value);
-    if (type != "trapezoidal") {
-      fail(e->value, "unknown profile type '" + type + "' (expected trapezoidal)");
+    if (type == "servo") {
+      p.type = ProfileSpec::Type::Servo;
+    } else if (type != "trapezoidal") {
+      fail(e->value, "unknown profile type '" + type + "' (expected trapezoidal or servo)");
     }
+  }
+  if (p.type == ProfileSpec::Type::Trapezoidal) {
+    check_keys(v, found, {"type", "vmax", "accel", "start_delay"});
+  } else {
+    check_keys(v, found, {"type", "vmax", "accel", "period", "s", "v"});
   }
   p.vmax = positive(require(v, found, "vmax"), "m/s");
   p.accel = positive(require(v, found, "accel"), "m/s^2");
-  if (const Entry* e = find(found, "start_delay")) p.start_delay = non_negative(e->value, "s");
+  if (p.type == ProfileSpec::Type::Trapezoidal) {
+    if (const Entry* e = find(found, "start_delay")) p.start_delay = non_negative(e->value, "s");
+    return p;
+  }
+  p.period = positive(require(v, found, "period"), "s");
+  const Value& s_value = require(v, found, "s");
+  const Value& v_value = require(v, found, "v");
+  const std::vector<Value> s_items = list(s_value);
+  const std::vector<Value> v_items = list(v_value);
+  if (s_items.empty()) fail(s_value, "needs at least one sample");
+  if (s_items.size() > kMaxServoSamples) {
+    fail(s_value, "has " + std::to_string(s_items.size()) + " samples, more than the limit of " +
+                      std::to_string(kMaxServoSamples));
+  }
+  if (v_items.size() != s_items.size()) {
+    fail(v_value, "has " + std::to_string(v_items.size()) + " samples but s has " +
+                      std::to_string(s_items.size()));
+  }
+  for (std::size_t i = 0; i < s_items.size(); ++i) {
+    p.s.push_back(non_negative(s_items[i], "m"));
+    if (i > 0 && p.s[i] < p.s[i - 1]) fail(s_items[i], "must not be smaller than the sample before");
+    p.v.push_back(non_negative(v_items[i], "m/s"));
+  }
   return p;
 }
 
@@ -530,7 +559,7 @@ HeadingSpec Reader::heading(const Value& v) const {
 
 RobotSpec Reader::robot(const Value& v) const {
   const std::vector<Entry> found = entries(v);
-  check_keys(v, found, {"name", "shape", "path", "profile", "heading"});
+  check_keys(v, found, {"name", "shape", "path", "profile", "heading", "policy", "limits"});
   RobotSpec r;
   r.where = ref(v);
   r.name = text(require(v, found, "name"));
@@ -541,6 +570,35 @@ RobotSpec Reader::robot(const Value& v) const {
     r.heading = heading(e->value);
   } else {
     r.heading.where = ref(v.line, child_key(v.key, "heading"));
+  }
+  if (const Entry* e = find(found, "policy")) {
+    const std::string policy = text(e->value);
+    if (policy == "auto") {
+      r.policy = Policy::Auto;
+    } else if (policy == "delay") {
+      r.policy = Policy::Delay;
+    } else if (policy == "speed") {
+      r.policy = Policy::Speed;
+    } else if (policy == "translate") {
+      r.policy = Policy::Translate;
+    } else if (policy == "optimal") {
+      r.policy = Policy::Optimal;
+    } else {
+      fail(e->value,
+           "unknown policy '" + policy + "' (expected auto, delay, speed, translate or optimal)");
+    }
+  }
+  r.limits.where = ref(v.line, child_key(v.key, "limits"));
+  if (const Entry* e = find(found, "limits")) {
+    const std::vector<Entry> limit_entries = entries(e->value);
+    check_keys(e->value, limit_entries, {"max_delay", "max_translation"});
+    r.limits.where = ref(e->value);
+    if (const Entry* d = find(limit_entries, "max_delay")) {
+      r.limits.max_delay = non_negative(d->value, "s");
+    }
+    if (const Entry* d = find(limit_entries, "max_translation")) {
+      r.limits.max_translation = non_negative(d->value, "m");
+    }
   }
   return r;
 }
@@ -560,7 +618,8 @@ ObstacleSpec Reader::obstacle(const Value& v) const {
 Scenario Reader::scenario(const YAML::Node& root) const {
   const Value top{root, "", line_of(root, 1)};
   const std::vector<Entry> found = entries(top);
-  check_keys(top, found, {"collmap", "servo_period", "tolerance", "robots", "obstacles"});
+  check_keys(top, found,
+             {"collmap", "servo_period", "tolerance", "robots", "obstacles", "workspace"});
   Scenario s;
   s.source = name_;
 
@@ -575,6 +634,19 @@ Scenario Reader::scenario(const YAML::Node& root) const {
   s.version = 1;
   if (const Entry* e = find(found, "servo_period")) s.servo_period = positive(e->value, "s");
   if (const Entry* e = find(found, "tolerance")) s.tolerance = positive(e->value, "m");
+  if (const Entry* e = find(found, "workspace")) {
+    const std::vector<Entry> ws = entries(e->value);
+    check_keys(e->value, ws, {"min", "max"});
+    WorkspaceSpec w;
+    w.where = ref(e->value);
+    w.min = point2(require(e->value, ws, "min"));
+    const Value& max_value = require(e->value, ws, "max");
+    w.max = point2(max_value);
+    if (!(w.max.x() > w.min.x() && w.max.y() > w.min.y())) {
+      fail(max_value, "must be larger than min in x and y");
+    }
+    s.workspace = w;
+  }
 
   // Names identify bodies in reports: unique over robots and obstacles.
   std::map<std::string, std::string> used;  // name -> key of its first use
@@ -661,6 +733,17 @@ const char* to_string(ShapeSpec::Type type) {
     case ShapeSpec::Type::Mesh: return "mesh";
   }
   return "?";
+}
+
+const char* to_string(Policy policy) {
+  switch (policy) {
+    case Policy::Auto: return "auto";
+    case Policy::Delay: return "delay";
+    case Policy::Speed: return "speed";
+    case Policy::Translate: return "translate";
+    case Policy::Optimal: return "optimal";
+  }
+  return "auto";
 }
 
 const char* to_string(PathSpec::Type type) {

@@ -140,7 +140,18 @@ std::string path(const PathSpec& p) {
   return out + "}";
 }
 
+std::string numbers(const std::vector<double>& xs) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < xs.size(); ++i) out += (i > 0 ? ", " : "") + number(xs[i]);
+  return out + "]";
+}
+
 std::string profile(const ProfileSpec& p) {
+  if (p.type == ProfileSpec::Type::Servo) {
+    return "{type: servo, vmax: " + number(p.vmax) + ", accel: " + number(p.accel) +
+           ", period: " + number(p.period) + ",\n      s: " + numbers(p.s) + ",\n      v: " +
+           numbers(p.v) + "}";
+  }
   return "{type: trapezoidal, vmax: " + number(p.vmax) + ", accel: " + number(p.accel) +
          ", start_delay: " + number(p.start_delay) + "}";
 }
@@ -157,6 +168,11 @@ std::string format_scenario(const Scenario& scenario) {
   out += "collmap: 1\n";
   out += "servo_period: " + number(scenario.servo_period) + "\n";
   out += "tolerance: " + number(scenario.tolerance) + "\n";
+  if (scenario.workspace) {
+    out += "workspace: {min: [" + number(scenario.workspace->min.x()) + ", " +
+           number(scenario.workspace->min.y()) + "], max: [" + number(scenario.workspace->max.x()) +
+           ", " + number(scenario.workspace->max.y()) + "]}\n";
+  }
   out += scenario.robots.empty() ? "robots: []\n"
                                  : "robots:  # priority order: first = highest\n";
   for (const RobotSpec& r : scenario.robots) {
@@ -165,6 +181,13 @@ std::string format_scenario(const Scenario& scenario) {
     out += "    path: " + path(r.path) + "\n";
     out += "    profile: " + profile(r.profile) + "\n";
     out += "    heading: " + heading(r.heading) + "\n";
+    if (r.policy != Policy::Auto) out += std::string("    policy: ") + to_string(r.policy) + "\n";
+    const LimitsSpec defaults;
+    if (r.limits.max_delay != defaults.max_delay ||
+        r.limits.max_translation != defaults.max_translation) {
+      out += "    limits: {max_delay: " + number(r.limits.max_delay) +
+             ", max_translation: " + number(r.limits.max_translation) + "}\n";
+    }
   }
   if (scenario.obstacles.empty()) {
     out += "obstacles: []\n";

@@ -97,8 +97,20 @@ void expect_same(const Scenario& a, const Scenario& b) {
     EXPECT_EQ(ra.profile.vmax, rb.profile.vmax);
     EXPECT_EQ(ra.profile.accel, rb.profile.accel);
     EXPECT_EQ(ra.profile.start_delay, rb.profile.start_delay);
+    EXPECT_EQ(ra.profile.type, rb.profile.type);
+    EXPECT_EQ(ra.profile.period, rb.profile.period);
+    EXPECT_EQ(ra.profile.s, rb.profile.s);
+    EXPECT_EQ(ra.profile.v, rb.profile.v);
+    EXPECT_EQ(ra.policy, rb.policy);
+    EXPECT_EQ(ra.limits.max_delay, rb.limits.max_delay);
+    EXPECT_EQ(ra.limits.max_translation, rb.limits.max_translation);
     EXPECT_EQ(ra.heading.mode, rb.heading.mode);
     EXPECT_EQ(ra.heading.yaw_deg, rb.heading.yaw_deg);
+  }
+  ASSERT_EQ(a.workspace.has_value(), b.workspace.has_value());
+  if (a.workspace) {
+    EXPECT_EQ(a.workspace->min, b.workspace->min);
+    EXPECT_EQ(a.workspace->max, b.workspace->max);
   }
   ASSERT_EQ(a.obstacles.size(), b.obstacles.size());
   for (std::size_t i = 0; i < a.obstacles.size(); ++i) {
@@ -425,9 +437,58 @@ TEST(ScenarioTest, RefusesOutOfRangeProfileAndTiming) {
             "tests/x.yaml:6: robots[0].profile.start_delay: must be a number >= 0 s, got -1");
   EXPECT_EQ(invalid_message(with_profile("{type: scurve, vmax: 1, accel: 1}")),
             "tests/x.yaml:6: robots[0].profile.type: unknown profile type 'scurve' "
-            "(expected trapezoidal)");
+            "(expected trapezoidal or servo)");
   EXPECT_EQ(invalid_message("collmap: 1\nservo_period: -0.01\n"),
             "tests/x.yaml:2: servo_period: must be a number > 0 s, got -0.01");
+}
+
+TEST(ScenarioTest, ReadsAndWritesPlanningKeys) {
+  const std::string text =
+      "collmap: 1\nworkspace: {min: [-1, -2], max: [5, 6]}\nrobots:\n" +
+      robot_lines("{type: disc, radius: 0.3}", "{type: line, points: [[0, 0], [1, 0]]}",
+                  "{type: servo, vmax: 1, accel: 1, period: 0.5, s: [0, 0.25, 0.75, 1], "
+                  "v: [0, 1, 1, 0]}") +
+      "    policy: speed\n    limits: {max_delay: 2.5, max_translation: 0.75}\n";
+  const Scenario s = parse_scenario(text, "tests/x.yaml");
+  ASSERT_TRUE(s.workspace);
+  EXPECT_EQ(s.workspace->min, Vec2(-1, -2));
+  EXPECT_EQ(s.workspace->max, Vec2(5, 6));
+  const RobotSpec& r = s.robots[0];
+  EXPECT_EQ(r.profile.type, ProfileSpec::Type::Servo);
+  EXPECT_EQ(r.profile.period, 0.5);
+  EXPECT_EQ(r.profile.s, (std::vector<double>{0, 0.25, 0.75, 1}));
+  EXPECT_EQ(r.profile.v, (std::vector<double>{0, 1, 1, 0}));
+  EXPECT_EQ(r.policy, Policy::Speed);
+  EXPECT_EQ(r.limits.max_delay, 2.5);
+  EXPECT_EQ(r.limits.max_translation, 0.75);
+  expect_same(s, parse_scenario(format_scenario(s), "again.yaml"));
+  // Defaults.
+  const Scenario d = parse_scenario(with_robot(robot_lines()), "tests/x.yaml");
+  EXPECT_FALSE(d.workspace);
+  EXPECT_EQ(d.robots[0].policy, Policy::Auto);
+  EXPECT_EQ(d.robots[0].limits.max_delay, 3600.0);
+  EXPECT_EQ(d.robots[0].limits.max_translation, 10.0);
+}
+
+TEST(ScenarioTest, RefusesBadPlanningKeys) {
+  EXPECT_EQ(invalid_message(with_robot(robot_lines() + "    policy: fastest\n")),
+            "tests/x.yaml:7: robots[0].policy: unknown policy 'fastest' (expected auto, delay, "
+            "speed, translate or optimal)");
+  EXPECT_EQ(invalid_message(with_robot(robot_lines() + "    limits: {max_delay: -1}\n")),
+            "tests/x.yaml:7: robots[0].limits.max_delay: must be a number >= 0 s, got -1");
+  EXPECT_EQ(invalid_message(with_robot(robot_lines() + "    limits: {delay: 1}\n")),
+            "tests/x.yaml:7: robots[0].limits: unknown key 'delay'");
+  EXPECT_EQ(invalid_message("collmap: 1\nworkspace: {min: [0, 0], max: [1, -1]}\n"),
+            "tests/x.yaml:2: workspace.max: must be larger than min in x and y");
+  EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, period: 0.1, "
+                                         "s: [0, 1], v: [0]}")),
+            "tests/x.yaml:6: robots[0].profile.v: has 1 samples but s has 2");
+  EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, period: 0.1, "
+                                         "s: [0, 1, 0.5], v: [0, 0, 0]}")),
+            "tests/x.yaml:6: robots[0].profile.s[2]: must not be smaller than the sample before");
+  EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, start_delay: 1, "
+                                         "period: 0.1, s: [0], v: [0]}")),
+            "tests/x.yaml:6: robots[0].profile: unknown key 'start_delay'");
 }
 
 TEST(ScenarioTest, RefusesZeroLengthPath) {

@@ -23,11 +23,18 @@ struct Robot {
   std::optional<shapes::Disc> disc;                //!< the body as a disc, when it is one
   shapes::Body body;                               //!< the collision body (any shape)
   paths::PathPtr path;                             //!< path
-  std::shared_ptr<const VelocityProfile> profile;  //!< timing along the path
+  std::shared_ptr<const VelocityProfile> profile;  //!< rest-to-rest profile: the speed limits
   paths::Heading heading;                          //!< heading
+  /// The timing the robot actually follows when it is not `profile` (e.g. a speed reduction
+  /// chosen by prioritized planning); null means `profile`.
+  std::shared_ptr<const Timing> timing;
 
-  /// Path, profile and heading as one trajectory.
-  paths::Trajectory trajectory() const { return paths::Trajectory(path, profile, heading); }
+  /// The timing the robot follows: `timing` when set, else `profile`.
+  std::shared_ptr<const Timing> motion_timing() const {
+    return timing ? timing : std::shared_ptr<const Timing>(profile);
+  }
+  /// Path, timing and heading as one trajectory.
+  paths::Trajectory trajectory() const { return paths::Trajectory(path, motion_timing(), heading); }
 };
 
 /// A static obstacle of a scenario, built.

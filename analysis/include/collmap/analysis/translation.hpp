@@ -37,5 +37,8 @@ std::array<Vec2, 4> translation_directions(const paths::Trajectory& high,
 /// d3 = max(0, s_max - s_L(t_start)); d4 = max(0, s_L(t_end) - s_min).
 std::array<double, 4> paper_distances(const CollisionBox& box, const VelocityProfile& high,
                                       const Timing& low);
+/// The same distances for a high robot on any timing (s_H differences instead of eqs. 5-7).
+std::array<double, 4> paper_distances(const CollisionBox& box, const Timing& high,
+                                      const Timing& low);
 
 }  // namespace collmap::analysis

@@ -4,6 +4,7 @@
 #include <collmap/core/error.hpp>
 #include <collmap/core/types.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -39,12 +40,43 @@ struct PathSpec {
   SourceRef where;             //!< where the path was written
 };
 
-/// A velocity profile as written in a scenario file.
+/// A velocity profile as written in a scenario file: trapezoidal (rest to rest with vmax, accel
+/// and a start delay), or `servo`: the state (s, v) given at every servo sample t_k = k * period
+/// (as `collmap plan` writes a speed reduction), with vmax and accel kept as the robot's limits.
 struct ProfileSpec {
+  /// Kind of profile.
+  enum class Type { Trapezoidal, Servo };
+  Type type = Type::Trapezoidal;  //!< kind of profile
   double vmax = 1.0;         //!< m/s, > 0
   double accel = 1.0;        //!< m/s^2, > 0
-  double start_delay = 0.0;  //!< s, >= 0
+  double start_delay = 0.0;  //!< s, >= 0 (trapezoidal)
+  double period = 0.0;       //!< s, > 0 (servo)
+  std::vector<double> s;     //!< m, traveled length at every sample (servo)
+  std::vector<double> v;     //!< m/s, speed at every sample (servo)
   SourceRef where;           //!< where the profile was written
+};
+
+/// How `collmap plan` resolves a robot's collisions with the robots above it.
+enum class Policy {
+  Auto,       //!< the least-cost method (see analysis/coordination.hpp), OMPL fallback last
+  Delay,      //!< the minimal start delay
+  Speed,      //!< the speed reduction
+  Translate,  //!< the cheapest of the four translations
+  Optimal     //!< the optimal translation
+};
+
+/// Per-robot limits on avoidance; a method that exceeds them is rejected with the reason.
+struct LimitsSpec {
+  double max_delay = 3600.0;       //!< s, largest start delay (or lateness of a speed reduction)
+  double max_translation = 10.0;   //!< m, largest translation of the path
+  SourceRef where;                 //!< where the limits were written
+};
+
+/// An axis-aligned workspace boundary (xy); every robot's footprint must stay inside it.
+struct WorkspaceSpec {
+  Vec2 min = Vec2::Zero();  //!< lower corner, m
+  Vec2 max = Vec2::Zero();  //!< upper corner, m
+  SourceRef where;          //!< where the workspace was written
 };
 
 /// How a robot's body is turned as it moves.
@@ -63,6 +95,8 @@ struct RobotSpec {
   PathSpec path;        //!< path
   ProfileSpec profile;  //!< timing along the path
   HeadingSpec heading;  //!< heading
+  Policy policy = Policy::Auto;  //!< how `collmap plan` resolves it
+  LimitsSpec limits;    //!< limits on its avoidance
   SourceRef where;      //!< where the robot was written
 };
 
@@ -82,6 +116,7 @@ struct Scenario {
   double tolerance = 1.0e-6;          //!< region boundary tolerance, m, > 0
   std::vector<RobotSpec> robots;      //!< priority order
   std::vector<ObstacleSpec> obstacles;//!< static obstacles
+  std::optional<WorkspaceSpec> workspace;  //!< workspace boundary, when given
   std::string source;                 //!< file the scenario was read from ("" when built in code)
 };
 
@@ -100,5 +135,7 @@ std::string format_scenario(const Scenario& scenario);
 const char* to_string(ShapeSpec::Type type);
 /// Name of a path type as written in files ("line", "polyline", ...).
 const char* to_string(PathSpec::Type type);
+/// Name of a policy as written in files ("auto", "delay", "speed", "translate", "optimal").
+const char* to_string(Policy policy);
 
 }  // namespace collmap
