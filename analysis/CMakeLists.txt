@@ -9,6 +9,7 @@ add_library(collmap_analysis
   src/disc_region.cpp
   src/general_region.cpp
   src/library_versions.cpp
+  src/multi_robot.cpp
   src/pair_analysis.cpp
   src/robot.cpp
   src/speed_reduction.cpp
