@@ -5,12 +5,14 @@ add_library(collmap_analysis
   src/collision_box.cpp
   src/collision_region.cpp
   src/convex_polygon.cpp
+  src/coordination.cpp
   src/disc_collision_area.cpp
   src/disc_region.cpp
   src/general_region.cpp
   src/library_versions.cpp
   src/multi_robot.cpp
   src/pair_analysis.cpp
+  src/plan.cpp
   src/robot.cpp
   src/speed_reduction.cpp
   src/time_delay.cpp

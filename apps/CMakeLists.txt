@@ -14,12 +14,14 @@ add_library(collmap_cli STATIC
   src/cmd_plot.cpp
   src/areas_command.cpp
   src/commands.cpp
+  src/plan_command.cpp
   src/plot_figures.cpp
   src/report_json.cpp
   src/report_reader.cpp
   src/summary.cpp
   src/svg_writer.cpp
   src/view_page.cpp
+  src/warehouse_generator.cpp
   ${COLLMAP_DEFAULT_SCENARIO_CPP}
 )
 target_include_directories(collmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -76,6 +76,12 @@ IntervalSet disc_overlap_intervals(const Vec3& p, const shapes::Disc& high_disc,
   return out;
 }
 
+void add_disc_overlap(const Vec3& p, const shapes::Disc& high_disc,
+                      const std::vector<Vec3>& low_vertices, double low_length,
+                      const shapes::Disc& low_disc, IntervalSet& out) {
+  overlap_on_vertices(p, high_disc, low_vertices, low_length, low_disc, out);
+}
+
 CollisionRegion build_disc_region(const paths::Trajectory& high, const shapes::Disc& high_disc,
                                   const paths::Path& low_path, const shapes::Disc& low_disc,
                                   const TimeGrid& grid) {

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 
 namespace collmap::analysis {
@@ -29,12 +30,29 @@ CollisionRegion region_among(const Robot& low, const paths::Path& low_path,
     }
   }
   std::vector<IntervalSet> samples(grid.size(), fixed);
+  const std::vector<Vec3> vertices = low_path.linear_vertices();
+  // xy box of the low path's vertices (discs: the closed form is only needed near it).
+  Vec2 lo(std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity());
+  Vec2 hi = -lo;
+  for (const Vec3& v : vertices) {
+    lo = lo.cwiseMin(Vec2(v.x(), v.y()));
+    hi = hi.cwiseMax(Vec2(v.x(), v.y()));
+  }
   for (const Robot* high : around.higher) {
     const paths::Trajectory th = high->trajectory();
-    const CollisionRegion r =
-        disc_pair(*high, low, low_path)
-            ? build_disc_region(th, *high->disc, low_path, *low.disc, grid)
-            : build_general_region(th, high->body, body, grid, options.region, stats);
+    if (disc_pair(*high, low, low_path)) {
+      const double reach = high->disc->radius + low.disc->radius;
+      for (std::size_t k = 0; k < samples.size(); ++k) {
+        const Vec3 p = th.position(grid.time(k));
+        if (p.x() < lo.x() - reach || p.x() > hi.x() + reach || p.y() < lo.y() - reach ||
+            p.y() > hi.y() + reach) {
+          continue;
+        }
+        add_disc_overlap(p, *high->disc, vertices, low_path.length(), *low.disc, samples[k]);
+      }
+      continue;
+    }
+    const CollisionRegion r = build_general_region(th, high->body, body, grid, options.region, stats);
     for (std::size_t k = 0; k < samples.size() && k < r.size(); ++k) samples[k].add(r.at(k));
   }
   return CollisionRegion(grid, low_path.length(), std::move(samples));
@@ -91,7 +109,8 @@ Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
         }
         return c;
       },
-      lipschitz, 0.0, t1, period, tolerance, budget, all_discs ? -1e300 : 0.0);
+      lipschitz, 0.0, t1, options.certificate_step > 0.0 ? options.certificate_step : period,
+      tolerance, budget, all_discs ? -1e300 : 0.0);
 }
 
 std::optional<std::string> workspace_violation(const Robot& low, const paths::Path& path,

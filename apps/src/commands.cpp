@@ -3,6 +3,7 @@
 
 #include "areas_command.hpp"
 #include "cli.hpp"
+#include "plan_command.hpp"
 #include "plot_figures.hpp"
 #include "report_json.hpp"
 #include "report_reader.hpp"
@@ -113,6 +114,7 @@ std::string write_output(const std::string& dir, const std::string& name, const 
 
 void Commands::add_to(CLI::App& app) {
   add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
+  add_plan_commands(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
   auto* analyze = app.add_subcommand("analyze", "Analyse every pair of a scenario file");
   analyze->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();

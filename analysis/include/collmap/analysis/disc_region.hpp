@@ -21,4 +21,10 @@ CollisionRegion build_disc_region(const paths::Trajectory& high, const shapes::D
 IntervalSet disc_overlap_intervals(const Vec3& p, const shapes::Disc& high_disc,
                                    const paths::Path& low_path, const shapes::Disc& low_disc);
 
+/// The same intervals added to `out`, for a low path given by its vertices and length (m): the
+/// form for many calls on one path.
+void add_disc_overlap(const Vec3& p, const shapes::Disc& high_disc,
+                      const std::vector<Vec3>& low_vertices, double low_length,
+                      const shapes::Disc& low_disc, IntervalSet& out);
+
 }  // namespace collmap::analysis

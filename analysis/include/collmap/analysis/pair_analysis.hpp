@@ -28,6 +28,10 @@ struct AnalysisOptions {
   /// Clearance evaluations one certificate may make with FCL queries.
   long query_certificate_evaluations = 6000;
   int certified_substeps = 8;  //!< sub-samples per period for the certified translations
+  /// s: first step of the continuous-time checks of several robots (certify_among), refined
+  /// where the clearance bound needs it (the result does not depend on it, only the work
+  /// does); 0 = the servo period.
+  double certificate_step = 0.0;
   GeneralRegionOptions region;  //!< the general region builder's options (non-disc pairs)
   /// m: step of the translation searches of non-disc pairs (a free pocket of A narrower than
   /// this along a search ray may be missed; the ends found are refined to 1e-4 m).

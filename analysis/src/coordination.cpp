@@ -1,0 +1,441 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/coordination.hpp>
+
+#include <collmap/analysis/collision_box.hpp>
+#include <collmap/analysis/speed_reduction.hpp>
+#include <collmap/analysis/time_delay.hpp>
+#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/analysis/translation.hpp>
+#include <collmap/paths/translated_path.hpp>
+#include <collmap/shapes/proximity_query.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <sstream>
+
+namespace collmap::analysis {
+
+namespace {
+
+std::string text(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+// The region grown by one sample on either side and by `ds` in s: a timing that avoids it at
+// the samples keeps away from the true region between samples too, unless bodies slide past
+// each other (the certificate decides).
+CollisionRegion dilated(const CollisionRegion& region, double ds) {
+  std::vector<IntervalSet> out(region.size());
+  for (std::size_t k = 0; k < region.size(); ++k) {
+    for (std::size_t j = (k == 0 ? 0 : k - 1); j <= k + 1 && j < region.size(); ++j) {
+      for (const Interval& i : region.at(j).intervals()) {
+        out[k].add(std::max(0.0, i.lo - ds), std::min(region.low_length(), i.hi + ds));
+      }
+    }
+  }
+  return CollisionRegion(region.grid(), region.low_length(), std::move(out));
+}
+
+// "Does the low robot, on its path translated by delta with `timing`, touch something at a
+// sample?" by direct queries, the sample that collided last time first.
+class MotionOracle {
+ public:
+  MotionOracle(const Robot& low, const Surroundings& around, const TimeGrid& grid,
+               std::shared_ptr<const Timing> timing)
+      : robot_(low), around_(around) {
+    const paths::Trajectory tl(low.path, std::move(timing), low.heading);
+    const std::size_t n =
+        std::max(grid.size(), grid.first_at_or_after(tl.timing()->arrival_time()) + 1);
+    for (const Robot* h : around.higher) {
+      queries_.emplace_back(h->body, low.body);
+      const paths::Trajectory th = h->trajectory();
+      std::vector<shapes::Placement> at;
+      for (std::size_t k = 0; k < n; ++k) {
+        const paths::Pose p = th.pose(grid.time(k));
+        at.push_back(shapes::placement(p.position, p.yaw));
+      }
+      high_.push_back(std::move(at));
+    }
+    if (around.obstacles != nullptr) {
+      for (const Obstacle& o : *around.obstacles) fixed_.emplace_back(o.body, low.body);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const paths::Pose p = tl.pose(grid.time(k));
+      low_.push_back(shapes::placement(p.position, p.yaw));
+    }
+  }
+
+  bool collides(const Vec2& delta) {
+    const Vec3 d(delta.x(), delta.y(), 0.0);
+    auto hit = [&](std::size_t k) {
+      shapes::Placement pl = low_[k];
+      pl.translation() += d;
+      for (std::size_t i = 0; i < high_.size(); ++i) {
+        const Robot& h = *around_.higher[i];
+        if (h.disc && robot_.disc) {
+          const Vec3 a = high_[i][k].translation();
+          const Vec3 b = pl.translation();
+          const double r = h.disc->radius + robot_.disc->radius;
+          const bool heights =
+              a.z() - robot_.disc->height <= b.z() && b.z() <= a.z() + h.disc->height;
+          if (heights && (Vec2(a.x() - b.x(), a.y() - b.y())).squaredNorm() <= r * r) return true;
+        } else if (queries_[i].overlaps(high_[i][k], pl)) {
+          return true;
+        }
+      }
+      for (std::size_t i = 0; i < fixed_.size(); ++i) {
+        if (fixed_[i].overlaps((*around_.obstacles)[i].placement, pl)) return true;
+      }
+      return false;
+    };
+    if (last_hit_ < low_.size() && hit(last_hit_)) return true;
+    for (std::size_t k = 0; k < low_.size(); ++k) {
+      if (k != last_hit_ && hit(k)) {
+        last_hit_ = k;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Smallest d >= 0 (refined to 1e-4 m) with d * dir free, scanning at `step`.
+  std::optional<double> ray_exit(const Vec2& dir, double max_distance, double step) {
+    if (!collides(Vec2::Zero())) return 0.0;
+    for (double d = 0.0; d < max_distance;) {
+      const double next = std::min(max_distance, d + step);
+      if (!collides(next * dir)) {
+        double a = d, b = next;
+        while (b - a > 1e-4) {
+          const double m = 0.5 * (a + b);
+          (collides(m * dir) ? a : b) = m;
+        }
+        return b;
+      }
+      d = next;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const Robot& robot_;
+  const Surroundings& around_;
+  std::vector<shapes::ProximityQuery> queries_;
+  std::vector<shapes::ProximityQuery> fixed_;
+  std::vector<std::vector<shapes::Placement>> high_;
+  std::vector<shapes::Placement> low_;
+  std::size_t last_hit_ = static_cast<std::size_t>(-1);
+};
+
+// A candidate motion for the low robot, before acceptance.
+struct Candidate {
+  MethodOutcome outcome;
+  paths::PathPtr path;
+  std::shared_ptr<const Timing> timing;
+  double delay = 0.0;
+  Vec2 translation = Vec2::Zero();
+  Certificate certificate;
+};
+
+class Resolver {
+ public:
+  Resolver(const Robot& low, const Surroundings& around, double period, const LimitsSpec& limits,
+           const AnalysisOptions& options)
+      : low_(low), around_(around), period_(period), limits_(limits), options_(options),
+        grid_(period, end_time()) {}
+
+  const TimeGrid& grid() const { return grid_; }
+
+  Certificate certify(const paths::PathPtr& path, const std::shared_ptr<const Timing>& timing) const {
+    return certify_among(low_, paths::Trajectory(path, timing, low_.heading), around_, period_,
+                         options_);
+  }
+
+  double lateness(const Timing& t) const { return t.arrival_time() - low_.profile->arrival_time(); }
+
+  const CollisionRegion& region() {
+    if (!region_) region_ = region_among(low_, *low_.path, around_, grid_, options_);
+    return *region_;
+  }
+
+  // The region grown by one sample and by vmax * period in s: timings that avoid it keep away
+  // from the true region between samples too, so they usually certify at once.
+  const CollisionRegion& safe_region() {
+    if (!safe_region_) safe_region_ = dilated(region(), low_.profile->vmax() * period_);
+    return *safe_region_;
+  }
+
+  Candidate delay() {
+    Candidate c;
+    c.outcome.method = "delay";
+    c.path = low_.path;
+    // On the region grown by a sample and vmax * period (see dilated), so that it usually
+    // certifies at once; then the next few servo multiples.
+    const MinimalDelay md = minimal_delay(safe_region(), *low_.profile, limits_.max_delay);
+    if (!md.delay) return reject(c, md.reason);
+    for (int extra = 0; extra <= 5; ++extra) {
+      const double d = *md.delay + extra * period_;
+      if (d > limits_.max_delay + 1e-12) break;
+      auto timing = std::make_shared<VelocityProfile>(low_.profile->delayed(d));
+      const Certificate cert = certify(c.path, timing);
+      if (cert.certified) {
+        c.timing = timing;
+        c.delay = d;
+        c.certificate = cert;
+        return accept(c, d, "start " + text(d) + " s later");
+      }
+    }
+    return reject(c, "the minimal delay " + text(*md.delay) +
+                         " s and the 5 servo periods after it touch between samples");
+  }
+
+  Candidate speed() {
+    Candidate c;
+    c.outcome.method = "speed_reduction";
+    c.path = low_.path;
+    const SpeedReduction sr = reduce_speed(safe_region(), *low_.profile, nullptr);
+    if (!sr.found) return reject(c, sr.reason);
+    const double late = lateness(*sr.timing);
+    if (late > limits_.max_delay) {
+      return reject(c, "arrives " + text(late) + " s late, more than max_delay " +
+                           text(limits_.max_delay) + " s");
+    }
+    c.timing = sr.timing;
+    c.certificate = certify(c.path, c.timing);
+    if (!c.certificate.certified) {
+      return reject(c, "not certified between samples (clearance " +
+                           text(c.certificate.min_clearance) + " m)");
+    }
+    return accept(c, late, "slows down along the path, arrives " + text(late) + " s late");
+  }
+
+  Candidate translate(const std::string& method, const Vec2& dir, const std::optional<double>& d) {
+    Candidate c;
+    c.outcome.method = method;
+    c.timing = low_.profile;
+    if (!d) {
+      return reject(c, "no collision-free translation up to " + text(limits_.max_translation) +
+                           " m");
+    }
+    // Sample-exact exit; pushed on by 1, 2, 4 ... 32 mm until certified.
+    for (int i = 0; i <= 6; ++i) {
+      const double dist = *d + (i == 0 ? 0.0 : 1e-3 * std::pow(2.0, i - 1));
+      if (dist > limits_.max_translation) break;
+      const Vec2 delta = dist * dir;
+      paths::PathPtr moved = paths::translate(low_.path, Vec3(delta.x(), delta.y(), 0.0));
+      if (around_.workspace) {
+        if (auto why = workspace_violation(low_, *moved, *around_.workspace)) return reject(c, *why);
+      }
+      const Certificate cert = certify(moved, c.timing);
+      if (cert.certified) {
+        c.path = moved;
+        c.translation = delta;
+        c.certificate = cert;
+        return accept(c, dist / low_.profile->vmax(),
+                      "path moved by " + text(dist) + " m along (" + text(dir.x()) + ", " +
+                          text(dir.y()) + ")");
+      }
+    }
+    return reject(c, "the translation of " + text(*d) +
+                         " m and up to 32 mm beyond it touch between samples");
+  }
+
+  std::vector<Candidate> translations() {
+    MotionOracle oracle(low_, around_, grid_, low_.profile);
+    const double step = options_.translation_step;
+    const double limit = limits_.max_translation;
+    std::vector<Candidate> out;
+    // The four cases, with directions from the robot above that is met first.
+    const std::optional<std::size_t> first = first_high_met();
+    const std::optional<CollisionBox> box = collision_box(region());
+    if (first && box) {
+      const std::array<Vec2, 4> dirs =
+          translation_directions(around_.higher[*first]->trajectory(), *low_.path, *box);
+      for (std::size_t i = 0; i < 4; ++i) {
+        out.push_back(translate("translation_case" + std::to_string(i + 1), dirs[i],
+                                oracle.ray_exit(dirs[i], limit, step)));
+      }
+    }
+    // Optimal: every 5 degrees, then refined twice around the best direction.
+    double best_d = std::numeric_limits<double>::infinity();
+    double best_a = 0.0;
+    auto try_angle = [&](double a) {
+      const Vec2 dir(std::cos(a), std::sin(a));
+      const auto d = oracle.ray_exit(dir, std::min(best_d, limit), step);
+      if (d && *d < best_d) {
+        best_d = *d;
+        best_a = a;
+      }
+    };
+    for (int i = 0; i < 72; ++i) try_angle(2.0 * M_PI * i / 72);
+    for (double span : {5.0, 0.5}) {
+      const double center = best_a;
+      for (int i = -10; i <= 10; ++i) try_angle(center + span * M_PI / 180.0 * i / 10.0);
+    }
+    out.push_back(translate("optimal_translation", Vec2(std::cos(best_a), std::sin(best_a)),
+                            std::isfinite(best_d) ? std::optional<double>(best_d) : std::nullopt));
+    return out;
+  }
+
+  Candidate plan(const Fallback& fallback) {
+    Candidate c;
+    c.outcome.method = "space_time_plan";
+    if (!fallback) return reject(c, "no fallback planner configured");
+    std::string why;
+    const double latest = low_.profile->arrival_time() + limits_.max_delay;
+    std::optional<FallbackMotion> m = fallback(low_, around_, period_, latest, why);
+    if (!m) return reject(c, why.empty() ? "the planner found no motion" : why);
+    c.path = m->path;
+    c.timing = m->timing;
+    if (around_.workspace) {
+      if (auto w = workspace_violation(low_, *c.path, *around_.workspace)) return reject(c, *w);
+    }
+    const double late = lateness(*c.timing);
+    if (late > limits_.max_delay) {
+      return reject(c, "arrives " + text(late) + " s late, more than max_delay " +
+                           text(limits_.max_delay) + " s");
+    }
+    c.certificate = certify(c.path, c.timing);
+    if (!c.certificate.certified) {
+      return reject(c, "the planned motion is not certified (clearance " +
+                           text(c.certificate.min_clearance) + " m)");
+    }
+    const double extra = std::max(0.0, c.path->length() - low_.path->length());
+    return accept(c, late + extra / low_.profile->vmax(),
+                  m->planner + ": a new path " + text(extra) + " m longer, arrives " +
+                      text(late) + " s late");
+  }
+
+ private:
+  double end_time() const {
+    double t = low_.profile->arrival_time();
+    for (const Robot* h : around_.higher) t = std::max(t, h->motion_timing()->arrival_time());
+    return t;
+  }
+
+  // The robot above whose region the original timing meets first.
+  std::optional<std::size_t> first_high_met() const {
+    std::optional<std::size_t> best;
+    std::size_t best_k = std::numeric_limits<std::size_t>::max();
+    for (std::size_t i = 0; i < around_.higher.size(); ++i) {
+      Surroundings one{{around_.higher[i]}, nullptr, std::nullopt};
+      const CollisionRegion r = region_among(low_, *low_.path, one, grid_, options_);
+      const auto k = first_collision(r, *low_.profile);
+      if (k && *k < best_k) {
+        best_k = *k;
+        best = i;
+      }
+    }
+    return best;
+  }
+
+  Candidate& reject(Candidate& c, const std::string& why) {
+    c.outcome.accepted = false;
+    c.outcome.reason = why;
+    return c;
+  }
+  Candidate& accept(Candidate& c, double cost, const std::string& what) {
+    c.outcome.accepted = true;
+    c.outcome.cost = cost;
+    c.outcome.reason = what;
+    return c;
+  }
+
+  const Robot& low_;
+  const Surroundings& around_;
+  double period_;
+  const LimitsSpec& limits_;
+  const AnalysisOptions& options_;
+  TimeGrid grid_;
+  std::optional<CollisionRegion> region_, safe_region_;
+};
+
+void adopt(Resolution& r, const Candidate& c, const std::string& why) {
+  r.resolved = true;
+  r.method = c.outcome.method;
+  r.reason = why;
+  r.path = c.path;
+  r.timing = c.timing;
+  r.delay = c.delay;
+  r.translation = c.translation;
+  r.cost = c.outcome.cost;
+  r.certificate = c.certificate;
+}
+
+}  // namespace
+
+Resolution resolve_robot(const Robot& low, const Surroundings& around, double period,
+                         Policy policy, const LimitsSpec& limits, const AnalysisOptions& options,
+                         const Fallback& fallback) {
+  Resolver resolver(low, around, period, limits, options);
+  Resolution out;
+  out.path = low.path;
+  out.timing = low.profile;
+  out.collided = collides(resolver.region(), *low.profile);
+  if (around.workspace) {
+    if (auto why = workspace_violation(low, *low.path, *around.workspace)) {
+      out.reason = "the original path leaves the workspace: " + *why;
+      out.certificate = resolver.certify(low.path, low.profile);
+      // Only a new path can help.
+      const Candidate c = resolver.plan(fallback);
+      out.outcomes.push_back(c.outcome);
+      if (c.outcome.accepted) adopt(out, c, "the original path leaves the workspace");
+      return out;
+    }
+  }
+  if (!out.collided) {
+    out.certificate = resolver.certify(low.path, low.profile);
+    if (out.certificate.certified) {
+      out.resolved = true;
+      out.method = "none";
+      out.reason = "no collision: the original trajectory is certified collision-free";
+      return out;
+    }
+  }
+
+  std::vector<Candidate> tried;
+  switch (policy) {
+    case Policy::Delay: tried.push_back(resolver.delay()); break;
+    case Policy::Speed: tried.push_back(resolver.speed()); break;
+    case Policy::Translate: {
+      std::vector<Candidate> t = resolver.translations();
+      t.pop_back();  // the four cases only
+      tried = std::move(t);
+      break;
+    }
+    case Policy::Optimal: tried.push_back(resolver.translations().back()); break;
+    case Policy::Auto: {
+      tried.push_back(resolver.delay());
+      tried.push_back(resolver.speed());
+      for (Candidate& c : resolver.translations()) tried.push_back(std::move(c));
+      break;
+    }
+  }
+  const Candidate* best = nullptr;
+  for (const Candidate& c : tried) {
+    out.outcomes.push_back(c.outcome);
+    if (c.outcome.accepted && (best == nullptr || c.outcome.cost < best->outcome.cost)) best = &c;
+  }
+  if (best != nullptr) {
+    const std::string why =
+        (policy == Policy::Auto ? "least cost (" + text(best->outcome.cost) + " s) of " +
+                                      std::to_string(tried.size()) + " methods"
+                                : std::string("policy ") + to_string(policy)) +
+        ": " + best->outcome.reason;
+    adopt(out, *best, why);
+    return out;
+  }
+  const Candidate c = resolver.plan(fallback);
+  out.outcomes.push_back(c.outcome);
+  if (c.outcome.accepted) {
+    adopt(out, c, "no collision-map method was accepted: " + c.outcome.reason);
+  } else {
+    out.reason = "no method was accepted";
+    out.certificate = resolver.certify(low.path, low.profile);
+  }
+  return out;
+}
+
+}  // namespace collmap::analysis
