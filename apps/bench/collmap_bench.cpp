@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/plan.hpp>
+
+#include "warehouse_generator.hpp"
 #include <collmap/core/scenario.hpp>
 
 #include <benchmark/benchmark.h>
@@ -160,5 +163,30 @@ BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01)
     ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01)
     ->Name("areas/mir100_vs_jackal")->Unit(benchmark::kMillisecond);
+
+// Prioritized planning of a generated warehouse (collmap generate warehouse --robots N --seed 1,
+// policy delay): resolution of every robot and the final pairwise certificate, no files.
+void plan_warehouse(benchmark::State& state) {
+  collmap::cli::WarehouseOptions w;
+  w.robots = static_cast<std::size_t>(state.range(0));
+  w.seed = 1;
+  const collmap::Scenario s = collmap::cli::generate_warehouse(w);
+  collmap::analysis::PlanOptions options;
+  options.jobs = 2;
+  std::size_t checked = 0, changed = 0;
+  bool all = true;
+  for (auto _ : state) {
+    const collmap::analysis::Plan plan = collmap::analysis::plan_scenario(s, options);
+    checked = plan.certificate.pairs_checked;
+    all = plan.certificate.all_certified;
+    changed = 0;
+    for (const auto& r : plan.robots) changed += r.resolution.method != "none" ? 1 : 0;
+  }
+  state.counters["pairs_checked"] = static_cast<double>(checked);
+  state.counters["robots_changed"] = static_cast<double>(changed);
+  state.counters["all_certified"] = all ? 1.0 : 0.0;
+}
+BENCHMARK(plan_warehouse)->Name("plan/warehouse")->Arg(100)->Arg(300)->Arg(1000)
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

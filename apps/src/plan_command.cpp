@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <fstream>
 #include <memory>
 #include <sstream>
@@ -95,20 +96,21 @@ std::string trajectories_csv(const analysis::Plan& plan) {
     t_end = std::max(t_end, r.resolution.timing->arrival_time());
   }
   const TimeGrid grid(plan.resolved.servo_period, t_end);
-  std::ostringstream os;
-  os.precision(10);
-  os << "robot,t,x,y,z,yaw\n";
+  std::string out = "robot,t,x,y,z,yaw\n";
   const std::vector<analysis::Robot> robots = analysis::make_robots(plan.resolved);
+  char line[256];
   for (const analysis::Robot& r : robots) {
     const paths::Trajectory tr = r.trajectory();
     for (std::size_t k = 0; k < grid.size(); ++k) {
       const double t = grid.time(k);
       const paths::Pose p = tr.pose(t);
-      os << r.name << ',' << t << ',' << p.position.x() << ',' << p.position.y() << ','
-         << p.position.z() << ',' << p.yaw << '\n';
+      const int n = std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g\n", t,
+                                  p.position.x(), p.position.y(), p.position.z(), p.yaw);
+      out += r.name;
+      out.append(line, static_cast<std::size_t>(n));
     }
   }
-  return os.str();
+  return out;
 }
 
 namespace {
