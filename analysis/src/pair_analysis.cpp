@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/pair_analysis.hpp>
 
+#include <collmap/analysis/coordination.hpp>
 #include <collmap/analysis/disc_collision_area.hpp>
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>
@@ -229,7 +230,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
 
   RegionStats stats;
   PairAnalysis out{high,        low, c.h.name, l.name, c.region(*l.path, &stats), {}, false,
-                   std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, {}};
+                   std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, {}, {}};
   out.region_stats = stats;
   out.tlvstc = tlvstc(*l.motion_timing(), grid);
   out.collides = collides(out.region, *l.motion_timing());
@@ -402,7 +403,13 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
   }
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (std::size_t j = i + 1; j < robots.size(); ++j) {
-      out.pairs.push_back(analyze_pair(robots, obstacles, i, j, grid, opts));
+      const RobotSpec& low = scenario.robots[j];
+      AnalysisOptions pair_options = opts;
+      pair_options.max_delay = std::min(opts.max_delay, low.limits.max_delay);
+      pair_options.max_translation = std::min(opts.max_translation, low.limits.max_translation);
+      PairAnalysis p = analyze_pair(robots, obstacles, i, j, grid, pair_options);
+      p.chosen = choose_avoidance(p, robots[j], low.policy, low.limits, scenario.workspace);
+      out.pairs.push_back(std::move(p));
     }
   }
   return out;

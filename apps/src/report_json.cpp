@@ -101,10 +101,23 @@ json pair_json(const PairAnalysis& p) {
   optimal["certified_distance"] =
       p.optimal.certified_vector ? json(p.optimal.certified_vector->norm()) : json(nullptr);
 
+  json outcomes = json::array();
+  for (const MethodOutcome& o : p.chosen.outcomes) {
+    outcomes.push_back({{"method", o.method},
+                        {"accepted", o.accepted},
+                        {"cost", o.accepted ? json(o.cost) : json(nullptr)},
+                        {"reason", o.reason}});
+  }
+  const bool chose = !p.chosen.method.empty();
+  json chosen = {{"method", chose ? json(p.chosen.method) : json(nullptr)},
+                 {"reason", p.chosen.reason},
+                 {"cost", chose ? json(p.chosen.cost) : json(nullptr)},
+                 {"outcomes", std::move(outcomes)}};
   j["avoidance"] = {{"time_delay", std::move(delay)},
                     {"speed_reduction", std::move(speed)},
                     {"translations", std::move(translations)},
-                    {"optimal_translation", std::move(optimal)}};
+                    {"optimal_translation", std::move(optimal)},
+                    {"chosen", std::move(chosen)}};
   j["certified"] = p.certificate.certified;
   j["min_clearance"] = p.certificate.min_clearance;
   return j;

@@ -95,6 +95,9 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
     } else {
       os << "  optimal translation  none (" << p.optimal.reason << ")\n";
     }
+    os << "  chosen               "
+       << (p.chosen.method.empty() ? std::string("nothing") : p.chosen.method) << " ("
+       << p.chosen.reason << ")\n";
   }
   return os.str();
 }

@@ -296,3 +296,48 @@ TEST(MultiRobotTest, RegionAmongIsTheUnionOfThePairRegions) {
 
 }  // namespace
 }  // namespace collmap::analysis
+
+namespace collmap::analysis {
+namespace {
+
+TEST(ChooseAvoidanceTest, PaperPairTakesTheCheapestCertifiedMethodWithinItsLimits) {
+  Scenario s = read_scenario(COLLMAP_DATA_DIR "/scenarios/paper_table1.yaml");
+  {
+    const ScenarioAnalysis a = analyze_scenario(s);
+    const ChosenAvoidance& c = a.pairs[0].chosen;
+    // Costs: minimal delay 0.71 s; optimal translation 0.566 m / 1.5 m/s = 0.377 s.
+    EXPECT_EQ(c.method, "optimal_translation");
+    ASSERT_EQ(c.outcomes.size(), 7u);
+    for (const MethodOutcome& o : c.outcomes) {
+      if (o.accepted) {
+        EXPECT_LE(c.cost, o.cost) << o.method;
+      }
+    }
+    EXPECT_NEAR(c.cost, a.pairs[0].optimal.certified_vector->norm() / 1.5, 1e-12);
+  }
+  s.robots[1].limits.max_translation = 0.5;  // every translation needs more
+  {
+    const ScenarioAnalysis a = analyze_scenario(s);
+    EXPECT_EQ(a.pairs[0].chosen.method, "delay");
+    for (const MethodOutcome& o : a.pairs[0].chosen.outcomes) {
+      if (o.method.find("translation") != std::string::npos) {
+        EXPECT_FALSE(o.accepted) << o.method;
+        EXPECT_EQ(o.reason, "no collision-free translation up to 0.5 m");
+      }
+    }
+  }
+  s.robots[1].limits.max_delay = 0.5;  // and the delay needs 0.71 s
+  {
+    const ScenarioAnalysis a = analyze_scenario(s);
+    const ChosenAvoidance& c = a.pairs[0].chosen;
+    EXPECT_EQ(c.method, "");
+    EXPECT_EQ(c.reason, "no collision-map method was accepted");
+    EXPECT_FALSE(c.outcomes[0].accepted);
+  }
+  s.robots[1].limits = LimitsSpec{};
+  s.robots[1].policy = Policy::Delay;
+  EXPECT_EQ(analyze_scenario(s).pairs[0].chosen.method, "delay");
+}
+
+}  // namespace
+}  // namespace collmap::analysis

@@ -30,15 +30,6 @@ using Fallback = std::function<std::optional<FallbackMotion>(
     const Robot& low, const Surroundings& around, double period, double latest_arrival,
     std::string& why)>;
 
-/// One avoidance method as considered for a robot.
-struct MethodOutcome {
-  std::string method;    //!< "delay", "speed_reduction", "translation_case1".."4",
-                         //!< "optimal_translation", "space_time_plan"
-  bool accepted = false; //!< found, within the limits and certified
-  double cost = 0.0;     //!< s, see Resolution (meaningful when accepted)
-  std::string reason;    //!< why it was rejected, or what it is when accepted
-};
-
 /// How one robot's collisions with the robots above it (and the obstacles) were resolved.
 ///
 /// Cost of a method, in seconds: the lateness of the arrival (new arrival - original arrival)
@@ -70,5 +61,11 @@ struct Resolution {
 Resolution resolve_robot(const Robot& low, const Surroundings& around, double period,
                          Policy policy, const LimitsSpec& limits,
                          const AnalysisOptions& options = {}, const Fallback& fallback = {});
+
+/// Chooses the avoidance of `pair` for `low` (the pair's low robot) under its policy, limits and
+/// the workspace (translations whose path leaves it are rejected).
+ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Policy policy,
+                                 const LimitsSpec& limits,
+                                 const std::optional<WorkspaceSpec>& workspace);
 
 }  // namespace collmap::analysis

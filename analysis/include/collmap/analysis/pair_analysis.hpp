@@ -70,6 +70,27 @@ struct OptimalTranslation {
   std::optional<Vec2> certified_vector;  //!< shortest delta found free at every time, m
 };
 
+/// One avoidance method as considered for a robot.
+struct MethodOutcome {
+  std::string method;    //!< "delay", "speed_reduction", "translation_case1".."4",
+                         //!< "optimal_translation", "space_time_plan"
+  bool accepted = false; //!< found, within the limits and certified
+  double cost = 0.0;     //!< s, see Resolution (meaningful when accepted)
+  std::string reason;    //!< why it was rejected, or what it is when accepted
+};
+
+/// Which avoidance of a pair analysis the low robot takes: the same methods, costs, limits and
+/// policy rules as resolve_robot (coordination.hpp), read from the results analyze_pair computed (only certified
+/// results count: the certified delay, speed reduction, certified translation distances and
+/// the certified optimal vector). `method` is "none" when the pair does not collide and is
+/// certified, "" when nothing is accepted (then a fallback must plan).
+struct ChosenAvoidance {
+  std::string method;                   //!< chosen method, see MethodOutcome::method
+  std::string reason;                   //!< why
+  double cost = 0.0;                    //!< s, its cost
+  std::vector<MethodOutcome> outcomes;  //!< every method considered
+};
+
 /// Everything the collision map tells about one pair (high keeps its trajectory).
 struct PairAnalysis {
   std::size_t high = 0, low = 0;    //!< robot indices (priority order)
@@ -86,6 +107,7 @@ struct PairAnalysis {
   Certificate certificate;          //!< continuous check of the original pair
   bool closed_form = false;         //!< the region came from the disc closed form
   RegionStats region_stats;         //!< queries made for the original region
+  ChosenAvoidance chosen;           //!< the avoidance the low robot takes (analyze_scenario)
 };
 
 /// Analyses the pair (high, low) of built robots on grid; the low robot must also avoid the
