@@ -5,6 +5,7 @@ add_library(collmap_core
   src/time_grid.cpp
   src/velocity_profile.cpp
   src/servo_timing.cpp
+  src/piecewise_linear_timing.cpp
   src/scenario_reader.cpp
   src/scenario_writer.cpp
 )
