@@ -69,6 +69,7 @@ if(COLLMAP_INSTALL)
     COMPATIBILITY SameMajorVersion)
   install(FILES ${PROJECT_BINARY_DIR}/collmapConfig.cmake
                 ${PROJECT_BINARY_DIR}/collmapConfigVersion.cmake
+                cmake/CollmapOmplTarget.cmake
     DESTINATION ${COLLMAP_INSTALL_CMAKEDIR})
 endif()
 

@@ -12,6 +12,7 @@ add_library(collmap_analysis
   src/multi_robot.cpp
   src/pair_analysis.cpp
   src/robot.cpp
+  src/space_time_planner.cpp
   src/speed_reduction.cpp
   src/time_delay.cpp
   src/tlvstc.cpp
@@ -24,9 +25,9 @@ target_include_directories(collmap_analysis PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # CGAL's exact kernel needs GMP and MPFR at link time, so CGAL::CGAL is exported (and found by
-# collmapConfig.cmake). OMPL is build-only: library_versions.cpp reads its version macros and
-# nothing else, so the library has no undefined OMPL symbol (tests/install/run_install_test.cmake
-# checks this with nm). Code that calls OMPL must export it and find it in collmapConfig.cmake.in.
+# collmapConfig.cmake). OMPL likewise: space_time_planner.cpp calls it, so collmap_dep::ompl is a
+# link dependency of the installed library and collmapConfig.cmake finds OMPL and recreates the
+# wrapper (cmake/CollmapOmplTarget.cmake). OMPL headers stay in .cpp files.
 target_link_libraries(collmap_analysis PUBLIC collmap::core collmap::paths collmap::shapes
-  PRIVATE CGAL::CGAL $<BUILD_INTERFACE:collmap_dep::ompl> Threads::Threads
+  PRIVATE CGAL::CGAL collmap_dep::ompl Threads::Threads
           $<BUILD_INTERFACE:collmap_warnings>)

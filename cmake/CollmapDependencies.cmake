@@ -19,13 +19,10 @@ if(NOT TARGET collmap_dep::fcl)
   set_target_properties(collmap_dep::fcl PROPERTIES INTERFACE_LINK_LIBRARIES "fcl;ccd")
 endif()
 
-# OMPL 1.5.2 has no target, and its OMPL_LIBRARIES names boost libraries that may be absent:
-# wrap libompl itself in an imported target with the interface it needs.
+# OMPL 1.5.2 has no target: collmap_dep::ompl (cmake/CollmapOmplTarget.cmake, also installed
+# for the package config), with the compile interface its headers need added here.
 if(NOT TARGET collmap_dep::ompl)
-  list(GET OMPL_LIBRARIES 0 _collmap_ompl_lib)
-  add_library(collmap_dep::ompl SHARED IMPORTED)
+  include(${CMAKE_CURRENT_LIST_DIR}/CollmapOmplTarget.cmake)
   set_target_properties(collmap_dep::ompl PROPERTIES
-    IMPORTED_LOCATION "${_collmap_ompl_lib}"
-    INTERFACE_INCLUDE_DIRECTORIES "${OMPL_INCLUDE_DIR}"
     INTERFACE_LINK_LIBRARIES "Boost::headers;Boost::serialization;Eigen3::Eigen")
 endif()

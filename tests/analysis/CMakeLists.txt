@@ -11,6 +11,7 @@ collmap_add_test_suite(collmap_analysis_tests
     mesh_scenarios_test.cpp
     pair_analysis_test.cpp
     time_delay_test.cpp
+    space_time_planner_test.cpp
     speed_reduction_test.cpp
     tlvstc_test.cpp
     translation_test.cpp

@@ -3,6 +3,7 @@
 // origin at the same time. Analyses the pair and checks what the collision map must tell about it;
 // exits with 0 only when every check holds.
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 
@@ -10,6 +11,7 @@
 #include <cstdio>
 #include <exception>
 #include <string>
+#include <vector>
 
 namespace {
 
@@ -109,6 +111,20 @@ int main() {
           collmap::analysis::analyze_scenario(moved).pairs.front();
       std::printf("  translated r2 collides: %s\n", again.collides ? "yes" : "no");
       check(!again.collides, "the optimal translation is collision-free");
+    }
+
+    // The OMPL space-time planner links through the installed package (libompl).
+    {
+      const std::vector<collmap::analysis::Robot> robots = collmap::analysis::make_robots(scenario);
+      collmap::analysis::Surroundings around;
+      around.higher = {&robots[0]};
+      collmap::analysis::SpaceTimePlanOptions options;
+      options.time_limit = 5.0;
+      const collmap::analysis::SpaceTimePlan plan =
+          collmap::analysis::plan_space_time(robots[1], around, options);
+      std::printf("  OMPL %s %s: %s\n", collmap::analysis::ompl_version().c_str(),
+                  plan.planner.c_str(), plan.found ? "found a trajectory" : plan.reason.c_str());
+      check(plan.raw_found, "the space-time planner solves the pair");
     }
   } catch (const collmap::Error& e) {
     std::printf("collmap error: %s\n", e.what());

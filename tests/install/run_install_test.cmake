@@ -2,7 +2,8 @@
 # Tests the installed package the way a user meets it (CTest: collmap.install_consumer):
 #   1. cmake --install the build into <WORK_DIR>/prefix;
 #   2. checks the installed headers include only std, Eigen and collmap headers, and the installed
-#      libraries need no OMPL or Boost symbol (the package config does not find those packages);
+#      libraries need no Boost symbol (the package config does not find Boost) and OMPL symbols
+#      only in collmap_analysis (the space-time planner; the package config finds OMPL);
 #   3. configures and builds tests/install against the prefix (Release, the same compiler,
 #      warnings as errors) and checks that the public-headers unit read no FCL, CGAL, OMPL,
 #      assimp, yaml-cpp or nlohmann_json header and no header from the source tree;
@@ -75,8 +76,9 @@ endif()
 list(LENGTH installed_headers header_count)
 message(STATUS "${header_count} installed headers include only std, Eigen and collmap headers")
 
-# 2b. Installed libraries: no undefined OMPL or Boost symbols (collmapConfig.cmake does not find
-# those packages; see analysis/CMakeLists.txt).
+# 2b. Installed libraries: no undefined Boost symbol (collmapConfig.cmake does not find Boost),
+# and OMPL symbols only in collmap_analysis (its space-time planner calls OMPL; collmapConfig.cmake
+# finds OMPL and links libompl through collmap_dep::ompl; see analysis/CMakeLists.txt).
 if(NM)
   file(GLOB libraries ${prefix}/lib*/libcollmap_*.a)
   list(LENGTH libraries library_count)
@@ -85,15 +87,21 @@ if(NM)
   endif()
   foreach(library IN LISTS libraries)
     run("nm ${library}" ${NM} -C -u ${library})
-    string(REGEX MATCHALL "[^\n]*(ompl::|boost::)[^\n]*" undefined "${run_output}")
+    if(library MATCHES "libcollmap_analysis\\.a$")
+      set(forbidden_symbols "boost::")
+    else()
+      set(forbidden_symbols "ompl::|boost::")
+    endif()
+    string(REGEX MATCHALL "[^\n]*(${forbidden_symbols})[^\n]*" undefined "${run_output}")
     if(undefined)
       list(REMOVE_DUPLICATES undefined)
       list(JOIN undefined "\n" undefined)
-      message(FATAL_ERROR "${library} needs OMPL/Boost symbols, but collmapConfig.cmake does "
-                          "not find those packages:\n${undefined}")
+      message(FATAL_ERROR "${library} needs symbols (${forbidden_symbols}) that collmapConfig.cmake "
+                          "does not provide for it:\n${undefined}")
     endif()
   endforeach()
-  message(STATUS "The installed libraries need no OMPL or Boost symbol")
+  message(STATUS "The installed libraries need no Boost symbol, and OMPL ones only in "
+                 "collmap_analysis")
 else()
   message(STATUS "No nm given: skipping the undefined-symbol check")
 endif()
