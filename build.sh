@@ -13,7 +13,7 @@ PACKAGES=(cmake ninja-build g++ ccache
   libfcl-dev libccd-dev libeigen3-dev libassimp-dev libompl-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libboost-serialization-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libtinyxml2-dev chromium chromium-driver fonts-dejavu-core)
+  libtinyxml2-dev chromium chromium-driver fonts-dejavu-core ompl-demos)
 
 install_missing() {
   local missing=()

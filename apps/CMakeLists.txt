@@ -14,6 +14,9 @@ add_library(collmap_cli STATIC
   src/cmd_plot.cpp
   src/areas_command.cpp
   src/commands.cpp
+  src/compare_command.cpp
+  src/compare_scenarios.cpp
+  src/compare_study.cpp
   src/plot_figures.cpp
   src/report_json.cpp
   src/report_reader.cpp
@@ -24,7 +27,7 @@ add_library(collmap_cli STATIC
 )
 target_include_directories(collmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collmap_cli PUBLIC collmap::collmap
-  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json collmap_warnings)
+  PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads collmap_warnings)
 
 add_executable(collmap src/main.cpp)
 target_link_libraries(collmap PRIVATE collmap_cli collmap_warnings)

@@ -2,6 +2,7 @@
 #include "commands.hpp"
 
 #include "areas_command.hpp"
+#include "compare_command.hpp"
 #include "cli.hpp"
 #include "plot_figures.hpp"
 #include "report_json.hpp"
@@ -113,6 +114,8 @@ std::string write_output(const std::string& dir, const std::string& name, const 
 
 void Commands::add_to(CLI::App& app) {
   add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
+  add_compare_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
+                      err_);
   auto* analyze = app.add_subcommand("analyze", "Analyse every pair of a scenario file");
   analyze->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();

@@ -5,6 +5,7 @@ find_package(tinyxml2 REQUIRED)
 collmap_add_test_suite(collmap_apps_tests
   SOURCES
     cli_test.cpp
+    compare_test.cpp
     report_schema_test.cpp
     json_schema_check_test.cpp
     plot_test.cpp
