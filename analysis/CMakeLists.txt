@@ -10,6 +10,7 @@ add_library(collmap_analysis
   src/general_region.cpp
   src/library_versions.cpp
   src/pair_analysis.cpp
+  src/region_outline.cpp
   src/robot.cpp
   src/speed_reduction.cpp
   src/time_delay.cpp

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/collision_area.hpp>
 
+#include "polygon_union_internal.hpp"
+
 #include <collmap/core/error.hpp>
 #include <collmap/paths/trajectory.hpp>
 
@@ -10,8 +12,9 @@
 #include <limits>
 #include <sstream>
 
-// CGAL stays in this translation unit: exact boolean operations (Polygon_set_2) and the convex
-// decomposition of non-convex footprints. Only convex sums are formed, by hand, so no
+// CGAL stays in this translation unit: exact boolean operations (Polygon_set_2), also for the
+// region outlines (internal::polygon_union), and the convex decomposition of non-convex
+// footprints. Only convex sums are formed, by hand, so no
 // minkowski_sum_2 is instantiated (it costs ~24 s of compile time).
 // Exact numbers from Boost.Multiprecision instead of GMP/MPFR, so that the installed static
 // library needs no GMP or MPFR symbol (tests/install/run_install_test.cmake checks this).
@@ -348,6 +351,25 @@ void for_each_edge(const std::vector<AreaPolygon>& polygons, F&& f) {
 }
 
 }  // namespace
+
+namespace internal {
+
+std::vector<PolygonWithHoles> polygon_union(const std::vector<std::vector<Vec2>>& rings) {
+  std::vector<ExactPolygon> polygons;
+  polygons.reserve(rings.size());
+  for (const Ring& r : rings) {
+    ExactPolygon p = to_exact(r);
+    if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
+    polygons.push_back(std::move(p));
+  }
+  ExactSet set;
+  set.join(polygons.begin(), polygons.end());
+  std::vector<PolygonWithHoles> out;
+  for (AreaPolygon& a : to_polygons(set)) out.push_back({std::move(a.outer), std::move(a.holes)});
+  return out;
+}
+
+}  // namespace internal
 
 const char* to_string(PassOrder order) {
   switch (order) {

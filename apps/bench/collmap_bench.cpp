@@ -3,6 +3,7 @@
 #include <collmap/analysis/collision_area.hpp>
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>
+#include <collmap/analysis/region_outline.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>
@@ -154,7 +155,45 @@ void areas(benchmark::State& state, const std::string& name, double dt) {
   state.counters["sums"] = static_cast<double>(sums);
 }
 
+// The outline of the pair's sampled region (report key region.polygons); the region is built
+// once, outside the timing. Counters: polygons, vertices, and the samples with an interval.
+void region_outline(benchmark::State& state, const std::string& name, double dt) {
+  const Scenario s = load(name, dt);
+  const auto robots = analysis::make_robots(s);
+  const TimeGrid grid = analysis::scenario_grid(s, robots);
+  const auto high = robots[0].trajectory();
+  const analysis::CollisionRegion region =
+      robots[0].disc && robots[1].disc
+          ? analysis::build_disc_region(high, *robots[0].disc, *robots[1].path, *robots[1].disc, grid)
+          : analysis::build_general_region(
+                high, robots[0].body,
+                analysis::PathBody{robots[1].path.get(), robots[1].heading, &robots[1].body}, grid);
+  analysis::RegionOutline outline;
+  for (auto _ : state) {
+    outline = analysis::region_outline(region);
+    benchmark::DoNotOptimize(outline);
+  }
+  double vertices = 0.0, samples = 0.0;
+  for (const auto& p : outline.polygons) {
+    vertices += static_cast<double>(p.outer.size());
+    for (const auto& h : p.holes) vertices += static_cast<double>(h.size());
+  }
+  for (const IntervalSet& at : region.samples()) samples += at.empty() ? 0.0 : 1.0;
+  state.counters["polygons"] = static_cast<double>(outline.polygons.size());
+  state.counters["vertices"] = vertices;
+  state.counters["region_samples"] = samples;
+}
+
 }  // namespace
+
+BENCHMARK_CAPTURE(region_outline, paper_table1/10ms, std::string("paper_table1"), 0.01)
+    ->Name("region_outline/paper_table1/10ms")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(region_outline, paper_table1/1ms, std::string("paper_table1"), 0.001)
+    ->Name("region_outline/paper_table1/1ms")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(region_outline, mir100_vs_jackal/10ms, std::string("mir100_vs_jackal"), 0.01)
+    ->Name("region_outline/mir100_vs_jackal/10ms")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(region_outline, turtlebot_under_rbkairos/10ms, std::string("turtlebot_under_rbkairos"), 0.01)
+    ->Name("region_outline/turtlebot_under_rbkairos/10ms")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01)
     ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);

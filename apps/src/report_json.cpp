@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "report_json.hpp"
 
+#include <collmap/analysis/region_outline.hpp>
 #include <collmap/core/servo_timing.hpp>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +23,20 @@ json number_or_null(const std::optional<double>& v) {
 
 json vec(const Vec2& v) { return json::array({v.x(), v.y()}); }
 
+json ring_json(const std::vector<Vec2>& ring, const Vec2& shift = Vec2::Zero()) {
+  json out = json::array();
+  for (const Vec2& v : ring) out.push_back(vec(v + shift));
+  return out;
+}
+
+// {outer: [[x, y], ...], holes: [[[x, y], ...], ...]} of any polygon with holes.
+template <class Polygon>
+json polygon_json(const Polygon& p) {
+  json holes = json::array();
+  for (const auto& h : p.holes) holes.push_back(ring_json(h));
+  return {{"outer", ring_json(p.outer)}, {"holes", std::move(holes)}};
+}
+
 json box_json(const std::optional<CollisionBox>& box) {
   if (!box) return nullptr;
   return {{"t_start", box->t_start}, {"t_end", box->t_end}, {"s_min", box->s_min},
@@ -42,7 +57,9 @@ json region_json(const CollisionRegion& region) {
     for (const Interval& iv : at.intervals()) s.push_back(json::array({iv.lo, iv.hi}));
     samples.push_back({{"t", region.grid().time(k)}, {"s", std::move(s)}});
   }
-  return {{"samples", std::move(samples)}};
+  json polygons = json::array();
+  for (const RegionPolygon& p : region_outline(region).polygons) polygons.push_back(polygon_json(p));
+  return {{"samples", std::move(samples)}, {"polygons", std::move(polygons)}};
 }
 
 json profile_json(const Timing& timing, const TimeGrid& grid) {
@@ -110,18 +127,6 @@ json pair_json(const PairAnalysis& p) {
   return j;
 }
 
-json rings_json(const AreaPolygon& p, const Vec2& shift, bool with_holes) {
-  json outer = json::array(), holes = json::array();
-  for (const Vec2& v : p.outer) outer.push_back(vec(v + shift));
-  if (!with_holes) return outer;
-  for (const auto& h : p.holes) {
-    json ring = json::array();
-    for (const Vec2& v : h) ring.push_back(vec(v + shift));
-    holes.push_back(std::move(ring));
-  }
-  return {{"outer", std::move(outer)}, {"holes", std::move(holes)}};
-}
-
 json areas_json(const CollisionArea& a, const Vec2& low_start) {
   json j;
   j["frame"] = "translation";
@@ -130,12 +135,12 @@ json areas_json(const CollisionArea& a, const Vec2& low_start) {
   j["window"] = json::array({a.window[0], a.window[1], a.window[2], a.window[3]});
   j["tolerance"] = a.tolerance;
   json collision = json::array(), free = json::array();
-  for (const AreaPolygon& p : a.collision) collision.push_back(rings_json(p, Vec2::Zero(), true));
+  for (const AreaPolygon& p : a.collision) collision.push_back(polygon_json(p));
   for (const FreeArea& f : a.free) {
-    json item = rings_json(f.polygon, Vec2::Zero(), true);
+    json item = polygon_json(f.polygon);
     item["passes_first"] = to_string(f.passes_first);
     item["sample"] = vec(f.sample);
-    item["start_points"] = rings_json(f.polygon, low_start, false);
+    item["start_points"] = ring_json(f.polygon.outer, low_start);
     free.push_back(std::move(item));
   }
   j["collision"] = std::move(collision);

@@ -10,6 +10,7 @@ collmap_add_test_suite(collmap_analysis_tests
     general_region_test.cpp
     mesh_scenarios_test.cpp
     pair_analysis_test.cpp
+    region_outline_test.cpp
     time_delay_test.cpp
     speed_reduction_test.cpp
     tlvstc_test.cpp

@@ -179,6 +179,7 @@ TEST(ReportSchemaTest, RequiresEveryKeyDesignLists) {
 TEST(ReportSchemaTest, ExtraKeysOfTheWriterAreOptional) {
   const std::vector<std::string> pointers = {
       "/scenario",
+      "/pairs/0/region/polygons",
       "/pairs/0/avoidance/time_delay/certified",
       "/pairs/0/avoidance/time_delay/min_clearance",
       "/pairs/0/avoidance/speed_reduction/lower_bound",
@@ -253,6 +254,12 @@ TEST(ReportSchemaTest, RefusesWrongTypesAndShapes) {
             std::vector<std::string>{tr + "/direction: expected at least 2 items, got 1"});
   EXPECT_EQ(errors_after("/pairs/0/tlvstc/3", json::array({0.03, "0"})),
             std::vector<std::string>{"/pairs/0/tlvstc/3/1: expected type number, got string"});
+  EXPECT_EQ(errors_after("/pairs/0/region/polygons/0/outer", json::array()),
+            std::vector<std::string>{"/pairs/0/region/polygons/0/outer: expected at least 1 "
+                                     "items, got 0"});
+  EXPECT_EQ(errors_after("/pairs/0/region/polygons/0/holes", json::array({json::array({json::array({1.0, 2.0})})})),
+            std::vector<std::string>{"/pairs/0/region/polygons/0/holes/0: expected at least 3 "
+                                     "items, got 1"});
   EXPECT_EQ(errors_after("/pairs/0/region/samples/0/s", json::array()),
             std::vector<std::string>{"/pairs/0/region/samples/0/s: expected at least 1 items, "
                                      "got 0"});
@@ -367,6 +374,79 @@ TEST(ReportInvariantsTest, RegionSamplesAreSortedIntervalsThatSpanTheBox) {
   EXPECT_EQ(box.at("t_end"), samples.back().at("t"));
   EXPECT_EQ(box.at("s_min").get<double>(), s_min);
   EXPECT_EQ(box.at("s_max").get<double>(), s_max);
+}
+
+// Even-odd test of (t, s) against a JSON ring [[t, s], ...]; a point within 1e-12 of an edge
+// sets *edge. Rings of 1 or 2 vertices are a point or a segment.
+bool in_ring(const json& ring, double t, double s, bool* edge) {
+  bool inside = false;
+  const std::size_t n = ring.size();
+  for (std::size_t i = 0, j = n - 1; i < n; j = i++) {
+    const double at = ring[i][0].get<double>(), as = ring[i][1].get<double>();
+    const double bt = ring[j][0].get<double>(), bs = ring[j][1].get<double>();
+    const double et = bt - at, es = bs - as, l2 = et * et + es * es;
+    const double u = l2 > 0.0 ? std::clamp(((t - at) * et + (s - as) * es) / l2, 0.0, 1.0) : 0.0;
+    if (std::hypot(t - (at + u * et), s - (as + u * es)) <= 1e-12) *edge = true;
+    if ((as > s) != (bs > s) && t < et * (s - as) / es + at) inside = !inside;
+  }
+  return inside;
+}
+
+bool in_region_polygons(const json& polygons, double t, double s) {
+  for (const json& p : polygons) {
+    bool edge = false;
+    if (!in_ring(p.at("outer"), t, s, &edge) && !edge) continue;
+    bool in_hole = false;
+    for (const json& h : p.at("holes")) {
+      bool hole_edge = false;
+      in_hole = in_hole || (in_ring(h, t, s, &hole_edge) && !hole_edge);
+    }
+    if (edge || !in_hole) return true;
+  }
+  return false;
+}
+
+TEST(ReportInvariantsTest, RegionPolygonsOutlineTheSamplesAndSpanTheBox) {
+  const json& pair = demo_pair();
+  const json& polygons = pair.at("region").at("polygons");
+  ASSERT_FALSE(polygons.empty());
+  // The vertices' bounding box is the collision box, exactly.
+  double t0 = std::numeric_limits<double>::infinity(), t1 = -t0, s0 = t0, s1 = -t0;
+  for (const json& p : polygons) {
+    for (const json& v : p.at("outer")) {
+      t0 = std::min(t0, v[0].get<double>());
+      t1 = std::max(t1, v[0].get<double>());
+      s0 = std::min(s0, v[1].get<double>());
+      s1 = std::max(s1, v[1].get<double>());
+    }
+  }
+  const json& box = pair.at("box");
+  EXPECT_EQ(t0, box.at("t_start").get<double>());
+  EXPECT_EQ(t1, box.at("t_end").get<double>());
+  EXPECT_EQ(s0, box.at("s_min").get<double>());
+  EXPECT_EQ(s1, box.at("s_max").get<double>());
+  // At every servo sample the polygons hold the interval ends and middles and nothing 1e-6 m
+  // beyond an end (unless another interval holds it); empty samples meet no polygon.
+  const double dt = demo_report().at("servo_period").get<double>();
+  const RegionBySample region(pair, dt);
+  const double low_length = demo_report().at("robots").at(1).at("length").get<double>();
+  std::size_t probes = 0;
+  for (std::size_t k = 0; k < region.at.size(); ++k) {
+    const double t = static_cast<double>(k) * dt;
+    std::vector<double> ss;
+    if (region.at[k] != nullptr) {
+      for (const json& iv : *region.at[k]) {
+        const double lo = iv[0].get<double>(), hi = iv[1].get<double>();
+        ss.insert(ss.end(), {lo, hi, 0.5 * (lo + hi), lo - 1e-6, hi + 1e-6});
+      }
+    }
+    for (int i = 0; i <= 10; ++i) ss.push_back(low_length * i / 10.0);
+    for (double s : ss) {
+      ASSERT_EQ(in_region_polygons(polygons, t, s), region.contains(k, s)) << "t = " << t << ", s = " << s;
+      ++probes;
+    }
+  }
+  EXPECT_GT(probes, 1000U);
 }
 
 TEST(ReportInvariantsTest, CollidesIsTheTlvstcMeetingTheRegion) {
