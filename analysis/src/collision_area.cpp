@@ -122,9 +122,8 @@ struct Footprint {
   std::vector<Ring> pieces;
 };
 
-bool is_round(const Robot& r) {
-  if (r.disc) return true;
-  const ShapeSpec::Type t = r.body.type();
+bool is_round(const shapes::Body& body) {
+  const ShapeSpec::Type t = body.type();
   return t == ShapeSpec::Type::Disc || t == ShapeSpec::Type::Cylinder ||
          t == ShapeSpec::Type::Sphere || t == ShapeSpec::Type::Capsule;
 }
@@ -162,17 +161,25 @@ std::vector<Ring> projected_mesh_pieces(const shapes::TriangleMesh& mesh) {
   return out;
 }
 
-Footprint footprint_of(const Robot& r, FootprintModel model) {
+Footprint footprint_of(const shapes::Body& body, FootprintModel model) {
   Footprint f;
-  if (is_round(r)) {
-    f.radius = r.disc ? r.disc->radius : r.body.radius_about_z();
+  if (is_round(body)) {
+    f.radius = body.radius_about_z();
     f.pieces = {Ring{Vec2::Zero()}};
     return f;
   }
-  if (model == FootprintModel::MeshProjection && !r.body.mesh().triangles.empty()) {
-    f.pieces = projected_mesh_pieces(r.body.mesh());
+  if (model == FootprintModel::MeshProjection && !body.mesh().triangles.empty()) {
+    f.pieces = projected_mesh_pieces(body.mesh());
   }
-  if (f.pieces.empty()) f.pieces = {r.body.footprint_hull()};
+  if (f.pieces.empty()) f.pieces = {body.footprint_hull()};
+  return f;
+}
+
+Footprint footprint_of(const Robot& r, FootprintModel model) {
+  if (!r.disc) return footprint_of(r.body, model);
+  Footprint f;
+  f.radius = r.disc->radius;
+  f.pieces = {Ring{Vec2::Zero()}};
   return f;
 }
 
@@ -245,6 +252,62 @@ double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b, d
   double notch = factor * 0.5 * gap;
   if (radius > 0.0) notch = std::min(notch, std::sqrt(radius * radius + 0.25 * gap * gap) - radius);
   return notch + 2.0 * w;
+}
+
+// Appends to sums convex polygons whose union contains the union over the meeting samples of
+//   S(yaw_h, yaw_l) + c,  S = R(yaw_h) F_A (+) (-R(yaw_l) F_L) (+) the circle of both radii,
+// F_A the other body's footprint (the high robot's or a static obstacle's), c its position minus
+// the low robot's, and lies within tol of it. Runs of consecutive meeting samples with the same
+// yaws are merged while the hull of their offsets stays within the budget of their union.
+void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<Sample>& samples,
+                    double tol, std::vector<ExactPolygon>* sums) {
+  const double radius = fa.radius + fl.radius;
+  double circle_error = 0.0;
+  const Ring circle = radius > 0.0 ? circumscribed_polygon(radius, 0.5 * tol, &circle_error) : Ring{};
+  const double chain_budget = tol - circle_error;
+  auto shape = [&](double yaw_h, double yaw_l) {
+    std::vector<Ring> pieces;
+    for (const Ring& p : fa.pieces) {
+      const Ring a = rotated(p, yaw_h, 1.0);
+      for (const Ring& q : fl.pieces) {
+        Ring s = convex_sum(a, rotated(q, yaw_l, -1.0));
+        if (!circle.empty()) s = convex_sum(s, circle);
+        if (s.size() >= 3) pieces.push_back(std::move(s));
+      }
+    }
+    return pieces;
+  };
+
+  const bool pure_circle = fa.radius > 0.0 && fl.radius > 0.0;
+  std::vector<Ring> cached;
+  double factor = 1.0;
+  double cached_h = std::numeric_limits<double>::quiet_NaN(), cached_l = cached_h;
+  for (std::size_t a = 0; a < samples.size();) {
+    if (!samples[a].meets) {
+      ++a;
+      continue;
+    }
+    if (!(samples[a].yaw_h == cached_h && samples[a].yaw_l == cached_l)) {
+      cached = shape(samples[a].yaw_h, samples[a].yaw_l);
+      factor = notch_factor(cached);
+      cached_h = samples[a].yaw_h;
+      cached_l = samples[a].yaw_l;
+    }
+    std::size_t b = a;
+    while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets &&
+           samples[b + 1].yaw_h == samples[a].yaw_h && samples[b + 1].yaw_l == samples[a].yaw_l &&
+           chain_error(samples, a, b + 1, factor, pure_circle ? radius : 0.0) <= chain_budget) {
+      ++b;
+    }
+    std::vector<Vec2> offsets;
+    for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
+    const Ring hull = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
+    for (const Ring& piece : cached) {
+      const Ring s = convex_sum(piece, hull.empty() ? Ring{offsets.front()} : hull);
+      if (s.size() >= 3) sums->push_back(to_exact(s));
+    }
+    a = b + 1;
+  }
 }
 
 // A point strictly inside a polygon with holes: the middle of the widest inside stretch of a
@@ -455,6 +518,12 @@ Vec2 CollisionArea::nearest_free() const {
 
 CollisionArea compute_collision_area(const Robot& high, const Robot& low, const TimeGrid& grid,
                                      const AreaOptions& options) {
+  return compute_collision_area(high, low, {}, grid, options);
+}
+
+CollisionArea compute_collision_area(const Robot& high, const Robot& low,
+                                     const std::vector<Obstacle>& obstacles, const TimeGrid& grid,
+                                     const AreaOptions& options) {
   const double tol = options.area_tolerance;
   if (!std::isfinite(tol) || tol <= 0.0) {
     std::ostringstream os;
@@ -508,58 +577,30 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low, const 
     samples.push_back(s);
   }
 
-  // The relative shape S(yaw_h, yaw_l) = R_h F_H (+) (-R_l F_L) (+) circle polygon, as pieces.
-  const Footprint fh = footprint_of(high, options.footprint);
+  // The high robot's sums, then each static obstacle's: the low robot's path translated by delta
+  // also collides where the low body meets an obstacle, A_o = F_O (+) (-F_L(t_k)) placed at
+  // p_O - p_L(t_k) (one pose per distinct low pose; time-invariant while the low robot's heading
+  // stays fixed), for the obstacles whose height range meets the low body's.
   const Footprint fl = footprint_of(low, options.footprint);
-  const double radius = fh.radius + fl.radius;
-  double circle_error = 0.0;
-  const Ring circle = radius > 0.0 ? circumscribed_polygon(radius, 0.5 * tol, &circle_error) : Ring{};
-  const double chain_budget = tol - circle_error;
-  auto shape = [&](double yaw_h, double yaw_l) {
-    std::vector<Ring> pieces;
-    for (const Ring& p : fh.pieces) {
-      const Ring a = rotated(p, yaw_h, 1.0);
-      for (const Ring& q : fl.pieces) {
-        Ring s = convex_sum(a, rotated(q, yaw_l, -1.0));
-        if (!circle.empty()) s = convex_sum(s, circle);
-        if (s.size() >= 3) pieces.push_back(std::move(s));
-      }
-    }
-    return pieces;
-  };
-
-  // Runs of consecutive meeting samples with the same yaws, merged while the hull of their
-  // offsets stays within the budget of their union.
-  const bool pure_circle = fh.radius > 0.0 && fl.radius > 0.0;
   std::vector<ExactPolygon> sums;
-  std::vector<Ring> cached;
-  double factor = 1.0;
-  double cached_h = std::numeric_limits<double>::quiet_NaN(), cached_l = cached_h;
-  for (std::size_t a = 0; a < samples.size();) {
-    if (!samples[a].meets) {
-      ++a;
-      continue;
+  add_swept_sums(footprint_of(high, options.footprint), fl, samples, tol, &sums);
+  for (const Obstacle& o : obstacles) {
+    const Vec3 po = o.placement.translation();
+    const shapes::Bounds bo = o.body.local_bounds();
+    if (!(po.z() + bo.min.z() <= z_l + bl.max.z() && z_l + bl.min.z() <= po.z() + bo.max.z())) continue;
+    const double yaw_o = std::atan2(o.placement.linear()(1, 0), o.placement.linear()(0, 0));
+    std::vector<Sample> fixed;
+    for (const Sample& s : samples) {
+      if (!fixed.empty() && fixed.back().pl == s.pl && fixed.back().yaw_l == s.yaw_l) continue;
+      Sample f;
+      f.ph = po.head<2>();
+      f.pl = s.pl;
+      f.c = f.ph - f.pl;
+      f.yaw_h = yaw_o;
+      f.yaw_l = s.yaw_l;
+      fixed.push_back(f);
     }
-    if (!(samples[a].yaw_h == cached_h && samples[a].yaw_l == cached_l)) {
-      cached = shape(samples[a].yaw_h, samples[a].yaw_l);
-      factor = notch_factor(cached);
-      cached_h = samples[a].yaw_h;
-      cached_l = samples[a].yaw_l;
-    }
-    std::size_t b = a;
-    while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets &&
-           samples[b + 1].yaw_h == samples[a].yaw_h && samples[b + 1].yaw_l == samples[a].yaw_l &&
-           chain_error(samples, a, b + 1, factor, pure_circle ? radius : 0.0) <= chain_budget) {
-      ++b;
-    }
-    std::vector<Vec2> offsets;
-    for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
-    const Ring hull = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
-    for (const Ring& piece : cached) {
-      const Ring s = convex_sum(piece, hull.empty() ? Ring{offsets.front()} : hull);
-      if (s.size() >= 3) sums.push_back(to_exact(s));
-    }
-    a = b + 1;
+    add_swept_sums(footprint_of(o.body, options.footprint), fl, fixed, tol, &sums);
   }
   out.sums = sums.size();
   ExactSet area;

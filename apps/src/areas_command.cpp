@@ -83,10 +83,12 @@ ScenarioAreas compute_scenario_areas(const Scenario& scenario,
                                      const analysis::ScenarioAnalysis& result,
                                      const analysis::AreaOptions& options) {
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  const std::vector<analysis::Obstacle> obstacles = analysis::make_obstacles(scenario);
   const TimeGrid grid = analysis::scenario_grid(scenario, robots);
   ScenarioAreas out;
   for (const analysis::PairAnalysis& p : result.pairs) {
-    out.areas.push_back(analysis::compute_collision_area(robots[p.high], robots[p.low], grid, options));
+    out.areas.push_back(
+        analysis::compute_collision_area(robots[p.high], robots[p.low], obstacles, grid, options));
     const Vec3 s = robots[p.low].path->point(0.0);
     out.low_starts.emplace_back(s.x(), s.y());
   }

@@ -25,7 +25,8 @@ struct ScenarioAreas {
   std::vector<Vec2> low_starts;
 };
 
-/// Computes the areas of every pair of result (the analysis of scenario) with options.
+/// Computes the areas of every pair of result (the analysis of scenario) with options, each
+/// with the scenario's static obstacles, which the low robot must also avoid.
 /// Throws InvalidInput for bad options (see analysis::compute_collision_area).
 ScenarioAreas compute_scenario_areas(const Scenario& scenario,
                                      const analysis::ScenarioAnalysis& result,

@@ -11,6 +11,7 @@
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/paths/translated_path.hpp>
+#include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>
 #include <chrono>
@@ -243,6 +244,152 @@ TEST(CollisionAreaTest, FreeAreasAreTheComplementInTheWindowAndLabelledByPassing
     }
     EXPECT_EQ(checked, 20) << to_string(f.passes_first);
   }
+}
+
+// A box crossing a box robot's path (the low one turned by 30 degrees), with three obstacles:
+// a crate turned by 20 degrees, a post (cylinder), and a sign hung at 2 m, above the low robot.
+Scenario obstacle_scenario() {
+  const std::string text = R"(collmap: 1
+servo_period: 0.05
+robots:
+  - name: crosser
+    shape: {type: box, size: [0.6, 0.4, 0.5]}
+    path: {type: line, points: [[3.0, -3.0], [3.0, 3.0]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+    heading: {mode: tangent}
+  - name: cart
+    shape: {type: box, size: [0.5, 0.3, 0.6]}
+    path: {type: line, points: [[0, 0], [6, 0.5]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+    heading: {mode: fixed, yaw_deg: 30}
+obstacles:
+  - name: crate
+    shape: {type: box, size: [1.0, 0.6, 1.0]}
+    position: [2.0, -1.2]
+    yaw_deg: 20
+  - name: post
+    shape: {type: cylinder, radius: 0.15, height: 1.5}
+    position: [4.5, 1.4]
+  - name: sign
+    shape: {type: box, size: [1.5, 1.5, 0.2]}
+    position: [1.0, 1.0, 2.0]
+)";
+  return parse_scenario(text, "obstacles.yaml");
+}
+
+// "Does the low robot, its path translated by delta, overlap the high robot or an obstacle at a
+// servo sample?" by FCL overlap queries at every sample.
+class DirectOracle {
+ public:
+  DirectOracle(const Built& b, const std::vector<Obstacle>& obstacles)
+      : obstacles_(obstacles), pair_(b.robots[0].body, b.robots[1].body) {
+    for (const Obstacle& o : obstacles) fixed_.emplace_back(o.body, b.robots[1].body);
+    const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
+    for (std::size_t k = 0; k < b.grid.size(); ++k) {
+      const paths::Pose ph = th.pose(b.grid.time(k)), pl = tl.pose(b.grid.time(k));
+      high_.push_back(shapes::placement(ph.position, ph.yaw));
+      low_.push_back(shapes::placement(pl.position, pl.yaw));
+    }
+  }
+  // Which body the translated low robot hits first: 0 none, 1 the high robot, 2 an obstacle.
+  int hit(const Vec2& delta) {
+    for (std::size_t k = 0; k < low_.size(); ++k) {
+      shapes::Placement pl = low_[k];
+      pl.translation() += Vec3(delta.x(), delta.y(), 0.0);
+      if (pair_.overlaps(high_[k], pl)) return 1;
+    }
+    for (std::size_t i = 0; i < fixed_.size(); ++i) {
+      for (std::size_t k = 0; k < low_.size(); ++k) {
+        shapes::Placement pl = low_[k];
+        pl.translation() += Vec3(delta.x(), delta.y(), 0.0);
+        if (fixed_[i].overlaps(obstacles_[i].placement, pl)) return 2;
+      }
+    }
+    return 0;
+  }
+
+ private:
+  const std::vector<Obstacle>& obstacles_;
+  shapes::ProximityQuery pair_;
+  std::vector<shapes::ProximityQuery> fixed_;
+  std::vector<shapes::Placement> high_, low_;
+};
+
+TEST(CollisionAreaTest, StaticObstaclesJoinTheAreaAndMatchDirectOverlapQueries) {
+  const Scenario sc = obstacle_scenario();
+  const Built b = build(sc);
+  const std::vector<Obstacle> obstacles = make_obstacles(sc);
+  const double tol = 1e-3;
+  const CollisionArea area =
+      compute_collision_area(b.robots[0], b.robots[1], obstacles, b.grid, with_tolerance(tol));
+  const CollisionArea pair_only =
+      compute_collision_area(b.robots[0], b.robots[1], b.grid, with_tolerance(tol));
+  ASSERT_EQ(area.status, AreaStatus::Computed);
+  expect_rings_oriented(area);
+  EXPECT_GT(area.collision_size(), pair_only.collision_size() + 1.0);
+  DirectOracle oracle(b, obstacles);
+  std::mt19937 rng(20240613);
+  std::uniform_real_distribution<double> ux(area.window[0], area.window[2]);
+  std::uniform_real_distribution<double> uy(area.window[1], area.window[3]);
+  int checked = 0, by_obstacle = 0, free = 0;
+  for (int i = 0; i < 3000; ++i) {
+    const Vec2 p(ux(rng), uy(rng));
+    if (boundary_distance(area, p) <= tol) continue;
+    const int hit = oracle.hit(p);
+    ASSERT_EQ(area.contains(p), hit != 0) << p.transpose() << " hit " << hit;
+    // The obstacle-free area holds exactly the deltas that hit the high robot.
+    if (boundary_distance(pair_only, p) > tol) {
+      EXPECT_EQ(pair_only.contains(p), hit == 1) << p.transpose();
+    }
+    ++checked;
+    by_obstacle += hit == 2;
+    free += hit == 0;
+  }
+  EXPECT_GT(checked, 2800);
+  EXPECT_GT(by_obstacle, 300);
+  EXPECT_GT(free, 300);
+  // The sign hangs above the cart and adds nothing; lowered to the floor it adds its sum.
+  Scenario lowered = sc;
+  lowered.obstacles[2].position.z() = 0.0;
+  const CollisionArea with_sign = compute_collision_area(b.robots[0], b.robots[1],
+                                                         make_obstacles(lowered), b.grid, with_tolerance(tol));
+  EXPECT_GT(with_sign.collision_size(), area.collision_size() + 1.0);
+}
+
+TEST(CollisionAreaTest, ObstacleTranslationsAgreeWithThePairAnalysis) {
+  // detour_around_box: a disc on a detour around a crate, crossed by a box robot. The region-based
+  // searches (5 mm steps, refined to 1e-4 m) and the area's ray exits must agree.
+  const Scenario sc = read_scenario(std::string(COLLMAP_DATA_DIR) + "/scenarios/detour_around_box.yaml");
+  const Built b = build(sc);
+  const std::vector<Obstacle> obstacles = make_obstacles(sc);
+  const double tol = 1e-3;
+  const CollisionArea area =
+      compute_collision_area(b.robots[0], b.robots[1], obstacles, b.grid, with_tolerance(tol));
+  const PairAnalysis pa = analyze_pair(b.robots, obstacles, 0, 1, b.grid);
+  ASSERT_TRUE(pa.collides);
+  ASSERT_TRUE(area.contains(Vec2::Zero()));
+  int found = 0;
+  for (const TranslationAvoidance& t : pa.translations) {
+    const auto d = area.ray_exit(t.direction, 10.0);
+    ASSERT_EQ(d.has_value(), t.exact_distance.has_value()) << case_number(t.which);
+    if (!d) continue;
+    ++found;
+    EXPECT_GE(*d, *t.exact_distance - 1e-4) << case_number(t.which);
+    EXPECT_LE(*d, *t.exact_distance + tol + 1e-4) << case_number(t.which);
+  }
+  EXPECT_GE(found, 2);
+  const Vec2 best = area.nearest_free();
+  ASSERT_TRUE(pa.optimal.found);
+  EXPECT_LE(best.norm(), pa.optimal.distance + tol);
+  // The optimal translation from A is confirmed free by the region builder with the obstacles.
+  const Robot& h = b.robots[0];
+  const Robot& l = b.robots[1];
+  const paths::PathPtr moved = paths::translate(l.path, Vec3(best.x(), best.y(), 0.0));
+  const PathBody body{moved.get(), l.heading, &l.body};
+  IntervalSet fixed;
+  for (const Obstacle& o : obstacles) fixed.add(static_overlap(o.body, o.placement, body));
+  const CollisionRegion r = build_general_region(h.trajectory(), h.body, body, b.grid, {}, nullptr, fixed);
+  EXPECT_FALSE(collides(r, *l.profile)) << best.transpose();
 }
 
 // An L-shaped prism (the square [0, 1]^2 without [0.5, 1]^2), 0.5 m high, as an OBJ mesh.

@@ -94,16 +94,20 @@ struct CollisionArea {
   Vec2 nearest_free() const;
 };
 
-/// Computes the collision area of the pair (high, low) on grid, exactly with CGAL up to
-/// options.area_tolerance. For each sample t_k whose height ranges meet,
+/// Computes the collision area of the pair (high, low) on grid, with the static obstacles the low
+/// robot must also avoid, exactly with CGAL up to options.area_tolerance. For each sample t_k
+/// whose height ranges meet,
 ///   A_k = F_H(t_k) (+) (-F_L(t_k)) = { delta : F_L(t_k) + delta meets F_H(t_k) },
-/// F the footprints placed at the robots' poses; A = union of the A_k. Round bodies (discs,
-/// cylinders, spheres, capsules) are circles, replaced by circumscribed regular polygons at most
-/// area_tolerance / 2 from them; other bodies use options.footprint. Where both yaws stay
+/// F the footprints placed at the robots' poses, and for each obstacle O whose height range meets
+/// the low body's, A_O,k = F_O (+) (-F_L(t_k)) (the low robot hitting O; time-invariant except
+/// for the low robot's heading, taken at every distinct low pose); A = union of all of them, so
+/// A = { delta : the low robot translated by delta overlaps the high robot or an obstacle at some
+/// sample } for planar footprints. Round bodies (discs, cylinders, spheres, capsules) are
+/// circles, replaced by circumscribed regular polygons at most area_tolerance / 2 from them;
+/// other bodies use options.footprint. Where both yaws stay
 /// constant, runs of consecutive samples are replaced by the sum with the convex hull of their
 /// offsets when that stays within area_tolerance / 2 of the union. The footprint model is
-/// planar: the result is exact for upright prisms and contains A for other bodies. Static
-/// obstacles are not part of A.
+/// planar: the result is exact for upright prisms and contains A for other bodies.
 /// The non-collision areas are the components of window minus A, cut along the two rays that
 /// extend the curve c(t) = p_H(t) - p_L(t) beyond its ends (so that the areas on either side of
 /// A's band stay apart). Label rule: from a delta inside the component, take the nearest segment
@@ -115,6 +119,11 @@ struct CollisionArea {
 /// Returns status NotPlanar (and no polygons) when a robot's z varies over the samples. Throws
 /// InvalidInput for area_tolerance <= 0 or not finite, or a window with xmin >= xmax or
 /// ymin >= ymax.
+CollisionArea compute_collision_area(const Robot& high, const Robot& low,
+                                     const std::vector<Obstacle>& obstacles, const TimeGrid& grid,
+                                     const AreaOptions& options = {});
+
+/// The collision area of the pair (high, low) without static obstacles.
 CollisionArea compute_collision_area(const Robot& high, const Robot& low, const TimeGrid& grid,
                                      const AreaOptions& options = {});
 
