@@ -13,6 +13,7 @@ add_library(collmap_analysis
   src/multi_robot.cpp
   src/pair_analysis.cpp
   src/plan.cpp
+  src/region_outline.cpp
   src/robot.cpp
   src/space_time_planner.cpp
   src/speed_reduction.cpp
