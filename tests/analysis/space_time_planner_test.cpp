@@ -255,13 +255,17 @@ TEST(SpaceTimePlannerTest, SameSeedSameResultOtherSeedOtherResult) {
   const Room r = make_room(true);
   SpaceTimePlanOptions options = room_options();
   options.planner = "RRT";
-  options.time_limit = 10.0;
+  options.time_limit = 20.0;
+  options.restart_after = 20.0;  // no restart: a wall-clock cut would make the runs differ
   options.seed = 11;
   const SpaceTimePlan a = plan_space_time(r.robots[1], r.around, options);
   const SpaceTimePlan b = plan_space_time(r.robots[1], r.around, options);
   options.seed = 12;
   const SpaceTimePlan c = plan_space_time(r.robots[1], r.around, options);
   ASSERT_TRUE(a.raw_found && b.raw_found && c.raw_found) << a.reason << b.reason << c.reason;
+  // The condition of reproducibility: the first round found its solution (no restart cut it).
+  EXPECT_EQ(a.rounds, 1) << *a.time_to_first_solution;
+  EXPECT_EQ(b.rounds, 1) << *b.time_to_first_solution;
   ASSERT_EQ(a.raw_waypoints.size(), b.raw_waypoints.size());
   for (std::size_t i = 0; i < a.raw_waypoints.size(); ++i) {
     EXPECT_EQ(a.raw_waypoints[i].x, b.raw_waypoints[i].x);
