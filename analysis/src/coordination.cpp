@@ -537,4 +537,49 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
   return out;
 }
 
+Fallback space_time_fallback(const SpaceTimePlanOptions& base) {
+  return [base](const Robot& low, const Surroundings& around, double period, double latest,
+                std::string& why) -> std::optional<FallbackMotion> {
+    SpaceTimePlanOptions o = base;
+    o.period = period;
+    o.time_bound = latest;
+    if (around.workspace && !o.bounds_min) {
+      o.bounds_min = around.workspace->min;
+      o.bounds_max = around.workspace->max;
+    }
+    const SpaceTimePlan plan = plan_space_time(low, around, o);
+    if (!plan.found) {
+      why = "ompl " + plan.planner + ": " + plan.reason;
+      return std::nullopt;
+    }
+    return FallbackMotion{plan.path, plan.timing, "ompl " + plan.planner};
+  };
+}
+
+ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options,
+                                  const Fallback& fallback) {
+  ScenarioAnalysis out = analyze_scenario(scenario, options);
+  if (!fallback) return out;
+  const std::vector<Robot> robots = make_robots(scenario);
+  const std::vector<Obstacle> obstacles = make_obstacles(scenario);
+  for (PairAnalysis& p : out.pairs) {
+    if (!p.chosen.method.empty()) continue;
+    const LimitsSpec& limits = scenario.robots[p.low].limits;
+    const Surroundings around{{&robots[p.high]}, &obstacles, scenario.workspace};
+    AnalysisOptions o = options;
+    o.region.tolerance = scenario.tolerance;
+    Resolver resolver(robots[p.low], around, scenario.servo_period, limits, o);
+    const Candidate c = resolver.plan(fallback);
+    p.chosen.outcomes.push_back(c.outcome);
+    if (!c.outcome.accepted) continue;
+    p.chosen.method = c.outcome.method;
+    p.chosen.cost = c.outcome.cost;
+    p.chosen.reason = "no collision-map method was accepted: " + c.outcome.reason;
+    p.chosen.path = c.path;
+    p.chosen.timing = c.timing;
+    p.chosen.certificate = c.certificate;
+  }
+  return out;
+}
+
 }  // namespace collmap::analysis

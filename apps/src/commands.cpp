@@ -11,6 +11,7 @@
 #include "summary.hpp"
 #include "view_page.hpp"
 
+#include <collmap/analysis/coordination.hpp>
 #include <collmap/analysis/library_versions.hpp>
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/analysis/velocity_study.hpp>
@@ -170,7 +171,9 @@ int Commands::run_selected() { return selected_ ? selected_() : kExitBadInput; }
 
 int Commands::analyze() {
   const Scenario scenario = read_scenario(scenario_);
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  // The OMPL space-time planner is the fallback when no collision-map method is accepted.
+  const analysis::ScenarioAnalysis result =
+      analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
   const std::string report = report_json(scenario, result);
   const std::string path = write_output(analyze_out_, "report.json", report);
   if (json_) {

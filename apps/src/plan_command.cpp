@@ -132,6 +132,7 @@ int run_plan(const PlanArgs& a, std::ostream& out) {
   const Scenario scenario = read_scenario(a.scenario);
   analysis::PlanOptions options;
   options.jobs = a.jobs;
+  options.fallback = analysis::space_time_fallback();
   const auto t0 = std::chrono::steady_clock::now();
   const analysis::Plan plan = analysis::plan_scenario(scenario, options);
   const double seconds =

@@ -130,6 +130,14 @@ json pair_json(const PairAnalysis& p) {
                  {"reason", p.chosen.reason},
                  {"cost", chose ? json(p.chosen.cost) : json(nullptr)},
                  {"outcomes", std::move(outcomes)}};
+  if (p.chosen.path && p.chosen.timing) {
+    json pts = json::array();
+    for (const Vec3& v : p.chosen.path->linear_vertices()) pts.push_back(json::array({v.x(), v.y(), v.z()}));
+    chosen["path"] = std::move(pts);
+    chosen["arrival_time"] = p.chosen.timing->arrival_time();
+    chosen["profile"] = profile_json(*p.chosen.timing, p.region.grid());
+    add_certificate(chosen, p.chosen.certificate);
+  }
   j["avoidance"] = {{"time_delay", std::move(delay)},
                     {"speed_reduction", std::move(speed)},
                     {"translations", std::move(translations)},

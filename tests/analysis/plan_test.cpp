@@ -341,3 +341,41 @@ TEST(ChooseAvoidanceTest, PaperPairTakesTheCheapestCertifiedMethodWithinItsLimit
 
 }  // namespace
 }  // namespace collmap::analysis
+
+namespace collmap::analysis {
+namespace {
+
+TEST(PlanTest, TheSpaceTimeFallbackResolvesTheCorridorAndIsIndependentlyFree) {
+  const Scenario s = read_scenario(COLLMAP_DATA_DIR "/scenarios/corridor_bay.yaml");
+  ASSERT_NE(first_contact(s), "");
+  PlanOptions options;
+  options.fallback = space_time_fallback();
+  const Plan plan = plan_scenario(s, options);
+  const Resolution& l = plan.robots[1].resolution;
+  ASSERT_TRUE(l.resolved) << why_not(plan);
+  EXPECT_EQ(l.method, "space_time_plan");
+  // Every collision-map method was tried first and rejected with its reason.
+  ASSERT_EQ(l.outcomes.size(), 8u);
+  for (std::size_t i = 0; i + 1 < l.outcomes.size(); ++i) {
+    EXPECT_FALSE(l.outcomes[i].accepted) << l.outcomes[i].method;
+    EXPECT_FALSE(l.outcomes[i].reason.empty());
+  }
+  EXPECT_TRUE(plan.certificate.all_certified);
+  // The resolved file (a polyline, re-timed by the speed reduction) read back is free by the
+  // dense check,
+  // stays in the workspace and ends at the goal.
+  const Scenario again = parse_scenario(format_scenario(plan.resolved), "resolved.yaml");
+  EXPECT_EQ(again.robots[1].path.type, PathSpec::Type::Polyline);
+  EXPECT_EQ(first_contact(again), "");
+  const Robot r = make_robots(again)[1];
+  EXPECT_FALSE(workspace_violation(r, *r.path, *again.workspace).has_value());
+  EXPECT_LT((r.trajectory().position(1e6) - Vec3(10, 0, 0)).norm(), 1e-9);
+  // analyze chooses the same fallback for the pair.
+  const ScenarioAnalysis a = analyze_scenario(s, {}, space_time_fallback());
+  EXPECT_EQ(a.pairs[0].chosen.method, "space_time_plan");
+  ASSERT_TRUE(a.pairs[0].chosen.certificate);
+  EXPECT_TRUE(a.pairs[0].chosen.certificate->certified);
+}
+
+}  // namespace
+}  // namespace collmap::analysis

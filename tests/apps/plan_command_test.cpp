@@ -81,8 +81,8 @@ TEST(PlanCommandTest, PlanWritesAResolvedScenarioAReportAndTrajectories) {
 
 TEST(PlanCommandTest, UnresolvableRobotsExitOneWithTheReasons) {
   const TempFolder dir("apps_plan_fail");
-  // r2 starts inside r1's parking place: nothing but a new path could help, and the limits
-  // forbid a translation.
+  // r2 must cross r1's parking place after r1 parked there: only a new path could help, and
+  // the limits forbid any translation and any late arrival (so also every detour).
   const std::string file = dir.write("s.yaml",
                                      "collmap: 1\n"
                                      "robots:\n"
@@ -94,7 +94,7 @@ TEST(PlanCommandTest, UnresolvableRobotsExitOneWithTheReasons) {
                                      "    shape: {type: disc, radius: 0.3}\n"
                                      "    path: {type: line, points: [[2, -1], [2, 1]]}\n"
                                      "    profile: {vmax: 1, accel: 0.5, start_delay: 5}\n"
-                                     "    limits: {max_translation: 0}\n");
+                                     "    limits: {max_translation: 0, max_delay: 0}\n");
   const CliRun r = run_collmap({"plan", file, "--out", dir.file("out")});
   EXPECT_EQ(r.code, kExitFailed) << r.err;
   EXPECT_THAT(r.out, HasSubstr("  r2: UNRESOLVED (no method was accepted)\n"));

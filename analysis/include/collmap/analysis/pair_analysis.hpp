@@ -89,6 +89,10 @@ struct ChosenAvoidance {
   std::string reason;                   //!< why
   double cost = 0.0;                    //!< s, its cost
   std::vector<MethodOutcome> outcomes;  //!< every method considered
+  /// The new path and timing when the method is "space_time_plan" (null otherwise).
+  paths::PathPtr path;
+  std::shared_ptr<const Timing> timing;  //!< see path
+  std::optional<Certificate> certificate;  //!< continuous check of path + timing
 };
 
 /// Everything the collision map tells about one pair (high keeps its trajectory).
