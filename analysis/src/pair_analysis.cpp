@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/pair_analysis.hpp>
 
+#include "motion_oracle_internal.hpp"
+
 #include <collmap/analysis/coordination.hpp>
 #include <collmap/analysis/disc_collision_area.hpp>
 #include <collmap/analysis/disc_region.hpp>
@@ -145,70 +147,6 @@ class PairContext {
   const double high_speed, low_kappa;
 };
 
-// "Does the low robot, its path translated by delta, touch the high robot or an obstacle at a
-// sample?" by direct queries, the sample that collided last time first.
-class TranslationOracle {
- public:
-  explicit TranslationOracle(const PairContext& c) : c_(c), pair_(c.h.body, c.l.body) {
-    for (const Obstacle& o : c.obstacles) fixed_.emplace_back(o.body, c.l.body);
-    const std::size_t n =
-        std::max(c.grid.size(), c.grid.first_at_or_after(c.l.motion_timing()->arrival_time()) + 1);
-    for (std::size_t k = 0; k < n; ++k) {
-      const double t = c.grid.time(k);
-      const paths::Pose ph = c.th.pose(t);
-      const paths::Pose pl = c.tl.pose(t);
-      high_.push_back(shapes::placement(ph.position, ph.yaw));
-      low_.push_back(shapes::placement(pl.position, pl.yaw));
-    }
-  }
-
-  bool collides(const Vec2& delta) {
-    const Vec3 d = lift(delta);
-    auto hit = [&](std::size_t k) {
-      shapes::Placement pl = low_[k];
-      pl.translation() += d;
-      if (pair_.overlaps(high_[k], pl)) return true;
-      for (std::size_t i = 0; i < fixed_.size(); ++i) {
-        if (fixed_[i].overlaps(c_.obstacles[i].placement, pl)) return true;
-      }
-      return false;
-    };
-    if (last_hit_ < low_.size() && hit(last_hit_)) return true;
-    for (std::size_t k = 0; k < low_.size(); ++k) {
-      if (k != last_hit_ && hit(k)) {
-        last_hit_ = k;
-        return true;
-      }
-    }
-    return false;
-  }
-
-  // Smallest d >= 0 (refined to 1e-4 m) with d * dir free, scanning at `step`.
-  std::optional<double> ray_exit(const Vec2& dir, double max_distance, double step) {
-    if (!collides(Vec2::Zero())) return 0.0;
-    for (double d = 0.0; d < max_distance;) {
-      const double next = std::min(max_distance, d + step);
-      if (!collides(next * dir)) {
-        double a = d, b = next;
-        while (b - a > 1e-4) {
-          const double m = 0.5 * (a + b);
-          (collides(m * dir) ? a : b) = m;
-        }
-        return b;
-      }
-      d = next;
-    }
-    return std::nullopt;
-  }
-
- private:
-  const PairContext& c_;
-  shapes::ProximityQuery pair_;
-  std::vector<shapes::ProximityQuery> fixed_;
-  std::vector<shapes::Placement> high_, low_;
-  std::size_t last_hit_ = static_cast<std::size_t>(-1);
-};
-
 // A distance along dir from `from` on that the certificate proves free: from + 0, 1, 2, 4 ...
 // 32 mm.
 std::optional<double> certified_along(const PairContext& c, const Vec2& dir, double from) {
@@ -321,7 +259,8 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
   }
 
   // Any shapes: searches along rays with direct queries at the samples.
-  TranslationOracle oracle(c);
+  const Surroundings around{{&c.h}, &obstacles, std::nullopt};
+  internal::MotionOracle oracle(l, around, grid, l.motion_timing());
   const double step = options.translation_step;
   for (std::size_t i = 0; i < 4; ++i) {
     TranslationAvoidance& t = out.translations[i];

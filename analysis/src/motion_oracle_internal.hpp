@@ -1,0 +1,106 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <collmap/analysis/multi_robot.hpp>
+#include <collmap/analysis/robot.hpp>
+#include <collmap/core/time_grid.hpp>
+#include <collmap/shapes/proximity_query.hpp>
+
+#include <algorithm>
+#include <memory>
+#include <optional>
+#include <vector>
+
+namespace collmap::analysis::internal {
+
+// "Does the low robot, on its path translated by delta with `timing`, touch something at a
+// sample?" by direct queries, the sample that collided last time first.
+class MotionOracle {
+ public:
+  MotionOracle(const Robot& low, const Surroundings& around, const TimeGrid& grid,
+               std::shared_ptr<const Timing> timing)
+      : robot_(low), around_(around) {
+    const paths::Trajectory tl(low.path, std::move(timing), low.heading);
+    const std::size_t n =
+        std::max(grid.size(), grid.first_at_or_after(tl.timing()->arrival_time()) + 1);
+    for (const Robot* h : around.higher) {
+      queries_.emplace_back(h->body, low.body);
+      const paths::Trajectory th = h->trajectory();
+      std::vector<shapes::Placement> at;
+      for (std::size_t k = 0; k < n; ++k) {
+        const paths::Pose p = th.pose(grid.time(k));
+        at.push_back(shapes::placement(p.position, p.yaw));
+      }
+      high_.push_back(std::move(at));
+    }
+    if (around.obstacles != nullptr) {
+      for (const Obstacle& o : *around.obstacles) fixed_.emplace_back(o.body, low.body);
+    }
+    for (std::size_t k = 0; k < n; ++k) {
+      const paths::Pose p = tl.pose(grid.time(k));
+      low_.push_back(shapes::placement(p.position, p.yaw));
+    }
+  }
+
+  bool collides(const Vec2& delta) {
+    const Vec3 d(delta.x(), delta.y(), 0.0);
+    auto hit = [&](std::size_t k) {
+      shapes::Placement pl = low_[k];
+      pl.translation() += d;
+      for (std::size_t i = 0; i < high_.size(); ++i) {
+        const Robot& h = *around_.higher[i];
+        if (h.disc && robot_.disc) {
+          const Vec3 a = high_[i][k].translation();
+          const Vec3 b = pl.translation();
+          const double r = h.disc->radius + robot_.disc->radius;
+          const bool heights =
+              a.z() - robot_.disc->height <= b.z() && b.z() <= a.z() + h.disc->height;
+          if (heights && (Vec2(a.x() - b.x(), a.y() - b.y())).squaredNorm() <= r * r) return true;
+        } else if (queries_[i].overlaps(high_[i][k], pl)) {
+          return true;
+        }
+      }
+      for (std::size_t i = 0; i < fixed_.size(); ++i) {
+        if (fixed_[i].overlaps((*around_.obstacles)[i].placement, pl)) return true;
+      }
+      return false;
+    };
+    if (last_hit_ < low_.size() && hit(last_hit_)) return true;
+    for (std::size_t k = 0; k < low_.size(); ++k) {
+      if (k != last_hit_ && hit(k)) {
+        last_hit_ = k;
+        return true;
+      }
+    }
+    return false;
+  }
+
+  // Smallest d >= 0 (refined to 1e-4 m) with d * dir free, scanning at `step`.
+  std::optional<double> ray_exit(const Vec2& dir, double max_distance, double step) {
+    if (!collides(Vec2::Zero())) return 0.0;
+    for (double d = 0.0; d < max_distance;) {
+      const double next = std::min(max_distance, d + step);
+      if (!collides(next * dir)) {
+        double a = d, b = next;
+        while (b - a > 1e-4) {
+          const double m = 0.5 * (a + b);
+          (collides(m * dir) ? a : b) = m;
+        }
+        return b;
+      }
+      d = next;
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const Robot& robot_;
+  const Surroundings& around_;
+  std::vector<shapes::ProximityQuery> queries_;
+  std::vector<shapes::ProximityQuery> fixed_;
+  std::vector<std::vector<shapes::Placement>> high_;
+  std::vector<shapes::Placement> low_;
+  std::size_t last_hit_ = static_cast<std::size_t>(-1);
+};
+
+}  // namespace collmap::analysis::internal
