@@ -5,6 +5,7 @@
 #include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>
+#include <map>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -88,6 +89,8 @@ class SampleSolver {
     witnesses_.erase(std::remove_if(witnesses_.begin(), witnesses_.end(),
                                     [&](const Witness& w) { return radius(w) <= 0.0; }),
                      witnesses_.end());
+    cover_.clear();
+    for (const Witness& w : witnesses_) add_cover(w);
     IntervalSet out;
     double pos = 0.0;
     // A free point less than the tolerance before pos, when the stretch between them is not
@@ -118,7 +121,8 @@ class SampleSolver {
       if (d == 0.0) {
         // Overlap at pos; free just before it (or pos is the start of the path).
         const double lo = free_before >= 0.0 ? boundary_from_free(free_before, pos) : pos;
-        const double hi = interval_end(pos);
+        // At least the tolerance further, so that the march always ends.
+        const double hi = std::max(interval_end(pos), std::min(length_, pos + tol_));
         out.add(lo, hi);
         pos = hi;
         free_before = -1.0;
@@ -189,31 +193,37 @@ class SampleSolver {
     return {*(it - 1), *it};
   }
 
-  // Largest e >= s with [s, e] proven free (s itself when s is not covered).
-  double covered_end(double s) const {
-    const auto [p0, p1] = piece(s);
-    (void)p0;
-    const bool last_piece = p1 >= length_;
-    double e = s;
-    bool covered = false;
-    for (bool changed = true; changed;) {
-      changed = false;
-      for (const Witness& w : witnesses_) {
-        if (piece(w.x) != piece(s)) continue;
-        const double r = radius(w);
-        if (r <= 0.0) continue;
-        if (w.x - r <= e && w.x + r > e) {
-          e = w.x + r;
-          covered = true;
-          changed = true;
-        }
-      }
+  // The stretch a proof covers at this sample, [x - r, x + r) clipped to its piece: a proof
+  // holds inside its piece; past the piece's end the next piece starts at its corner, which is
+  // solved on its own (its own proofs cover it or not).
+  void add_cover(const Witness& w) {
+    const double r = radius(w);
+    if (r <= 0.0) return;
+    const auto [p0, p1] = piece(w.x);
+    double lo = std::max(w.x - r, p0);
+    double hi = p1 >= length_ ? w.x + r : std::min(w.x + r, p1);
+    if (!(hi > lo)) return;
+    // Merge with every stretch it overlaps or touches (half-open stretches).
+    auto it = cover_.upper_bound(lo);
+    if (it != cover_.begin()) {
+      auto prev = std::prev(it);
+      if (prev->second >= lo) it = prev;
     }
-    if (!covered) return s;
-    // A proof holds inside its piece: past the piece's end the next piece starts at its corner,
-    // which is solved on its own.
-    if (last_piece) return e;
-    return std::min(e, p1);
+    while (it != cover_.end() && it->first <= hi) {
+      lo = std::min(lo, it->first);
+      hi = std::max(hi, it->second);
+      it = cover_.erase(it);
+    }
+    cover_.emplace(lo, hi);
+  }
+
+  // Largest e >= s with [s, e] proven free (s itself when s is not covered): the end of the
+  // merged stretch holding s (stretches that touch chain, as proofs that reach each other do).
+  double covered_end(double s) const {
+    auto it = cover_.upper_bound(s);
+    if (it == cover_.begin()) return s;
+    --it;
+    return it->first <= s && s < it->second ? it->second : s;
   }
 
   // Clearance, recorded as a proof when > 0: exact for primitives (0 when they overlap); for
@@ -224,6 +234,7 @@ class SampleSolver {
     const double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
     if (d > 0.0) {
       witnesses_.push_back(Witness{s, d, t_});
+      add_cover(witnesses_.back());
       return d;
     }
     return hulls_ ? kNear : 0.0;
@@ -264,7 +275,10 @@ class SampleSolver {
       const double m = 0.5 * (a + b);
       const double d = clearance(m);
       if (d > 0.0) {
-        a = std::min(b, m + std::max(0.0, proven(d)) / kappa_);
+        // A proof holds inside its piece only (a corner under tangent heading turns the body
+        // on the spot).
+        a = std::min({b, m + std::max(0.0, proven(d)) / kappa_, piece(m).second});
+        a = std::max(a, m);
       } else if (d == kNear && !overlaps(m)) {
         a = m;
       } else {
@@ -290,7 +304,8 @@ class SampleSolver {
       const double m = 0.5 * (a + b);
       const double d = clearance(m);
       if (d > 0.0) {
-        b = std::max(a, m - std::max(0.0, proven(d)) / kappa_);
+        b = std::max({a, m - std::max(0.0, proven(d)) / kappa_, piece(m).first});
+        b = std::min(b, m);
       } else if (d == kNear && !overlaps(m)) {
         b = m;
       } else {
@@ -308,6 +323,7 @@ class SampleSolver {
   bool high_turns_on_spot_;
   std::vector<double> breaks_;
   std::vector<Witness> witnesses_;
+  std::map<double, double> cover_;  // stretches proven free at this sample: start -> end
   shapes::Placement high_ = shapes::Placement::Identity();
   double t_ = 0.0;
 };

@@ -522,4 +522,39 @@ TEST(GeneralRegionTest, CertificateCatchesAContactBetweenTwoSamples) {
 }
 
 }  // namespace
+
+// Regression (found by the independent check): under tangent heading a proof of freedom taken
+// just past a polyline corner was applied across it (the body turns on the spot there), so an
+// interval end collapsed onto an overlapping point and the builder looped for ever. The region
+// must now finish and agree with direct overlap queries every 2 mm, away from its ends.
+TEST(GeneralRegionTest, ProofsDoNotCrossATangentCorner) {
+  const Scenario s = read_scenario(COLLMAP_SOURCE_DIR "/tests/analysis/general_region_slow_box_polygon.yaml");
+  const std::vector<Robot> robots = make_robots(s);
+  const TimeGrid grid = scenario_grid(s, robots);
+  const PathBody low{robots[1].path.get(), robots[1].heading, &robots[1].body};
+  const CollisionRegion region =
+      build_general_region(robots[0].trajectory(), robots[0].body, low, grid);
+  shapes::ProximityQuery q(robots[0].body, robots[1].body);
+  const paths::Trajectory high = robots[0].trajectory();
+  std::size_t checked = 0, inside = 0;
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const paths::Pose ph = high.pose(grid.time(k));
+    const shapes::Placement hp = shapes::placement(ph.position, ph.yaw);
+    const IntervalSet& at = region.at(k);
+    for (double sl = 0.0; sl <= robots[1].path->length(); sl += 2e-3) {
+      bool near_end = false;
+      for (const Interval& i : at.intervals()) {
+        near_end = near_end || std::abs(sl - i.lo) < 6e-3 || std::abs(sl - i.hi) < 6e-3;
+      }
+      if (near_end) continue;
+      const bool hit = q.overlaps(hp, placement_at(*robots[1].path, robots[1].heading, sl));
+      EXPECT_EQ(at.contains(sl), hit) << "t = " << grid.time(k) << ", s = " << sl;
+      ++checked;
+      inside += hit ? 1 : 0;
+    }
+  }
+  EXPECT_GT(checked, 1000u);
+  EXPECT_GT(inside, 10u);  // the pair's region is not empty
+}
+
 }  // namespace collmap::analysis
