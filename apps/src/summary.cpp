@@ -61,10 +61,11 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
       continue;
     }
     os << "  time delay           paper " << fmt("%.2f", p.delay.paper) << " s, minimal "
-       << opt(p.delay.minimal, "%.2f") << " s";
+       << (p.delay.minimal ? fmt("%.2f", *p.delay.minimal) + " s" : std::string("none"));
     if (p.delay.arrival_time) os << " -> arrival " << fmt("%.2f", *p.delay.arrival_time) << " s";
     if (!p.delay.reason.empty()) os << " (" << p.delay.reason << ")";
-    os << ", " << check(p.delay.certificate) << "\n";
+    if (p.delay.minimal) os << ", " << check(p.delay.certificate);
+    os << "\n";
     const SpeedReduction& sr = p.speed_reduction;
     if (sr.found) {
       os << "  speed reduction      arrival " << fmt("%.2f", sr.arrival_time) << " s ("
@@ -77,9 +78,10 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
     for (const TranslationAvoidance& t : p.translations) {
       const int c = case_number(t.which);
       char line[160];
-      std::snprintf(line, sizeof line, "                       %d %s (%6.3f, %6.3f) %8.3f m %8s m %8s m\n",
+      auto metres = [](const std::optional<double>& d) { return d ? opt(d) + " m" : std::string("none"); };
+      std::snprintf(line, sizeof line, "                       %d %s (%6.3f, %6.3f) %8.3f m %10s %10s\n",
                     c, case_label(c), t.direction.x(), t.direction.y(), t.paper_distance,
-                    opt(t.exact_distance).c_str(), opt(t.certified_distance).c_str());
+                    metres(t.exact_distance).c_str(), metres(t.certified_distance).c_str());
       os << line;
     }
     if (p.optimal.found) {
