@@ -5,6 +5,8 @@ project(collmap VERSION 0.1.0 LANGUAGES CXX)
 option(COLLMAP_WERROR "Treat compiler warnings as errors (CI)" OFF)
 option(COLLMAP_BUILD_TESTS "Build the GoogleTest suites" ON)
 option(COLLMAP_BUILD_BENCHMARKS "Build collmap_bench (Google Benchmark)" ON)
+option(COLLMAP_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(COLLMAP_FUZZ "Build the libFuzzer harnesses of tests/fuzz (Clang only)" OFF)
 option(COLLMAP_INSTALL "Generate the install rules and the collmap package config"
   ${PROJECT_IS_TOP_LEVEL})
 
@@ -19,6 +21,27 @@ endif()
 find_program(COLLMAP_CCACHE ccache)
 if(COLLMAP_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
   set(CMAKE_CXX_COMPILER_LAUNCHER "${COLLMAP_CCACHE}")
+endif()
+
+# Sanitizers for every target of the build (libraries, tests, the command), so that the whole test
+# suite runs instrumented (./build.sh sanitize). Any report aborts the process: a test that
+# triggers one fails. -g1 keeps line numbers in the reports at little compile cost.
+if(COLLMAP_SANITIZE)
+  set(COLLMAP_SANITIZE_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_compile_options(${COLLMAP_SANITIZE_FLAGS} -g1)
+  add_link_options(${COLLMAP_SANITIZE_FLAGS})
+endif()
+# libFuzzer: every target instrumented for coverage and with ASan + UBSan; the harnesses add
+# -fsanitize=fuzzer at link time (tests/fuzz/CMakeLists.txt).
+if(COLLMAP_FUZZ)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "COLLMAP_FUZZ needs Clang (libFuzzer), e.g. -DCMAKE_CXX_COMPILER=clang++-14")
+  endif()
+  set(COLLMAP_FUZZ_FLAGS -fsanitize=address,undefined -fno-sanitize-recover=all
+    -fno-omit-frame-pointer)
+  add_compile_options(-fsanitize=fuzzer-no-link ${COLLMAP_FUZZ_FLAGS} -g1)
+  add_link_options(${COLLMAP_FUZZ_FLAGS})
 endif()
 
 include(GNUInstallDirs)
@@ -75,4 +98,6 @@ endif()
 if(COLLMAP_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+elseif(COLLMAP_FUZZ)
+  add_subdirectory(tests/fuzz)
 endif()

@@ -19,6 +19,7 @@ add_subdirectory(paths)
 add_subdirectory(shapes)
 add_subdirectory(analysis)
 add_subdirectory(apps)
+add_subdirectory(fuzz)
 
 # The installed package as a consumer sees it: at test time, install this build into a prefix
 # under the build folder, build tests/install against it and run its app
@@ -26,6 +27,8 @@ add_subdirectory(apps)
 option(COLLMAP_TEST_INSTALL "Test the installed package with the tests/install consumer" ON)
 if(COLLMAP_TEST_INSTALL AND COLLMAP_INSTALL)
   string(REPLACE ";" "|" _collmap_deps_prefix_path "${CMAKE_PREFIX_PATH}")
+  # An instrumented install needs an instrumented consumer (the sanitizer runtimes link there).
+  list(JOIN COLLMAP_SANITIZE_FLAGS " " _collmap_sanitize_flags)
   add_test(NAME collmap.install_consumer
     COMMAND ${CMAKE_COMMAND}
       -DCOLLMAP_BUILD_DIR=${PROJECT_BINARY_DIR}
@@ -37,6 +40,7 @@ if(COLLMAP_TEST_INSTALL AND COLLMAP_INSTALL)
       -DMAKE_PROGRAM=${CMAKE_MAKE_PROGRAM}
       -DNM=${CMAKE_NM}
       -DDEPS_PREFIX_PATH=${_collmap_deps_prefix_path}
+      "-DSANITIZE_FLAGS=${_collmap_sanitize_flags}"
       -P ${PROJECT_SOURCE_DIR}/tests/install/run_install_test.cmake)
   set_tests_properties(collmap.install_consumer PROPERTIES TIMEOUT 300 LABELS install)
 endif()

@@ -43,7 +43,9 @@ TimeGrid scenario_grid(const Scenario& scenario, const std::vector<Robot>& robot
   try {
     return TimeGrid(scenario.servo_period, t_end);
   } catch (const InvalidInput& e) {
-    throw_invalid(SourceRef{scenario.source, 0, "servo_period"}, e.what());
+    SourceRef where = scenario.servo_period_where;
+    if (where.key.empty()) where = SourceRef{scenario.source, 0, "servo_period"};
+    throw_invalid(where, e.what());
   }
 }
 

@@ -88,6 +88,9 @@ std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
                                                    const std::vector<analysis::Robot>& robots,
                                                    std::size_t high, std::size_t low,
                                                    const std::vector<double>& factors) {
+  // The scenario's own grid first, so that a servo period that asks for too many samples is
+  // refused as `analyze` refuses it, naming file, line and key.
+  (void)analysis::scenario_grid(scenario, robots);
   return analysis::velocity_study(robots, high, low, scenario.servo_period, factors, 10.0,
                                   analysis::make_obstacles(scenario));
 }

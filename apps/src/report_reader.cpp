@@ -168,23 +168,41 @@ class Node {
   const std::string& file_;
 };
 
+// "file:line:column" of byte `at` of text (1-based line and column).
+std::string text_position(const std::string& text, std::size_t at, const std::string& file) {
+  at = std::min(at, text.size());
+  std::size_t line = 1, column = 1;
+  for (std::size_t i = 0; i < at; ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column);
+}
+
 json parse_json(const std::string& text, const std::string& file) {
   try {
     return json::parse(text);
   } catch (const json::parse_error& e) {
-    // Line and column of the byte where parsing stopped (1-based).
-    const std::size_t at = std::min<std::size_t>(e.byte == 0 ? 0 : e.byte - 1, text.size());
-    std::size_t line = 1, column = 1;
-    for (std::size_t i = 0; i < at; ++i) {
-      if (text[i] == '\n') {
-        ++line;
-        column = 1;
-      } else {
-        ++column;
-      }
-    }
-    throw InvalidInput(file + ":" + std::to_string(line) + ":" + std::to_string(column) +
+    // Where parsing stopped.
+    throw InvalidInput(text_position(text, e.byte == 0 ? 0 : e.byte - 1, file) +
                        ": not valid JSON");
+  } catch (const json::out_of_range& e) {
+    // A number too large for a double ("number overflow parsing '1e999'"): nlohmann names the
+    // number but not where it is; cite its first occurrence.
+    const std::string what = e.what();
+    const auto open = what.find('\'');
+    const auto close = open == std::string::npos ? open : what.find('\'', open + 1);
+    const std::string number =
+        close == std::string::npos ? std::string() : what.substr(open + 1, close - open - 1);
+    const std::size_t at = number.empty() ? std::string::npos : text.find(number);
+    throw InvalidInput((at == std::string::npos ? file : text_position(text, at, file)) +
+                       ": not valid JSON: the number " +
+                       (number.empty() ? std::string("") : number + " ") +
+                       "is out of the range of a double");
   }
 }
 

@@ -3,6 +3,7 @@
 // later code can trust a Scenario; every error names the file, line, dotted key and bad value.
 #include <collmap/core/scenario.hpp>
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
@@ -14,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <utility>
@@ -113,6 +115,43 @@ const char* path_phrase(PathSpec::Type type) {
   return "a path";
 }
 
+/// The 1-based line of the first node of every document (of the document's start when it has
+/// none), from the parser's events (nothing is built).
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<int> lines;
+
+  void OnDocumentStart(const YAML::Mark& mark) override {
+    lines.push_back(mark.is_null() ? 0 : mark.line + 1);
+    fresh_ = true;
+  }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
+  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                const std::string&) override {
+    node(mark);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {
+    node(mark);
+  }
+  void OnMapEnd() override {}
+
+ private:
+  void node(const YAML::Mark& mark) {
+    if (!fresh_) return;
+    fresh_ = false;
+    if (!mark.is_null()) lines.back() = mark.line + 1;
+  }
+  bool fresh_ = false;
+};
+
 /// Reads one document; holds the file name for messages and mesh paths.
 class Reader {
  public:
@@ -148,6 +187,8 @@ class Reader {
 
   // Lists and points.
   std::vector<Value> list(const Value& v) const;
+  /// list(v), refused when it holds more than `limit` items ("<what>").
+  std::vector<Value> bounded_list(const Value& v, std::size_t limit, const char* what) const;
   Vec3 point(const Value& v) const;
   Vec2 point2(const Value& v) const;
   Vec3 triple(const Value& v) const;
@@ -272,6 +313,14 @@ std::vector<Value> Reader::list(const Value& v) const {
   return out;
 }
 
+std::vector<Value> Reader::bounded_list(const Value& v, std::size_t limit, const char* what) const {
+  if (v.node.IsSequence() && v.node.size() > limit) {
+    fail(v, "holds " + std::to_string(v.node.size()) + " " + what + "; the limit is " +
+                std::to_string(limit));
+  }
+  return list(v);
+}
+
 Vec3 Reader::point(const Value& v) const {
   if (!v.node.IsSequence()) {
     fail(v, "expected a point [x, y] or [x, y, z], got " + describe_node(v.node));
@@ -304,7 +353,9 @@ Vec3 Reader::triple(const Value& v) const {
 
 std::vector<Vec3> Reader::points(const Value& v) const {
   std::vector<Vec3> out;
-  for (const Value& item : list(v)) out.push_back(point(item));
+  for (const Value& item : bounded_list(v, ScenarioLimits::kMaxPathPoints, "points")) {
+    out.push_back(point(item));
+  }
   return out;
 }
 
@@ -365,7 +416,9 @@ ShapeSpec Reader::shape(const Value& v) const {
     }
     case ShapeSpec::Type::Polygon: {
       const Value& pts = require(v, found, "points");
-      for (const Value& item : list(pts)) s.points.push_back(point2(item));
+      for (const Value& item : bounded_list(pts, ScenarioLimits::kMaxPolygonPoints, "points")) {
+        s.points.push_back(point2(item));
+      }
       check_polygon(pts, s.points);
       break;
     }
@@ -573,7 +626,11 @@ Scenario Reader::scenario(const YAML::Node& root) const {
     fail(version, "unsupported version " + got + " (this reader reads version 1)");
   }
   s.version = 1;
-  if (const Entry* e = find(found, "servo_period")) s.servo_period = positive(e->value, "s");
+  s.servo_period_where = ref(top.line, "servo_period");
+  if (const Entry* e = find(found, "servo_period")) {
+    s.servo_period = positive(e->value, "s");
+    s.servo_period_where = ref(e->value);
+  }
   if (const Entry* e = find(found, "tolerance")) s.tolerance = positive(e->value, "m");
 
   // Names identify bodies in reports: unique over robots and obstacles.
@@ -585,7 +642,8 @@ Scenario Reader::scenario(const YAML::Node& root) const {
   };
 
   const Value& robots = require(top, found, "robots");
-  const std::vector<Value> robot_values = list(robots);
+  const std::vector<Value> robot_values =
+      bounded_list(robots, ScenarioLimits::kMaxRobots, "robots");
   if (robot_values.empty()) fail(robots, "needs at least one robot");
   for (const Value& rv : robot_values) {
     s.robots.push_back(robot(rv));
@@ -594,7 +652,8 @@ Scenario Reader::scenario(const YAML::Node& root) const {
   }
 
   if (const Entry* e = find(found, "obstacles"); e != nullptr && !e->value.node.IsNull()) {
-    const std::vector<Value> obstacle_values = list(e->value);
+    const std::vector<Value> obstacle_values =
+        bounded_list(e->value, ScenarioLimits::kMaxObstacles, "obstacles");
     for (std::size_t i = 0; i < obstacle_values.size(); ++i) {
       const Value& ov = obstacle_values[i];
       ObstacleSpec o = obstacle(ov);
@@ -624,7 +683,15 @@ Scenario read_scenario(const std::string& file) {
   std::string text;
   char buffer[65536];
   std::size_t n = 0;
-  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) text.append(buffer, n);
+  while ((n = std::fread(buffer, 1, sizeof buffer, f)) > 0) {
+    text.append(buffer, n);
+    if (text.size() > ScenarioLimits::kMaxFileBytes) {
+      std::fclose(f);
+      throw_invalid(SourceRef{file, 0, ""},
+                    "the file is larger than " + std::to_string(ScenarioLimits::kMaxFileBytes) +
+                        " bytes, the limit for a scenario file");
+    }
+  }
   const int code = std::ferror(f) != 0 ? errno : 0;
   std::fclose(f);
   if (code != 0) throw io_error(code);
@@ -632,22 +699,39 @@ Scenario read_scenario(const std::string& file) {
 }
 
 Scenario parse_scenario(const std::string& text, const std::string& name) {
-  std::vector<YAML::Node> documents;
+  if (text.size() > ScenarioLimits::kMaxFileBytes) {
+    throw_invalid(SourceRef{name, 0, ""},
+                  "the file is larger than " + std::to_string(ScenarioLimits::kMaxFileBytes) +
+                      " bytes, the limit for a scenario file");
+  }
+  // Count the documents first, up to a bound, from the parser's events: yaml-cpp 0.7's LoadAll
+  // never returns for some malformed texts (its parser yields empty documents without end; found
+  // by the scenario fuzzer, tests/fuzz/regressions/scenario/endless_documents.yaml).
+  constexpr std::size_t kMaxDocuments = 100;
+  DocumentStarts starts;
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(text);
+    std::istringstream in(text);
+    YAML::Parser parser(in);
+    while (starts.lines.size() <= kMaxDocuments && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.lines.size() == 1) root = YAML::Load(text);
   } catch (const YAML::Exception& e) {
     throw_invalid(SourceRef{name, e.mark.is_null() ? 0 : e.mark.line + 1, ""},
                   "YAML syntax error: " + e.msg);
   }
-  if (documents.empty() || documents.front().IsNull()) {
-    throw_invalid(SourceRef{name, 0, ""}, "the file is empty; a scenario starts with 'collmap: 1'");
-  }
-  if (documents.size() > 1) {
-    throw_invalid(SourceRef{name, line_of(documents[1], 0), ""},
-                  "the file holds " + std::to_string(documents.size()) +
+  if (starts.lines.size() > 1) {
+    throw_invalid(SourceRef{name, starts.lines[1], ""},
+                  "the file holds " +
+                      (starts.lines.size() > kMaxDocuments
+                           ? "more than " + std::to_string(kMaxDocuments)
+                           : std::to_string(starts.lines.size())) +
                       " YAML documents; a scenario is one document");
   }
-  return Reader(name).scenario(documents.front());
+  if (starts.lines.empty() || root.IsNull()) {
+    throw_invalid(SourceRef{name, 0, ""}, "the file is empty; a scenario starts with 'collmap: 1'");
+  }
+  return Reader(name).scenario(root);
 }
 
 const char* to_string(ShapeSpec::Type type) {

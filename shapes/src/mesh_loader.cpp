@@ -14,6 +14,8 @@
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -49,9 +51,11 @@ void check_finite(const ShapeSpec& spec, const char* key, const Vec3& v) {
   }
 }
 
-/// Appends the triangles of `node` and its children, with their transforms, to `out`.
-void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
-             std::vector<Vec3>& vertices, std::vector<std::array<int, 3>>& triangles) {
+/// Appends the triangles of `node` and its children, with their transforms, to `out`; stops
+/// (returns false) once there are more than max_triangles.
+bool collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent,
+             std::size_t max_triangles, std::vector<Vec3>& vertices,
+             std::vector<std::array<int, 3>>& triangles) {
   const aiMatrix4x4 transform = parent * node.mTransformation;
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
     if (node.mMeshes[k] >= scene.mNumMeshes) continue;
@@ -73,17 +77,93 @@ void collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
       triangles.push_back(
           {base + static_cast<int>(a), base + static_cast<int>(b), base + static_cast<int>(c)});
     }
+    if (triangles.size() > max_triangles) return false;
   }
   for (unsigned i = 0; i < node.mNumChildren; ++i) {
-    if (node.mChildren[i] != nullptr) {
-      collect(scene, *node.mChildren[i], transform, vertices, triangles);
+    if (node.mChildren[i] != nullptr &&
+        !collect(scene, *node.mChildren[i], transform, max_triangles, vertices, triangles)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// The first problem of a PLY file's header, or "" when it is well formed. assimp 5.2's PLY
+/// reader does not return on some malformed headers (a property of an unknown type; found by the
+/// mesh fuzzer, tests/fuzz/regressions/mesh/), so collmap checks the header before assimp reads it.
+std::string ply_header_problem(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  static const char* const kTypes[] = {"char",  "uchar",  "short",  "ushort",  "int",
+                                       "uint",  "float",  "double", "int8",    "uint8",
+                                       "int16", "uint16", "int32",  "uint32",  "float32",
+                                       "float64"};
+  const auto is_type = [](const std::string& t) {
+    return std::any_of(std::begin(kTypes), std::end(kTypes), [&](const char* k) { return t == k; });
+  };
+  const auto is_count = [](const std::string& t) {
+    return !t.empty() && t.size() <= 10 &&
+           std::all_of(t.begin(), t.end(), [](char c) { return c >= '0' && c <= '9'; });
+  };
+  std::string line;
+  for (int number = 1; number <= 1000 && std::getline(in, line); ++number) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    std::vector<std::string> words;
+    std::size_t i = 0;
+    while (i < line.size()) {
+      while (i < line.size() && (line[i] == ' ' || line[i] == '\t')) ++i;
+      std::size_t j = i;
+      while (j < line.size() && line[j] != ' ' && line[j] != '\t') ++j;
+      if (j > i) words.push_back(line.substr(i, j - i));
+      i = j;
+    }
+    const std::string where = "PLY header line " + std::to_string(number);
+    if (number == 1) {
+      if (words.size() != 1 || words[0] != "ply") return where + " is not 'ply'";
+      continue;
+    }
+    if (words.empty()) return where + " is empty";
+    const std::string& key = words[0];
+    if (key == "end_header") return "";
+    if (key == "comment" || key == "obj_info") continue;
+    if (key == "format" && words.size() == 3) continue;
+    if (key == "element" && words.size() == 3 && is_count(words[2])) continue;
+    if (key == "property" && words.size() == 3 && is_type(words[1])) continue;
+    if (key == "property" && words.size() == 5 && words[1] == "list" && is_type(words[2]) &&
+        is_type(words[3])) {
+      continue;
+    }
+    return where + " is not a valid format, element or property line";
+  }
+  return "the PLY header has no end_header within 1000 lines";
+}
+
+/// Calls fail(reason) for a face that post-processing cannot take: no indices, or an index
+/// beyond its mesh's vertices.
+template <typename Fail>
+void check_faces(const aiScene& scene, const Fail& fail) {
+  for (unsigned m = 0; m < scene.mNumMeshes && scene.mMeshes != nullptr; ++m) {
+    const aiMesh* mesh = scene.mMeshes[m];
+    if (mesh == nullptr || mesh->mNumFaces == 0) continue;
+    const std::string which = "mesh " + std::to_string(m) + " face ";
+    if (mesh->mFaces == nullptr) fail("mesh " + std::to_string(m) + " has no face list");
+    for (unsigned f = 0; f < mesh->mNumFaces; ++f) {
+      const aiFace& face = mesh->mFaces[f];
+      if (face.mNumIndices == 0 || face.mIndices == nullptr) {
+        fail(which + std::to_string(f) + " has no vertex indices");
+      }
+      for (unsigned k = 0; k < face.mNumIndices; ++k) {
+        if (face.mIndices[k] >= mesh->mNumVertices) {
+          fail(which + std::to_string(f) + " uses vertex " + std::to_string(face.mIndices[k]) +
+               " of " + std::to_string(mesh->mNumVertices));
+        }
+      }
     }
   }
 }
 
 }  // namespace
 
-TriangleMesh load_mesh(const ShapeSpec& spec) {
+TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   if (!(std::isfinite(spec.scale) && spec.scale > 0.0)) {
     throw_invalid(key_ref(spec, "scale"), "must be a number > 0, got " + number_text(spec.scale));
   }
@@ -98,7 +178,12 @@ TriangleMesh load_mesh(const ShapeSpec& spec) {
   const fs::file_status status = fs::status(path, error);
   if (spec.file.empty() || !fs::exists(status)) throw_invalid(file_ref, named + " does not exist");
   if (!fs::is_regular_file(status)) throw_invalid(file_ref, named + " is not a regular file");
-  if (fs::file_size(path, error) == 0 && !error) throw_invalid(file_ref, named + " is empty");
+  const std::uintmax_t bytes = fs::file_size(path, error);
+  if (bytes == 0 && !error) throw_invalid(file_ref, named + " is empty");
+  if (!error && bytes > limits.max_file_bytes) {
+    throw_invalid(file_ref, named + " has " + std::to_string(bytes) + " bytes; the limit is " +
+                                std::to_string(limits.max_file_bytes));
+  }
 
   Assimp::Importer importer;
   std::string extension = path.extension().string();
@@ -121,18 +206,32 @@ TriangleMesh load_mesh(const ShapeSpec& spec) {
                                   aiComponent_BONEWEIGHTS);
   const unsigned steps =
       aiProcess_RemoveComponent | aiProcess_Triangulate | aiProcess_JoinIdenticalVertices;
-  const aiScene* scene = importer.ReadFile(spec.file, steps);
-  if (scene == nullptr) {
+  const auto cannot_read = [&](std::string reason) {
     // assimp may quote a whole stretch of the file; keep the message readable.
-    std::string reason = importer.GetErrorString();
     if (reason.size() > kMaxReason) reason = reason.substr(0, kMaxReason) + "...";
     throw_invalid(file_ref, named + " cannot be read: " + reason);
+  };
+  // Import first, check the faces, then post-process: assimp's steps assume faces that its
+  // importers do not always give (an OFF face without indices made Triangulate fail an assertion
+  // and abort the process, Debian's assimp keeping its assertions on; found by the mesh fuzzer,
+  // tests/fuzz/regressions/mesh/).
+  if (extension == ".ply") {
+    const std::string problem = ply_header_problem(spec.file);
+    if (!problem.empty()) cannot_read(problem);
   }
+  const aiScene* scene = importer.ReadFile(spec.file, 0);
+  if (scene == nullptr) cannot_read(importer.GetErrorString());
+  check_faces(*scene, cannot_read);
+  scene = importer.ApplyPostProcessing(steps);
+  if (scene == nullptr) cannot_read(importer.GetErrorString());
 
   std::vector<Vec3> vertices;
   std::vector<std::array<int, 3>> triangles;
-  if (scene->mRootNode != nullptr) {
-    collect(*scene, *scene->mRootNode, aiMatrix4x4(), vertices, triangles);
+  if (scene->mRootNode != nullptr &&
+      !collect(*scene, *scene->mRootNode, aiMatrix4x4(), limits.max_triangles, vertices,
+               triangles)) {
+    throw_invalid(file_ref, named + " has more than " + std::to_string(limits.max_triangles) +
+                                " triangles, the limit for one mesh");
   }
   if (triangles.empty()) throw_invalid(file_ref, named + " has no triangles");
 

@@ -340,6 +340,15 @@ TEST(CliTest, RefusesNaN) {
                       ":10: robots[1].path.points[1][1]: must be a finite number, got nan");
 }
 
+TEST(CliTest, RefusesABillionSamplesBeforeAttemptingThem) {
+  // Both robots take 4 s; a servo period of 4 ns asks for 10^9 + 1 samples.
+  std::string yaml = two_robots();
+  yaml.replace(yaml.find("servo_period: 0.01"), 18, "servo_period: 4.0e-9");
+  expect_bad_scenario(yaml,
+                      ":2: servo_period: the time grid would hold 1000000001 samples "
+                      "(servo_period 4e-09 s over 4 s); the limit is 50000000");
+}
+
 TEST(CliTest, RefusesMissingScenarioFile) {
   const TempFolder dir("apps_missing");
   const std::string file = dir.file("no_such_scenario.yaml");

@@ -423,6 +423,16 @@ TEST(PlotTest, TextThatIsNotJsonNamesLineAndColumn) {
   expect_bad_text("", ":1:1: not valid JSON");
 }
 
+TEST(PlotTest, NumberTooLargeForADoubleNamesLineColumnAndNumber) {
+  // Found by the report fuzzer (tests/fuzz/regressions/report/number_overflow.json): nlohmann's
+  // out_of_range for such a number escaped the reader, and the command crashed.
+  expect_bad_text(read_text_file(COLLMAP_SOURCE_DIR
+                                 "/tests/fuzz/regressions/report/number_overflow.json"),
+                  ":1:1: not valid JSON: the number 8E0505 is out of the range of a double");
+  expect_bad_text("{\n  \"schema\": -1e999\n}\n",
+                  ":2:13: not valid JSON: the number -1e999 is out of the range of a double");
+}
+
 TEST(PlotTest, WrongValuesNameTheirJsonPointerAndValue) {
   {
     json r = demo_report_json();

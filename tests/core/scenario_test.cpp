@@ -4,12 +4,20 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <string>
 
 namespace collmap {
 namespace {
 
 const std::string kDir = COLLMAP_SOURCE_DIR "/tests/core/scenarios/";
+
+/// The bytes of a file.
+std::string read_text(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+}
 
 /// The message of the InvalidInput that parsing `text` as "tests/x.yaml" throws.
 std::string invalid_message(const std::string& text) {
@@ -512,6 +520,20 @@ TEST(ScenarioTest, RefusesYamlSyntaxErrorWithItsLine) {
   EXPECT_EQ(invalid_message("- collmap: 1\n"), "tests/x.yaml:1: expected a map, got a list");
 }
 
+TEST(ScenarioTest, RefusesTextsWithEndlessDocumentsInsteadOfHanging) {
+  // Found by the scenario fuzzer: yaml-cpp's parser yields empty documents without end after
+  // this text, and LoadAll never returned.
+  EXPECT_EQ(invalid_message(read_text(COLLMAP_SOURCE_DIR
+                                      "/tests/fuzz/regressions/scenario/endless_documents.yaml")),
+            "tests/x.yaml:4: the file holds more than 100 YAML documents; a scenario is one "
+            "document");
+  std::string many = "collmap: 1\n";
+  for (int i = 0; i < 150; ++i) many += "---\ncollmap: 1\n";
+  EXPECT_EQ(invalid_message(many),
+            "tests/x.yaml:3: the file holds more than 100 YAML documents; a scenario is one "
+            "document");
+}
+
 TEST(ScenarioTest, RefusesBezierWithThreePoints) {
   EXPECT_EQ(invalid_file_message("bad_bezier_three_points.yaml"),
             kDir + "bad_bezier_three_points.yaml:7: robots[0].path.points: a bezier needs "
@@ -568,6 +590,70 @@ TEST(ScenarioTest, RefusesUnknownShapeTypeAndHeadingMode) {
   EXPECT_EQ(invalid_message(with_heading("{mode: spin}")),
             "tests/x.yaml:7: robots[0].heading.mode: unknown heading mode 'spin' (expected fixed "
             "or tangent)");
+}
+
+// --- Limits: no file makes the reader (or what follows it) work or allocate without bound -------
+/// A YAML flow list of n copies of item.
+std::string repeated(const std::string& item, std::size_t n) {
+  std::string out = "[";
+  for (std::size_t i = 0; i < n; ++i) out += (i > 0 ? ", " : "") + item;
+  return out + "]";
+}
+
+TEST(ScenarioTest, RefusesMoreRobotsThanTheLimit) {
+  std::string robots;
+  for (std::size_t i = 0; i <= ScenarioLimits::kMaxRobots; ++i) {
+    robots += "  - {name: r" + std::to_string(i) +
+              ", shape: {type: disc, radius: 0.3}, path: {type: line, points: [[0, 0], [1, 0]]}, "
+              "profile: {vmax: 1, accel: 1}}\n";
+  }
+  EXPECT_EQ(invalid_message("collmap: 1\nrobots:\n" + robots),
+            "tests/x.yaml:3: robots: holds 101 robots; the limit is 100");
+  // At the limit the file is read.
+  const std::size_t at_limit = robots.rfind("  - ");
+  EXPECT_EQ(parse_scenario("collmap: 1\nrobots:\n" + robots.substr(0, at_limit), "x.yaml")
+                .robots.size(),
+            ScenarioLimits::kMaxRobots);
+}
+
+TEST(ScenarioTest, RefusesMoreObstaclesThanTheLimit) {
+  const std::string obstacle = "{shape: {type: sphere, radius: 0.1}, position: [5, 5]}";
+  EXPECT_EQ(invalid_message(with_robot(robot_lines()) + "obstacles: " +
+                            repeated(obstacle, ScenarioLimits::kMaxObstacles + 1) + "\n"),
+            "tests/x.yaml:7: obstacles: holds 101 obstacles; the limit is 100");
+  EXPECT_EQ(parse_scenario(with_robot(robot_lines()) + "obstacles: " +
+                               repeated(obstacle, ScenarioLimits::kMaxObstacles) + "\n",
+                           "x.yaml")
+                .obstacles.size(),
+            ScenarioLimits::kMaxObstacles);
+}
+
+TEST(ScenarioTest, RefusesPathsAndPolygonsWithMorePointsThanTheLimit) {
+  std::string points;
+  for (std::size_t i = 0; i <= ScenarioLimits::kMaxPathPoints; ++i) {
+    points += (i > 0 ? ", [" : "[") + std::to_string(i) + ", 0]";
+  }
+  EXPECT_EQ(invalid_message(with_path("{type: polyline, points: [" + points + "]}")),
+            "tests/x.yaml:5: robots[0].path.points: holds 10001 points; the limit is 10000");
+  EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: " +
+                                       repeated("[0, 0]", ScenarioLimits::kMaxPolygonPoints + 1) +
+                                       "}")),
+            "tests/x.yaml:4: robots[0].shape.points: holds 1001 points; the limit is 1000");
+}
+
+TEST(ScenarioTest, RefusesATextLargerThanTheFileLimit) {
+  const std::string text = "collmap: 1\n#" + std::string(ScenarioLimits::kMaxFileBytes, 'x');
+  EXPECT_EQ(invalid_message(text),
+            "tests/x.yaml: the file is larger than 16777216 bytes, the limit for a scenario file");
+}
+
+TEST(ScenarioTest, RecordsWhereTheServoPeriodWasWritten) {
+  const Scenario s = parse_scenario("collmap: 1\nservo_period: 0.02\nrobots:\n" + robot_lines(),
+                                    "tests/x.yaml");
+  EXPECT_EQ(s.servo_period_where.describe(), "tests/x.yaml:2: servo_period");
+  // Not written: the default is cited at the top of the file.
+  EXPECT_EQ(parse_scenario(with_robot(robot_lines()), "tests/x.yaml").servo_period_where.describe(),
+            "tests/x.yaml:1: servo_period");
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 #   4. runs the consumer app, which checks the analysis of a two-disc scenario.
 # Usage: cmake -DCOLLMAP_BUILD_DIR=... -DCOLLMAP_SOURCE_DIR=... -DWORK_DIR=... [-DCONFIG=Release]
 #   [-DCXX_COMPILER=...] [-DGENERATOR=...] [-DMAKE_PROGRAM=...] [-DNM=...]
-#   [-DDEPS_PREFIX_PATH=a|b] -P run_install_test.cmake
+#   [-DDEPS_PREFIX_PATH=a|b] [-DSANITIZE_FLAGS="-fsanitize=..."] -P run_install_test.cmake
+# SANITIZE_FLAGS: the compile and link flags of a sanitizer build (COLLMAP_SANITIZE), which the
+# consumer needs to link the instrumented libraries.
 cmake_minimum_required(VERSION 3.21)
 
 foreach(var IN ITEMS COLLMAP_BUILD_DIR COLLMAP_SOURCE_DIR WORK_DIR)
@@ -116,6 +118,10 @@ if(MAKE_PROGRAM)
 endif()
 if(CXX_COMPILER)
   list(APPEND configure_args -DCMAKE_CXX_COMPILER=${CXX_COMPILER})
+endif()
+if(SANITIZE_FLAGS)
+  list(APPEND configure_args "-DCMAKE_CXX_FLAGS=${SANITIZE_FLAGS}"
+    "-DCMAKE_EXE_LINKER_FLAGS=${SANITIZE_FLAGS}")
 endif()
 run("configuring tests/install" ${CMAKE_COMMAND} ${configure_args})
 file(STRINGS ${consumer}/CMakeCache.txt collmap_dir REGEX "^collmap_DIR:")

@@ -2,6 +2,7 @@
 // Loading meshes through Body::from_spec: every format, the transforms, and every bad input.
 #include <collmap/shapes/body.hpp>
 
+#include "mesh_loader_internal.hpp"
 #include "shape_files.hpp"
 #include "support/temp_folder.hpp"
 
@@ -9,6 +10,8 @@
 
 #include <cmath>
 #include <cstdint>
+#include <fstream>
+#include <iterator>
 #include <limits>
 #include <random>
 #include <string>
@@ -266,6 +269,73 @@ TEST(MeshLoaderTest, RefusesConvexHullOfAFlatMesh) {
   EXPECT_EQ(invalid_message(s),
             "s.yaml:7: robots[1].shape.file: mesh file '" + file +
                 "' is flat: its convex hull has no volume (collision: convex_hull needs a solid)");
+}
+
+TEST(MeshLoaderTest, RefusesAnInconsistentSceneInsteadOfAborting) {
+  // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/off_face_without_indices.off.bin, whose
+  // first byte selects .off): assimp's OFF importer leaves a face without indices, and its
+  // triangulation step then failed an assertion and aborted the process.
+  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/off_face_without_indices.off.bin",
+                   std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const test_support::TempFolder dir("mesh_invalid");
+  const std::string file = dir.write("face.off", bytes.substr(1));
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' cannot be read: mesh 0 face 3 has no vertex indices");
+}
+
+TEST(MeshLoaderTest, RefusesAMalformedPlyHeaderInsteadOfHanging) {
+  // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/ply_unknown_property_type.ply.bin,
+  // first byte 2 = .ply): assimp's PLY reader did not return on this header.
+  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/ply_unknown_property_type.ply.bin",
+                   std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const test_support::TempFolder dir("mesh_ply_header");
+  const std::string file = dir.write("hang.ply", bytes.substr(1));
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' cannot be read: PLY header line 5 is not a valid format, element or property "
+                "line");
+  const std::string unknown_type = dir.write(
+      "type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty l x\nend_header\n0\n");
+  EXPECT_EQ(invalid_message(mesh_spec(unknown_type)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + unknown_type +
+                "' cannot be read: PLY header line 4 is not a valid format, element or property "
+                "line");
+}
+
+TEST(MeshLoaderTest, RefusesMoreTrianglesOrBytesThanTheLimits) {
+  const test_support::TempFolder dir("mesh_limits");
+  const std::string box = dir.write("box.ply", test::ply_box());  // 6 quads: 12 triangles
+  internal::MeshLimits limits;
+  limits.max_triangles = 12;
+  EXPECT_EQ(internal::load_mesh(mesh_spec(box), limits).triangles.size(), 12u);
+  limits.max_triangles = 11;
+  try {
+    internal::load_mesh(mesh_spec(box), limits);
+    ADD_FAILURE() << "no InvalidInput for 12 triangles over a limit of 11";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()), "s.yaml:7: robots[1].shape.file: mesh file '" + box +
+                                         "' has more than 11 triangles, the limit for one mesh");
+  }
+  limits = internal::MeshLimits{};
+  limits.max_file_bytes = test::ply_box().size() - 1;
+  try {
+    internal::load_mesh(mesh_spec(box), limits);
+    ADD_FAILURE() << "no InvalidInput for a file over the byte limit";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "s.yaml:7: robots[1].shape.file: mesh file '" + box + "' has " +
+                  std::to_string(test::ply_box().size()) + " bytes; the limit is " +
+                  std::to_string(test::ply_box().size() - 1));
+  }
+  // Body's own limits are the documented ones.
+  EXPECT_EQ(internal::MeshLimits{}.max_triangles, Body::kMaxMeshTriangles);
+  EXPECT_EQ(Body::kMaxMeshTriangles, 2'000'000u);
+  EXPECT_EQ(Body::kMaxMeshFileBytes, 512u << 20);
 }
 
 }  // namespace

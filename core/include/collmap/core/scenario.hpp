@@ -4,10 +4,23 @@
 #include <collmap/core/error.hpp>
 #include <collmap/core/types.hpp>
 
+#include <cstddef>
 #include <string>
 #include <vector>
 
 namespace collmap {
+
+/// Limits of what one scenario may hold, so that no file makes collmap allocate or work without
+/// bound. read_scenario / parse_scenario refuse more with InvalidInput (naming file, line, key and
+/// the count); the time grid has its own limit (TimeGrid::kMaxSamples), mesh files theirs
+/// (shapes::Body).
+struct ScenarioLimits {
+  static constexpr std::size_t kMaxFileBytes = 16u << 20;  //!< bytes of a scenario file (16 MiB)
+  static constexpr std::size_t kMaxRobots = 100;           //!< robots (pairs: n (n - 1) / 2)
+  static constexpr std::size_t kMaxObstacles = 100;        //!< static obstacles
+  static constexpr std::size_t kMaxPathPoints = 10'000;    //!< points of one path
+  static constexpr std::size_t kMaxPolygonPoints = 1'000;  //!< vertices of one polygon
+};
 
 /// A robot's or obstacle's body as written in a scenario file (version 1). Lengths in metres.
 struct ShapeSpec {
@@ -83,6 +96,7 @@ struct Scenario {
   std::vector<RobotSpec> robots;      //!< priority order
   std::vector<ObstacleSpec> obstacles;//!< static obstacles
   std::string source;                 //!< file the scenario was read from ("" when built in code)
+  SourceRef servo_period_where;       //!< where servo_period was written (or the file's top)
 };
 
 /// Reads a scenario file. Throws IoError when the file cannot be read and InvalidInput (naming

@@ -7,6 +7,8 @@
 #include <Eigen/Geometry>
 
 #include <array>
+#include <cstddef>
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
@@ -54,11 +56,17 @@ struct TriangleMesh {
 /// copies share it. Thread-safe to share; queries go through shapes::ProximityQuery.
 class Body {
  public:
+  /// Largest mesh file read, bytes (512 MiB): larger files are refused before assimp reads them.
+  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{512} << 20;
+  /// Largest number of triangles of one mesh (over all its parts).
+  static constexpr std::size_t kMaxMeshTriangles = 2'000'000;
+
   /// Builds the body a scenario shape describes. Throws InvalidInput (naming spec.where: file,
   /// line, key and value) for a dimension that is not a finite number > 0 (radius, height, size,
   /// scale), a capsule lower than 2 radius, a polygon that is not convex and counter-clockwise,
   /// a non-finite mesh offset or rpy_deg, and for a mesh file that is missing, empty, corrupted,
-  /// in a format assimp cannot read, or without triangles (or flat, with convex_hull).
+  /// in a format assimp cannot read, without triangles (or flat, with convex_hull), larger than
+  /// kMaxMeshFileBytes or with more than kMaxMeshTriangles triangles.
   static Body from_spec(const ShapeSpec& spec);
 
   /// The kind of shape.

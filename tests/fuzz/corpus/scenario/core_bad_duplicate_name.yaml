@@ -1,0 +1,10 @@
+collmap: 1
+robots:
+  - name: r1
+    shape: {type: disc, radius: 0.3}
+    path: {type: line, points: [[0, 0], [1, 0]]}
+    profile: {vmax: 1, accel: 0.5}
+  - name: r1
+    shape: {type: disc, radius: 0.3}
+    path: {type: line, points: [[0, 1], [1, 1]]}
+    profile: {vmax: 1, accel: 0.5}
