@@ -4,6 +4,8 @@
 #   ./build.sh test    install what is missing, build (Release), run the whole test suite
 #   ./build.sh bench   install what is missing, build (Release), run collmap_bench
 #   ./build.sh build   install what is missing, build (Release) only
+#   ./build.sh sanitize  the whole test suite built with ASan + UBSan (build-sanitize/)
+#   ./build.sh fuzz    the libFuzzer harnesses (clang, build-fuzz/), a short run of each
 # Missing Debian packages are installed with apt-get (through sudo when not root).
 # CI=true turns compiler warnings into errors.
 set -euo pipefail
@@ -13,7 +15,8 @@ PACKAGES=(cmake ninja-build g++ ccache
   libfcl-dev libccd-dev libeigen3-dev libassimp-dev libompl-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libboost-serialization-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libtinyxml2-dev chromium chromium-driver fonts-dejavu-core)
+  libtinyxml2-dev chromium chromium-driver fonts-dejavu-core
+  clang-14 libclang-rt-14-dev)
 
 install_missing() {
   local missing=()
@@ -29,12 +32,52 @@ install_missing() {
     "${missing[@]}" >&2
 }
 
+werror=OFF
+[ "${CI:-}" = "true" ] && werror=ON
+# ccache: the same objects from any clone folder (debug info of the sanitizer and fuzz builds
+# then names the folder that compiled first).
+export CCACHE_NOHASHDIR=true
+
 build() {
   install_missing "${PACKAGES[@]}"
-  local werror=OFF
-  [ "${CI:-}" = "true" ] && werror=ON
   cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOLLMAP_WERROR="$werror" >/dev/null
   cmake --build build -j "$(nproc)"
+}
+
+# Every test, with every target built with AddressSanitizer and UndefinedBehaviorSanitizer (any
+# report fails the test). The benchmark is left out: it measures, it does not check.
+sanitize() {
+  install_missing "${PACKAGES[@]}"
+  cmake -S . -B build-sanitize -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCOLLMAP_SANITIZE=ON \
+    -DCOLLMAP_BUILD_BENCHMARKS=OFF -DCOLLMAP_WERROR="$werror" >/dev/null
+  cmake --build build-sanitize -j "$(nproc)"
+  ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
+  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+    ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
+}
+
+# The libFuzzer harnesses (tests/fuzz), built with clang-14, each run for FUZZ_SECONDS (60) from
+# its seed corpus with a fixed seed; any crash, leak, sanitizer report, slow input (> 10 s) or
+# allocation over the limits is a finding: it is saved in build-fuzz/findings/ and fails the run.
+fuzz() {
+  install_missing "${PACKAGES[@]}"
+  cmake -S . -B build-fuzz -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+    -DCMAKE_CXX_COMPILER=clang++-14 -DCOLLMAP_FUZZ=ON -DCOLLMAP_BUILD_TESTS=OFF \
+    -DCOLLMAP_BUILD_BENCHMARKS=OFF -DCOLLMAP_INSTALL=OFF -DCOLLMAP_WERROR="$werror" >/dev/null
+  local harnesses=(scenario mesh report) targets=() h
+  for h in "${harnesses[@]}"; do targets+=("collmap_${h}_fuzzer"); done
+  cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}"
+  for h in "${harnesses[@]}"; do
+    rm -rf "build-fuzz/corpus/$h"
+    mkdir -p "build-fuzz/corpus/$h" build-fuzz/findings
+    echo "build.sh: fuzzing $h for ${FUZZ_SECONDS:-60} s" >&2
+    "build-fuzz/tests/fuzz/collmap_${h}_fuzzer" -seed=1 -max_total_time="${FUZZ_SECONDS:-60}" \
+      -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 \
+      -artifact_prefix="build-fuzz/findings/$h-" "build-fuzz/corpus/$h" \
+      "tests/fuzz/corpus/$h" "tests/fuzz/regressions/$h" 2> "build-fuzz/$h.log" ||
+      { tail -n 60 "build-fuzz/$h.log" >&2; echo "build.sh: the $h fuzzer found a bug" >&2; exit 1; }
+    grep -E "^(#[0-9]+ *DONE|Done|stat::number_of_executed_units)" "build-fuzz/$h.log" >&2 || true
+  done
 }
 
 case "${1:-}" in
@@ -42,5 +85,7 @@ case "${1:-}" in
   test)  build; ctest --test-dir build --output-on-failure -j "$(nproc)" ;;
   bench) build; shift; ./build/apps/collmap_bench "$@" ;;
   build) build ;;
-  *) echo "usage: ./build.sh demo|test|bench|build" >&2; exit 2 ;;
+  sanitize) sanitize ;;
+  fuzz) fuzz ;;
+  *) echo "usage: ./build.sh demo|test|bench|build|sanitize|fuzz" >&2; exit 2 ;;
 esac
