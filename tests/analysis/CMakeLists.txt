@@ -8,6 +8,7 @@ collmap_add_test_suite(collmap_analysis_tests
     disc_collision_area_test.cpp
     disc_region_test.cpp
     general_region_test.cpp
+    independent_check_test.cpp
     mesh_scenarios_test.cpp
     pair_analysis_test.cpp
     time_delay_test.cpp
