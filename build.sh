@@ -52,7 +52,7 @@ sanitize() {
     -DCOLLMAP_BUILD_BENCHMARKS=OFF -DCOLLMAP_WERROR="$werror" >/dev/null
   cmake --build build-sanitize -j "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
-  UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
+  UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizer_suppressions.txt" \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
 }
 

@@ -390,6 +390,10 @@ TEST(CollisionAreaTest, BadOptionsAreRefusedWithTheirValue) {
 }
 
 TEST(CollisionAreaTest, PaperPairIsFast) {
+#if defined(__SANITIZE_ADDRESS__)
+  GTEST_SKIP() << "a time limit means nothing under AddressSanitizer (./build.sh sanitize); the "
+                  "Release suite checks it";
+#endif
   const Built b = build_file("paper_table1.yaml");
   const auto t0 = std::chrono::steady_clock::now();
   const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);

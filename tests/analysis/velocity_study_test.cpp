@@ -61,7 +61,7 @@ TEST(VelocityStudyTest, FactorOneReproducesThePairAnalysis) {
   const Scenario sc = read_scenario(kScenarios + "paper_table1.yaml");
   const auto rows = velocity_study(make_robots(sc), 0, 1, sc.servo_period, {1.0});
   ASSERT_EQ(rows.size(), 1u);
-  const PairAnalysis& p = analyze_scenario(sc).pairs.at(0);
+  const PairAnalysis p = analyze_scenario(sc).pairs.at(0);
   EXPECT_EQ(rows[0].collides, p.collides);
   ASSERT_TRUE(rows[0].box && p.box);
   EXPECT_DOUBLE_EQ(rows[0].box->t_start, p.box->t_start);
@@ -77,7 +77,7 @@ TEST(VelocityStudyTest, ScaledRowMatchesTheScenarioWithTheScaledProfile) {
   // faster_r1.yaml is paper_table1.yaml with r1's vmax x 1.1 and accel x 1.21.
   const Scenario sc = read_scenario(kScenarios + "paper_table1.yaml");
   const auto rows = velocity_study(make_robots(sc), 0, 1, sc.servo_period, {1.1});
-  const PairAnalysis& p =
+  const PairAnalysis p =
       analyze_scenario(read_scenario(kScenarios + "faster_r1.yaml")).pairs.at(0);
   ASSERT_TRUE(rows[0].box && p.box);
   EXPECT_DOUBLE_EQ(rows[0].box->t_start, p.box->t_start);
