@@ -56,8 +56,9 @@ sanitize() {
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
 }
 
-# The libFuzzer harnesses (tests/fuzz), built with clang-14, each run for FUZZ_SECONDS (60) from
-# its seed corpus with a fixed seed; any crash, leak, sanitizer report, slow input (> 10 s) or
+# The libFuzzer harnesses (tests/fuzz), built with clang-14, each run for a fixed number of inputs
+# (scenario 200 000, mesh 400, report 25 000: about a minute each) from its seed corpus with seed 1;
+# any crash, leak, sanitizer report, slow input (> 10 s) or
 # allocation over the limits is a finding: it is saved in build-fuzz/findings/ and fails the run.
 fuzz() {
   install_missing "${PACKAGES[@]}"
@@ -65,13 +66,19 @@ fuzz() {
     -DCMAKE_CXX_COMPILER=clang++-14 -DCOLLMAP_FUZZ=ON -DCOLLMAP_BUILD_TESTS=OFF \
     -DCOLLMAP_BUILD_BENCHMARKS=OFF -DCOLLMAP_INSTALL=OFF -DCOLLMAP_WERROR="$werror" >/dev/null
   local harnesses=(scenario mesh report) targets=() h
+  # About a minute each here: scenario ~4000/s, mesh ~7/s (assimp's OBJ reader is slow),
+  # report ~450/s.
+  declare -A runs=([scenario]=200000 [mesh]=400 [report]=25000)
   for h in "${harnesses[@]}"; do targets+=("collmap_${h}_fuzzer"); done
   cmake --build build-fuzz -j "$(nproc)" --target "${targets[@]}"
   for h in "${harnesses[@]}"; do
     rm -rf "build-fuzz/corpus/$h"
     mkdir -p "build-fuzz/corpus/$h" build-fuzz/findings
-    echo "build.sh: fuzzing $h for ${FUZZ_SECONDS:-60} s" >&2
-    "build-fuzz/tests/fuzz/collmap_${h}_fuzzer" -seed=1 -max_total_time="${FUZZ_SECONDS:-60}" \
+    echo "build.sh: fuzzing $h: ${runs[$h]} inputs from seed 1" >&2
+    # A fixed number of inputs from a fixed seed: the same run every time (a time limit alone
+    # would stop at load-dependent points); the time limit only bounds a slow machine.
+    "build-fuzz/tests/fuzz/collmap_${h}_fuzzer" -seed=1 -runs="${runs[$h]}" \
+      -max_total_time="${FUZZ_SECONDS:-120}" \
       -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 \
       -artifact_prefix="build-fuzz/findings/$h-" "build-fuzz/corpus/$h" \
       "tests/fuzz/corpus/$h" "tests/fuzz/regressions/$h" 2> "build-fuzz/$h.log" ||

@@ -189,12 +189,17 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   std::string extension = path.extension().string();
   std::transform(extension.begin(), extension.end(), extension.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  if (extension.empty() || !importer.IsExtensionSupported(extension)) {
+  // Only the formats collmap documents and tests: assimp's other importers are not hardened
+  // (the fuzzer crashed its OFF reader inside ReadFile).
+  static const char* const kFormats[] = {".stl", ".obj", ".ply", ".dae", ".gltf", ".glb"};
+  const bool known = std::find(std::begin(kFormats), std::end(kFormats), extension) !=
+                     std::end(kFormats);
+  if (!known || !importer.IsExtensionSupported(extension)) {
     throw_invalid(file_ref, named + " has an unsupported format" +
                                 (extension.empty() ? std::string(" (no file extension)")
                                                    : " '" + extension + "'") +
-                                "; collmap reads STL, OBJ, PLY, COLLADA (.dae), glTF (.gltf, "
-                                ".glb) and the other formats assimp knows");
+                                "; collmap reads STL, OBJ, PLY, COLLADA (.dae) and glTF (.gltf, "
+                                ".glb)");
   }
   // Keep a COLLADA file's own axes (assimp would turn Z-up files to Y-up).
   importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_IGNORE_UP_DIRECTION, true);

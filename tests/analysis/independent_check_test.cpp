@@ -367,11 +367,11 @@ void check_scenario(const Scenario& scenario, const std::string& label, Tally& t
   }
 }
 
-// DISABLED: the oracle found that analyze_scenario does not return on its scenario 11 (a box on a
-// line against a hexagonal prism on a polyline, both under tangent heading; reproducer:
-// tests/analysis/general_region_slow_box_polygon.yaml, `collmap analyze` on it runs for minutes
-// in build_general_region's sample solver). Scenarios 0-10 pass: no false "free". Enable it
-// (--gtest_also_run_disabled_tests) once the region builder is bounded.
+// DISABLED: it found that analyze_scenario did not return on its scenario 11 (fixed: see
+// GeneralRegionTest.ProofsDoNotCrossATangentCorner); it now runs all 1000 scenarios (~45 s) and
+// finds one certified false "free": scenario 96 (a box under tangent heading on a Bezier path vs
+// a box mesh on a polyline), translation case 4 certified, yet overlapping at t = 2.855 s between
+// samples. Enable it (--gtest_also_run_disabled_tests) once that certificate is fixed.
 TEST(IndependentCheckTest, DISABLED_EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
   const test_support::TempFolder dir("independent_check");
   ScenarioGenerator generator(dir);

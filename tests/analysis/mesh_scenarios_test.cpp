@@ -227,8 +227,7 @@ TEST(MeshScenariosTest, BadMeshFilesAreRefusedWithTheFileLineAndKey) {
   dir.write("s.yaml", mesh_scenario("robot.xyz"));
   EXPECT_EQ(build_error(yaml), where + "mesh file '" + dir.file("robot.xyz") +
                                    "' has an unsupported format '.xyz'; collmap reads STL, OBJ, "
-                                   "PLY, COLLADA (.dae), glTF (.gltf, .glb) and the other formats "
-                                   "assimp knows");
+                                   "PLY, COLLADA (.dae) and glTF (.gltf, .glb)");
 
   // The same file names, readable: the scenario builds.
   const std::string jackal = std::string(COLLMAP_DATA_DIR) + "/meshes/jackal_base.stl";

@@ -212,13 +212,13 @@ TEST(MeshLoaderTest, RefusesUnsupportedExtension) {
   const std::string file = dir.write("robot.xyz", test::ply_box());
   EXPECT_EQ(invalid_message(mesh_spec(file)),
             "s.yaml:7: robots[1].shape.file: mesh file '" + file +
-                "' has an unsupported format '.xyz'; collmap reads STL, OBJ, PLY, COLLADA (.dae), "
-                "glTF (.gltf, .glb) and the other formats assimp knows");
+                "' has an unsupported format '.xyz'; collmap reads STL, OBJ, PLY, COLLADA (.dae) "
+                "and glTF (.gltf, .glb)");
   const std::string bare = dir.write("robot", test::ply_box());
   EXPECT_EQ(invalid_message(mesh_spec(bare)),
             "s.yaml:7: robots[1].shape.file: mesh file '" + bare +
                 "' has an unsupported format (no file extension); collmap reads STL, OBJ, PLY, "
-                "COLLADA (.dae), glTF (.gltf, .glb) and the other formats assimp knows");
+                "COLLADA (.dae) and glTF (.gltf, .glb)");
   // Upper-case extensions are fine.
   EXPECT_EQ(Body::from_spec(mesh_spec(dir.write("CUBE.PLY", test::ply_box()))).triangle_count(),
             12U);
@@ -271,10 +271,11 @@ TEST(MeshLoaderTest, RefusesConvexHullOfAFlatMesh) {
                 "' is flat: its convex hull has no volume (collision: convex_hull needs a solid)");
 }
 
-TEST(MeshLoaderTest, RefusesAnInconsistentSceneInsteadOfAborting) {
+TEST(MeshLoaderTest, RefusesOffFilesBeforeAssimpReadsThem) {
   // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/off_face_without_indices.off.bin, whose
-  // first byte selects .off): assimp's OFF importer leaves a face without indices, and its
-  // triangulation step then failed an assertion and aborted the process.
+  // first byte selects .off): assimp's OFF importer leaves a face without indices (its
+  // triangulation then aborted), and in the clang/ASan build ReadFile itself crashed on it. OFF
+  // is not a documented format: it is refused by its extension, assimp never sees it.
   std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/off_face_without_indices.off.bin",
                    std::ios::binary);
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -283,7 +284,8 @@ TEST(MeshLoaderTest, RefusesAnInconsistentSceneInsteadOfAborting) {
   const std::string file = dir.write("face.off", bytes.substr(1));
   EXPECT_EQ(invalid_message(mesh_spec(file)),
             "s.yaml:7: robots[1].shape.file: mesh file '" + file +
-                "' cannot be read: mesh 0 face 3 has no vertex indices");
+                "' has an unsupported format '.off'; collmap reads STL, OBJ, PLY, COLLADA (.dae) "
+                "and glTF (.gltf, .glb)");
 }
 
 TEST(MeshLoaderTest, RefusesAMalformedPlyHeaderInsteadOfHanging) {
