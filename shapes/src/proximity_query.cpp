@@ -136,7 +136,19 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
 
 double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
   if (!state_->bound_a) return clearance(a, b);
-  const double d = hull_clearance(a, b);
+  double d = hull_clearance(a, b);
+  if (d > 0.0) {
+    // FCL 0.7's GJK sometimes ends far from the true distance between two convex bodies (found
+    // by the independent check: a box against a box mesh's hull, 0.118 m for 0.004 m). A bound
+    // must never be too large, so ask again with the objects swapped (GJK then starts from
+    // another direction) and keep the smaller answer.
+    State& s = *state_;
+    ++distance_queries_;
+    s.distance_result.clear();
+    fcl::distance(s.bound_b.get(), s.bound_a.get(), s.distance_request, s.distance_result);
+    const double swapped = s.distance_result.min_distance;
+    d = std::min(d, swapped > kShallowOverlap ? swapped : 0.0);
+  }
   return d > 0.0 ? d : clearance(a, b);
 }
 

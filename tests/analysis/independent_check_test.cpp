@@ -367,12 +367,12 @@ void check_scenario(const Scenario& scenario, const std::string& label, Tally& t
   }
 }
 
-// DISABLED: it found that analyze_scenario did not return on its scenario 11 (fixed: see
-// GeneralRegionTest.ProofsDoNotCrossATangentCorner); it now runs all 1000 scenarios (~45 s) and
-// finds one certified false "free": scenario 96 (a box under tangent heading on a Bezier path vs
-// a box mesh on a polyline), translation case 4 certified, yet overlapping at t = 2.855 s between
-// samples. Enable it (--gtest_also_run_disabled_tests) once that certificate is fixed.
-TEST(IndependentCheckTest, DISABLED_EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
+// What it found and was fixed: analyze_scenario did not return on its scenario 11 (see
+// GeneralRegionTest.ProofsDoNotCrossATangentCorner), and its scenario 96 (a box turning along a
+// Bezier path against a box mesh) was certified although it overlaps between samples, because
+// FCL's GJK once returned 0.118 m for a 0.004 m hull distance (ProximityQuery::clearance_bound
+// now asks twice).
+TEST(IndependentCheckTest, EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
   const test_support::TempFolder dir("independent_check");
   ScenarioGenerator generator(dir);
   std::mt19937 rng(20260812);
