@@ -53,6 +53,7 @@ sanitize() {
   cmake --build build-sanitize -j "$(nproc)"
   ASAN_OPTIONS=detect_leaks=1:abort_on_error=0:strict_string_checks=1 \
   UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1:suppressions=$PWD/tests/sanitizer_suppressions.txt" \
+  LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" \
     ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)"
 }
 
