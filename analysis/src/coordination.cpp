@@ -170,24 +170,9 @@ class Resolver {
                                 oracle.ray_exit(dirs[i], limit, step)));
       }
     }
-    // Optimal: every 5 degrees, then refined twice around the best direction.
-    double best_d = std::numeric_limits<double>::infinity();
-    double best_a = 0.0;
-    auto try_angle = [&](double a) {
-      const Vec2 dir(std::cos(a), std::sin(a));
-      const auto d = oracle.ray_exit(dir, std::min(best_d, limit), step);
-      if (d && *d < best_d) {
-        best_d = *d;
-        best_a = a;
-      }
-    };
-    for (int i = 0; i < 72; ++i) try_angle(2.0 * M_PI * i / 72);
-    for (double span : {5.0, 0.5}) {
-      const double center = best_a;
-      for (int i = -10; i <= 10; ++i) try_angle(center + span * M_PI / 180.0 * i / 10.0);
-    }
-    out.push_back(translate("optimal_translation", Vec2(std::cos(best_a), std::sin(best_a)),
-                            std::isfinite(best_d) ? std::optional<double>(best_d) : std::nullopt));
+    const auto best = oracle.shortest_exit(limit, step);
+    out.push_back(translate("optimal_translation", best ? best->first : Vec2(1.0, 0.0),
+                            best ? std::optional<double>(best->second) : std::nullopt));
     return out;
   }
 

@@ -7,8 +7,11 @@
 #include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace collmap::analysis::internal {
@@ -91,6 +94,29 @@ class MotionOracle {
       d = next;
     }
     return std::nullopt;
+  }
+
+  // The shortest free translation in any xy direction: ray exits every 5 degrees, then refined
+  // twice around the best direction (5 then 0.5 degrees, 21 rays each). Returns the unit
+  // direction and the distance, or nullopt when no ray is free within max_distance.
+  std::optional<std::pair<Vec2, double>> shortest_exit(double max_distance, double step) {
+    double best_d = std::numeric_limits<double>::infinity();
+    double best_a = 0.0;
+    auto try_angle = [&](double a) {
+      const Vec2 dir(std::cos(a), std::sin(a));
+      const auto d = ray_exit(dir, std::min(best_d, max_distance), step);
+      if (d && *d < best_d) {
+        best_d = *d;
+        best_a = a;
+      }
+    };
+    for (int i = 0; i < 72; ++i) try_angle(2.0 * M_PI * i / 72);
+    for (double span : {5.0, 0.5}) {
+      const double center = best_a;
+      for (int i = -10; i <= 10; ++i) try_angle(center + span * M_PI / 180.0 * i / 10.0);
+    }
+    if (!std::isfinite(best_d)) return std::nullopt;
+    return std::make_pair(Vec2(std::cos(best_a), std::sin(best_a)), best_d);
   }
 
  private:

@@ -274,24 +274,9 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
                                ? t.exact_distance
                                : certified_along(c, directions[i], *t.exact_distance);
   }
-  // Optimal: every 5 degrees, then refined twice around the best direction.
-  double best_d = std::numeric_limits<double>::infinity();
-  double best_a = 0.0;
-  auto try_angle = [&](double a) {
-    const Vec2 dir(std::cos(a), std::sin(a));
-    const auto d = oracle.ray_exit(dir, std::min(best_d, options.max_translation), step);
-    if (d && *d < best_d) {
-      best_d = *d;
-      best_a = a;
-    }
-  };
-  for (int i = 0; i < 72; ++i) try_angle(2.0 * M_PI * i / 72);
-  for (double span : {5.0, 0.5}) {
-    const double center = best_a;
-    for (int i = -10; i <= 10; ++i) try_angle(center + span * M_PI / 180.0 * i / 10.0);
-  }
-  if (std::isfinite(best_d)) {
-    const Vec2 dir(std::cos(best_a), std::sin(best_a));
+  const auto best = oracle.shortest_exit(options.max_translation, step);
+  if (best) {
+    const auto [dir, best_d] = *best;
     out.optimal.found = true;
     out.optimal.vector = best_d * dir;
     out.optimal.distance = best_d;
