@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/pair_analysis.hpp>
 
+#include "convex_polygon_internal.hpp"
 #include "motion_oracle_internal.hpp"
 
 #include <collmap/analysis/coordination.hpp>
@@ -19,12 +20,93 @@ namespace collmap::analysis {
 
 namespace {
 
+using RoundedPolygon = DiscCollisionArea::RoundedPolygon;
+
+// A static obstacle as a disc robot sees it: an upright prism, its xy outline (a convex
+// counter-clockwise polygon, or one point with a radius for cylinders) and its height range.
+struct Prism {
+  RoundedPolygon outline;  // radius 0 for polygons: the disc's radius is added where used
+  double z0 = 0.0, z1 = 0.0;
+};
+
+// The obstacles as upright prisms, or nullopt when one is not one (turned out of the vertical,
+// or a sphere, capsule or mesh): then the translations fall back to queries.
+std::optional<std::vector<Prism>> upright_prisms(const std::vector<Obstacle>& obstacles) {
+  std::vector<Prism> out;
+  for (const Obstacle& o : obstacles) {
+    const Eigen::Matrix3d r = o.placement.linear();
+    if (std::abs(r(2, 2) - 1.0) > 1e-12 || std::abs(r(0, 2)) > 1e-12 || std::abs(r(1, 2)) > 1e-12) {
+      return std::nullopt;
+    }
+    const shapes::Bounds b = o.body.local_bounds();
+    const Vec3 t = o.placement.translation();
+    Prism p;
+    p.z0 = t.z() + b.min.z();
+    p.z1 = t.z() + b.max.z();
+    switch (o.body.type()) {
+      case ShapeSpec::Type::Box:
+      case ShapeSpec::Type::Polygon:
+        for (const Vec2& v : o.body.footprint_hull()) {
+          const Vec3 w = o.placement * Vec3(v.x(), v.y(), 0.0);
+          p.outline.vertices.emplace_back(w.x(), w.y());
+        }
+        break;
+      case ShapeSpec::Type::Disc:
+      case ShapeSpec::Type::Cylinder:
+        p.outline.vertices.emplace_back(t.x(), t.y());
+        p.outline.radius = b.max.x();
+        break;
+      default:
+        return std::nullopt;
+    }
+    out.push_back(std::move(p));
+  }
+  return out;
+}
+
+// Whether a disc standing at height z meets the prism's height range (touching counts).
+bool heights_meet(const Prism& p, double z, const shapes::Disc& disc) {
+  return p.z0 <= z + disc.height && z <= p.z1;
+}
+
+// The largest number of rounded polygons the closed form takes (obstacles x path segments);
+// beyond it the translations use queries.
+constexpr std::size_t kMaxPieces = 4096;
+
+// The obstacles' part of a disc's translation-plane collision area along a planar polyline path:
+// per obstacle whose heights meet and per path segment [a, b], hull(Q - a, Q - b) grown by the
+// radii. nullopt when the path is not planar or the pieces would be too many.
+std::optional<std::vector<RoundedPolygon>> obstacle_pieces(const std::vector<Prism>& prisms,
+                                                           const paths::Path& low_path,
+                                                           const shapes::Disc& disc) {
+  std::vector<RoundedPolygon> out;
+  if (prisms.empty()) return out;
+  const std::vector<Vec3> v = low_path.linear_vertices();
+  if (v.size() < 2) return std::nullopt;
+  for (const Vec3& p : v) {
+    if (std::abs(p.z() - v.front().z()) > 1e-12) return std::nullopt;
+  }
+  for (const Prism& q : prisms) {
+    if (!heights_meet(q, v.front().z(), disc)) continue;
+    for (std::size_t i = 1; i < v.size(); ++i) {
+      std::vector<Vec2> pts;
+      for (const Vec3* end : {&v[i - 1], &v[i]}) {
+        for (const Vec2& c : q.outline.vertices) pts.emplace_back(c.x() - end->x(), c.y() - end->y());
+      }
+      out.push_back({internal::convex_hull(std::move(pts)), q.outline.radius + disc.radius});
+      if (out.size() > kMaxPieces) return std::nullopt;
+    }
+  }
+  return out;
+}
+
 // The translation-plane collision area of a disc pair, with the high robot on high_timing, at
 // the grid's samples (substeps = 1). With substeps > 1 it is a superset of the continuous-time
 // area: centers every period / substeps, radius grown by how far the relative position can move
 // in half a substep; a translation outside it is collision-free at every time.
 DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const Timing& high_timing,
-                                      const TimeGrid& grid, int substeps = 1) {
+                                      const TimeGrid& grid, std::vector<RoundedPolygon> pieces,
+                                      int substeps = 1) {
   std::vector<Vec2> centers;
   const std::size_t n = (grid.size() - 1) * static_cast<std::size_t>(substeps) + 1;
   centers.reserve(n);
@@ -43,7 +125,8 @@ DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const
   // Between two centers the relative position moves at most (v_H + v_L) h.
   const double grow =
       substeps > 1 ? 0.5 * h * (high_timing.max_speed() + low.profile->max_speed()) : 0.0;
-  return DiscCollisionArea(std::move(centers), high.disc->radius + low.disc->radius + grow);
+  return DiscCollisionArea(std::move(centers), high.disc->radius + low.disc->radius + grow,
+                           std::move(pieces));
 }
 
 // ray_exit along each direction.
@@ -82,7 +165,15 @@ class PairContext {
         discs(high.disc && low.disc && low.path->linear_vertices().size() >= 2),
         high_speed(high.motion_timing()->max_speed() *
                    point_speed_per_length(*high.path, high.heading, high.body)),
-        low_kappa(point_speed_per_length(*low.path, low.heading, low.body)) {}
+        low_kappa(point_speed_per_length(*low.path, low.heading, low.body)) {
+    if (discs) {
+      prisms = upright_prisms(obstacles);
+      if (prisms) pieces = obstacle_pieces(*prisms, *low.path, *low.disc);
+    }
+  }
+
+  // The translations come from the disc closed form (discs, and obstacles it takes).
+  bool closed_form_translations() const { return discs && pieces.has_value(); }
 
   // Time-invariant intervals of a low path from the obstacles.
   IntervalSet obstacle_intervals(const paths::Path& low_path, RegionStats* stats) const {
@@ -112,11 +203,31 @@ class PairContext {
     const double dt = grid.period();
     const double tol = options.certificate_tolerance;
     if (discs && obstacles.empty()) return certify_discs(th, *h.disc, low, *l.disc, dt, tol);
+    const double t1 = std::max(th.timing()->arrival_time(), low.timing()->arrival_time());
+    const double lipschitz = high_speed + low.timing()->max_speed() * low_kappa;
+    if (discs && prisms) {
+      // Closed-form clearances: an upright prism's gap to a disc whose heights meet it is the xy
+      // gap of the outlines; one whose heights do not meet it is not in the way (translations
+      // keep the height).
+      std::vector<RoundedPolygon> near;
+      const double z = low.position(0.0).z();
+      bool planar = true;
+      for (const Vec3& p : low.path()->linear_vertices()) planar = planar && std::abs(p.z() - z) <= 1e-12;
+      for (const Prism& q : *prisms) {
+        if (!planar || heights_meet(q, z, *l.disc)) near.push_back({q.outline.vertices, q.outline.radius + l.disc->radius});
+      }
+      return certify_clearance(
+          [&](double t) {
+            const Vec3 pl = low.position(t);
+            double c = disc_clearance(th.position(t), *h.disc, pl, *l.disc);
+            for (const RoundedPolygon& q : near) c = std::min(c, DiscCollisionArea::gap(Vec2(pl.x(), pl.y()), q));
+            return c;
+          },
+          lipschitz, 0.0, t1, dt, tol, 2'000'000L, -1e300);
+    }
     shapes::ProximityQuery pair(h.body, l.body);
     std::vector<shapes::ProximityQuery> fixed;
     for (const Obstacle& o : obstacles) fixed.emplace_back(o.body, l.body);
-    const double t1 = std::max(th.timing()->arrival_time(), low.timing()->arrival_time());
-    const double lipschitz = high_speed + low.timing()->max_speed() * low_kappa;
     auto place = [](const paths::Trajectory& tr, double t) {
       const paths::Pose p = tr.pose(t);
       return shapes::placement(p.position, p.yaw);
@@ -145,6 +256,8 @@ class PairContext {
   const paths::Trajectory th, tl;
   const bool discs;
   const double high_speed, low_kappa;
+  std::optional<std::vector<Prism>> prisms;           // the obstacles, when all are upright prisms
+  std::optional<std::vector<RoundedPolygon>> pieces;  // their part of the disc collision area
 };
 
 // A distance along dir from `from` on that the certificate proves free: from + 0, 1, 2, 4 ...
@@ -156,6 +269,55 @@ std::optional<double> certified_along(const PairContext& c, const Vec2& dir, dou
     if (c.certify(c.moved(d * dir)).certified) return d;
   }
   return std::nullopt;
+}
+
+// The optimal translation from the disc closed form: the nearest point of the complement of the
+// area, certified in continuous time; certified_vector: its direction pushed out of the
+// continuous-time superset.
+OptimalTranslation closed_form_optimal(const PairContext& c, const DiscCollisionArea& area,
+                                       const DiscCollisionArea& continuous) {
+  OptimalTranslation out;
+  const Vec2 best = area.nearest_free();
+  if (best.norm() > c.options.max_translation) {
+    out.reason = no_translation_reason(c.options.max_translation);
+    return out;
+  }
+  out.found = true;
+  out.vector = best;
+  out.distance = best.norm();
+  out.certificate = c.certify(c.moved(best));
+  const Vec2 dir = best.norm() > 0.0 ? Vec2(best.normalized()) : Vec2(1.0, 0.0);
+  const auto safe = continuous.ray_exit(dir, c.options.max_translation);
+  if (safe && c.certify(c.moved(*safe * dir)).certified) out.certified_vector = *safe * dir;
+  return out;
+}
+
+// The optimal translation of any shapes: a scan of ray exits with queries at the samples.
+OptimalTranslation query_optimal(const PairContext& c, internal::MotionOracle& oracle) {
+  OptimalTranslation out;
+  const auto best = oracle.shortest_exit(c.options.max_translation, c.options.translation_step);
+  if (!best) {
+    out.reason = no_translation_reason(c.options.max_translation);
+    return out;
+  }
+  const auto [dir, best_d] = *best;
+  out.found = true;
+  out.vector = best_d * dir;
+  out.distance = best_d;
+  out.certificate = c.certify(c.moved(out.vector));
+  const auto safe = out.certificate->certified ? std::optional<double>(best_d)
+                                               : certified_along(c, dir, best_d);
+  if (safe) out.certified_vector = *safe * dir;
+  return out;
+}
+
+// The optimal translation when the pair does not collide: none needed.
+OptimalTranslation no_translation_needed(const Certificate& original) {
+  OptimalTranslation out;
+  out.found = true;
+  out.certificate = original;
+  if (original.certified) out.certified_vector = Vec2::Zero();
+  return out;
 }
 
 }  // namespace
@@ -194,9 +356,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
       t.certificate = out.certificate;
       if (out.certificate.certified) t.certified_distance = 0.0;
     }
-    out.optimal.found = true;
-    out.optimal.certificate = out.certificate;
-    if (out.certificate.certified) out.optimal.certified_vector = Vec2::Zero();
+    out.optimal = no_translation_needed(out.certificate);
     return out;
   }
 
@@ -224,12 +384,13 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
       c.h.timing ? paper_distances(*out.box, *c.h.timing, *l.profile)
                  : paper_distances(*out.box, *c.h.profile, *l.profile);
   for (std::size_t i = 0; i < 4; ++i) out.translations[i].paper_distance = paper[i];
-  if (c.discs && obstacles.empty()) {
-    // Exact, from the union of discs in the translation plane.
+  if (c.closed_form_translations()) {
+    // Exact, from the union of discs (and the obstacles' rounded polygons) in the translation
+    // plane.
     const Timing& high_timing = *c.h.motion_timing();
-    const DiscCollisionArea area = disc_collision_area(c.h, l, high_timing, grid);
+    const DiscCollisionArea area = disc_collision_area(c.h, l, high_timing, grid, *c.pieces);
     const DiscCollisionArea continuous =
-        disc_collision_area(c.h, l, high_timing, grid, options.certified_substeps);
+        disc_collision_area(c.h, l, high_timing, grid, *c.pieces, options.certified_substeps);
     const auto exact = exact_distances(area, directions, options.max_translation);
     for (std::size_t i = 0; i < 4; ++i) {
       TranslationAvoidance& t = out.translations[i];
@@ -242,19 +403,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
       const auto safe = continuous.ray_exit(directions[i], options.max_translation);
       if (safe && c.certify(c.moved(*safe * directions[i])).certified) t.certified_distance = safe;
     }
-    const Vec2 best = area.nearest_free();
-    if (best.norm() <= options.max_translation) {
-      out.optimal.found = true;
-      out.optimal.vector = best;
-      out.optimal.distance = best.norm();
-      out.optimal.certificate = c.certify(c.moved(best));
-      // Certified: the optimal direction, pushed out of the continuous-time area's superset.
-      const Vec2 dir = best.norm() > 0.0 ? Vec2(best.normalized()) : Vec2(1.0, 0.0);
-      const auto safe = continuous.ray_exit(dir, options.max_translation);
-      if (safe && c.certify(c.moved(*safe * dir)).certified) out.optimal.certified_vector = *safe * dir;
-    } else {
-      out.optimal.reason = no_translation_reason(options.max_translation);
-    }
+    out.optimal = closed_form_optimal(c, area, continuous);
     return out;
   }
 
@@ -274,20 +423,27 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
                                ? t.exact_distance
                                : certified_along(c, directions[i], *t.exact_distance);
   }
-  const auto best = oracle.shortest_exit(options.max_translation, step);
-  if (best) {
-    const auto [dir, best_d] = *best;
-    out.optimal.found = true;
-    out.optimal.vector = best_d * dir;
-    out.optimal.distance = best_d;
-    out.optimal.certificate = c.certify(c.moved(out.optimal.vector));
-    const auto safe = out.optimal.certificate->certified ? std::optional<double>(best_d)
-                                                          : certified_along(c, dir, best_d);
-    if (safe) out.optimal.certified_vector = *safe * dir;
-  } else {
-    out.optimal.reason = no_translation_reason(options.max_translation);
-  }
+  out.optimal = query_optimal(c, oracle);
   return out;
+}
+
+OptimalTranslation optimal_translation(const std::vector<Robot>& robots,
+                                       const std::vector<Obstacle>& obstacles, std::size_t high,
+                                       std::size_t low, const TimeGrid& grid,
+                                       const AnalysisOptions& options) {
+  const PairContext c(robots.at(high), robots.at(low), obstacles, grid, options);
+  if (c.closed_form_translations()) {
+    const Timing& high_timing = *c.h.motion_timing();
+    const DiscCollisionArea area = disc_collision_area(c.h, c.l, high_timing, grid, *c.pieces);
+    if (!area.contains(Vec2::Zero())) return no_translation_needed(c.certify(c.tl));
+    const DiscCollisionArea continuous =
+        disc_collision_area(c.h, c.l, high_timing, grid, *c.pieces, options.certified_substeps);
+    return closed_form_optimal(c, area, continuous);
+  }
+  const Surroundings around{{&c.h}, &obstacles, std::nullopt};
+  internal::MotionOracle oracle(c.l, around, grid, c.l.motion_timing());
+  if (!oracle.collides(Vec2::Zero())) return no_translation_needed(c.certify(c.tl));
+  return query_optimal(c, oracle);
 }
 
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options) {

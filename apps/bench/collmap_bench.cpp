@@ -10,6 +10,7 @@
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/analysis/plan.hpp>
 
+#include "compare_scenarios.hpp"
 #include "warehouse_generator.hpp"
 #include <collmap/core/scenario.hpp>
 
@@ -202,6 +203,33 @@ BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01)
     ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01)
     ->Name("areas/mir100_vs_jackal")->Unit(benchmark::kMillisecond);
+
+// The optimal translation alone (analysis::optimal_translation, with its certificates) on the
+// generated crossings of `collmap compare --generate N --seed 1 --family crossing`: disc pairs
+// with 0 to 2 static boxes. Time per scenario.
+void optimal_translation_crossing(benchmark::State& state) {
+  const auto scenarios = collmap::cli::generate_scenarios("crossing", 20, 1);
+  std::vector<std::vector<analysis::Robot>> robots;
+  std::vector<std::vector<analysis::Obstacle>> obstacles;
+  std::vector<TimeGrid> grids;
+  for (const auto& st : scenarios) {
+    robots.push_back(analysis::make_robots(st.scenario));
+    obstacles.push_back(analysis::make_obstacles(st.scenario));
+    grids.push_back(analysis::scenario_grid(st.scenario, robots.back()));
+  }
+  int certified = 0;
+  for (auto _ : state) {
+    certified = 0;
+    for (std::size_t i = 0; i < scenarios.size(); ++i) {
+      const auto o = analysis::optimal_translation(robots[i], obstacles[i], 0, 1, grids[i]);
+      certified += o.certified_vector ? 1 : 0;
+    }
+  }
+  state.counters["certified"] = certified;
+  state.SetItemsProcessed(static_cast<std::int64_t>(state.iterations() * scenarios.size()));
+}
+BENCHMARK(optimal_translation_crossing)->Name("optimal_translation/crossing20")
+    ->Unit(benchmark::kMillisecond);
 
 // Prioritized planning of a generated warehouse (collmap generate warehouse --robots N --seed 1,
 // policy delay): resolution of every robot and the final pairwise certificate, no files.

@@ -120,6 +120,133 @@ TEST(DiscCollisionAreaTest, NearestFreeOfTwoDiscsIsTheirCrossingWhenThatIsCloses
   EXPECT_FALSE(area.contains(p));
 }
 
+using RoundedPolygon = DiscCollisionArea::RoundedPolygon;
+
+// A rounded square: the square [-1, 1]^2 grown by 0.5, no discs.
+TEST(DiscCollisionAreaTest, RoundedSquareByHand) {
+  const RoundedPolygon square{{Vec2(-1, -1), Vec2(1, -1), Vec2(1, 1), Vec2(-1, 1)}, 0.5};
+  const DiscCollisionArea area({}, 0.1, {square});
+  EXPECT_TRUE(area.contains(Vec2(1.4, 0.0)));
+  EXPECT_TRUE(area.contains(Vec2(0.0, -1.5)));  // on the boundary: touching counts
+  EXPECT_FALSE(area.contains(Vec2(1.6, 0.0)));
+  EXPECT_TRUE(area.contains(Vec2(1.3, 1.3)));   // 0.424 m from the corner
+  EXPECT_FALSE(area.contains(Vec2(1.4, 1.4)));  // 0.566 m from the corner
+  const auto x = area.ray_exit(Vec2(1, 0), 10.0);
+  ASSERT_TRUE(x);
+  EXPECT_NEAR(*x, 1.5, 1e-6);
+  const auto diag = area.ray_exit(Vec2(1, 1).normalized(), 10.0);
+  ASSERT_TRUE(diag);
+  EXPECT_NEAR(*diag, std::sqrt(2.0) + 0.5, 1e-6);
+  EXPECT_FALSE(area.ray_exit(Vec2(1, 0), 1.4));
+  const Vec2 best = area.nearest_free();
+  EXPECT_NEAR(best.norm(), 1.5, 1e-6);
+  EXPECT_FALSE(area.contains(best));
+  EXPECT_NEAR(DiscCollisionArea::gap(Vec2(3.0, 0.0), square), 1.5, 1e-15);
+  EXPECT_NEAR(DiscCollisionArea::gap(Vec2(0.0, 0.0), square), -0.5, 1e-15);
+}
+
+// A segment grown by a radius (a stadium) and one point (a disc) with the union of discs: the
+// nearest free point is the crossing of the stadium's edge with a disc's circle, worked out here.
+TEST(DiscCollisionAreaTest, StadiumAndDiscCrossingByHand) {
+  // Stadium around the segment (-2, 0)-(2, 0) with radius 1: the band |y| <= 1 for |x| <= 2.
+  const RoundedPolygon stadium{{Vec2(-2, 0), Vec2(2, 0)}, 1.0};
+  // A disc of radius 1.2 at (0, 1) covers the band's top edge for |x| < sqrt(1.44 - 0) ... the
+  // nearest points of the union: the stadium's lower edge y = -1 at x = 0 (distance 1).
+  const DiscCollisionArea area({Vec2(0.0, 1.0)}, 1.2, {stadium});
+  const Vec2 best = area.nearest_free();
+  EXPECT_NEAR(best.x(), 0.0, 1e-6);
+  EXPECT_NEAR(best.y(), -1.0, 1e-6);
+  // A second stadium below pushes the answer to the crossing of the disc's circle with the
+  // upper stadium's top edge y = 1: x^2 + 0^2 = 1.44 -> (+-1.2, 1), distance sqrt(2.44).
+  const RoundedPolygon below{{Vec2(-3, -1.5), Vec2(3, -1.5)}, 1.0};
+  const DiscCollisionArea both({Vec2(0.0, 1.0)}, 1.2, {stadium, below});
+  const Vec2 b2 = both.nearest_free();
+  EXPECT_NEAR(b2.norm(), std::sqrt(2.44), 1e-6);
+  EXPECT_NEAR(std::abs(b2.x()), 1.2, 1e-6);
+  EXPECT_NEAR(b2.y(), 1.0, 1e-6);
+  EXPECT_FALSE(both.contains(b2));
+}
+
+TEST(DiscCollisionAreaTest, RejectsARoundedPolygonWithoutRadiusOrVertices) {
+  EXPECT_THROW(DiscCollisionArea({}, 0.1, {RoundedPolygon{{Vec2(0, 0)}, 0.0}}), InvalidInput);
+  EXPECT_THROW(DiscCollisionArea({}, 0.1, {RoundedPolygon{{}, 0.3}}), InvalidInput);
+}
+
+// Random unions of discs and rounded convex polygons against brute force: membership by direct
+// distances, ray exits by dense steps along the ray, the nearest free point by a polar search.
+TEST(DiscCollisionAreaTest, DiscsAndRoundedPolygonsMatchBruteForce) {
+  std::mt19937 rng(4242);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  auto polygon_distance = [](const Vec2& p, const std::vector<Vec2>& v) {
+    // Independent of the library: inside test by winding of a convex polygon, else the nearest
+    // edge point.
+    if (v.size() == 1) return (p - v[0]).norm();
+    double best = std::numeric_limits<double>::infinity();
+    bool inside = v.size() >= 3;
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const Vec2 a = v[i], b = v[(i + 1) % v.size()];
+      const Vec2 ab = b - a;
+      const double t = std::clamp((p - a).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+      best = std::min(best, (a + t * ab - p).norm());
+      if (ab.x() * (p - a).y() - ab.y() * (p - a).x() < 0.0) inside = false;
+    }
+    return inside ? 0.0 : best;
+  };
+  for (int trial = 0; trial < 12; ++trial) {
+    SCOPED_TRACE(trial);
+    std::vector<Vec2> centers;
+    const int nd = 3 + trial % 5;
+    for (int i = 0; i < nd; ++i) centers.emplace_back(0.8 * u(rng), 0.8 * u(rng));
+    const double r = 0.3 + 0.2 * (u(rng) + 1.0);
+    std::vector<RoundedPolygon> pieces;
+    for (int j = 0; j < 1 + trial % 3; ++j) {
+      const Vec2 c(1.2 * u(rng), 1.2 * u(rng));
+      const int nv = 1 + (trial + j) % 5;  // a point, a segment, triangles ... pentagons
+      std::vector<Vec2> v;
+      const double a0 = 3.0 * u(rng);
+      for (int k = 0; k < nv; ++k) {
+        const double a = a0 + 2.0 * test_support::kPi * k / nv;
+        const double rad = 0.3 + 0.3 * (u(rng) + 1.0);
+        v.push_back(c + rad * Vec2(std::cos(a), std::sin(a)));
+      }
+      pieces.push_back({v, 0.1 + 0.2 * (u(rng) + 1.0)});
+    }
+    const DiscCollisionArea area(centers, r, pieces);
+    auto inside = [&](const Vec2& p) {
+      for (const Vec2& c : centers) {
+        if ((c - p).norm() <= r) return true;
+      }
+      for (const RoundedPolygon& q : pieces) {
+        if (polygon_distance(p, q.vertices) <= q.radius) return true;
+      }
+      return false;
+    };
+    for (int i = 0; i < 2000; ++i) {
+      const Vec2 p(3.0 * u(rng), 3.0 * u(rng));
+      ASSERT_EQ(area.contains(p), inside(p)) << p.transpose();
+    }
+    for (int i = 0; i < 16; ++i) {
+      const double a = 2.0 * test_support::kPi * i / 16 + 0.1;
+      const Vec2 dir(std::cos(a), std::sin(a));
+      const auto exit = area.ray_exit(dir, 10.0);
+      ASSERT_TRUE(exit);
+      EXPECT_FALSE(inside(*exit * dir));
+      for (double d = 0.0; d < *exit - 1e-6; d += 1e-3) ASSERT_TRUE(inside(d * dir)) << d;
+    }
+    const Vec2 best = area.nearest_free();
+    EXPECT_FALSE(inside(best));
+    // Polar search: every ring closer than the answer by more than its spacing is covered.
+    const double h = 2e-3;
+    for (double rho = h; rho < best.norm() - 1e-6; rho += h) {
+      const int n = std::max(8, static_cast<int>(std::ceil(2.0 * test_support::kPi * rho / h)));
+      for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * test_support::kPi * i / n;
+        ASSERT_TRUE(inside(rho * Vec2(std::cos(a), std::sin(a)))) << rho << " " << a;
+      }
+    }
+  }
+}
+
 TEST(DiscCollisionAreaTest, RejectsARadiusThatIsNotPositive) {
   try {
     DiscCollisionArea({Vec2(0, 0)}, 0.0);

@@ -1,9 +1,11 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <collmap/analysis/pair_analysis.hpp>
 #include <limits>
+#include <random>
 #include <string>
 
 #include "support/disc_oracle.hpp"
@@ -125,6 +127,208 @@ TEST(PairAnalysisTest, OptimalTranslationMatchesAPolarSearchOnRandomScenarios) {
     expect_optimal_translation(sc, "scenario " + std::to_string(done));
   }
   EXPECT_EQ(done, 6);
+}
+
+// Static obstacles of a disc pair: boxes (any yaw) and upright cylinders, each checked here by
+// its own closed form (independent of the library's rounded polygons).
+struct TestObstacle {
+  bool box = true;
+  Vec2 center = Vec2::Zero();
+  double hx = 0.0, hy = 0.0, yaw = 0.0;  // box half sizes, yaw
+  double radius = 0.0;                   // cylinder
+};
+
+Vec2 to_box_frame(const TestObstacle& o, const Vec2& p) {
+  const Vec2 d = p - o.center;
+  const double c = std::cos(o.yaw), s = std::sin(o.yaw);
+  return Vec2(c * d.x() + s * d.y(), -s * d.x() + c * d.y());
+}
+
+// Distance from the segment [p, q] to the obstacle (0 when they meet).
+double segment_obstacle_distance(const Vec2& p, const Vec2& q, const TestObstacle& o) {
+  auto seg_point = [](const Vec2& a, const Vec2& b, const Vec2& x) {
+    const Vec2 ab = b - a;
+    const double len2 = ab.squaredNorm();
+    const double t = len2 > 0.0 ? std::clamp((x - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+    return (a + t * ab - x).norm();
+  };
+  if (!o.box) return std::max(0.0, seg_point(p, q, o.center) - o.radius);
+  const Vec2 a = to_box_frame(o, p), b = to_box_frame(o, q);
+  // Liang-Barsky: does the segment cross the rectangle?
+  double t0 = 0.0, t1 = 1.0;
+  const Vec2 d = b - a;
+  bool meets = true;
+  const double pk[4] = {-d.x(), d.x(), -d.y(), d.y()};
+  const double qk[4] = {a.x() + o.hx, o.hx - a.x(), a.y() + o.hy, o.hy - a.y()};
+  for (int k = 0; k < 4 && meets; ++k) {
+    if (pk[k] == 0.0) {
+      meets = qk[k] >= 0.0;
+    } else {
+      const double t = qk[k] / pk[k];
+      if (pk[k] < 0.0) t0 = std::max(t0, t);
+      else t1 = std::min(t1, t);
+      meets = t0 <= t1;
+    }
+  }
+  if (meets) return 0.0;
+  auto point_box = [&](const Vec2& x) {
+    return Vec2(std::max(0.0, std::abs(x.x()) - o.hx), std::max(0.0, std::abs(x.y()) - o.hy)).norm();
+  };
+  double best = std::min(point_box(a), point_box(b));
+  for (double sx : {-1.0, 1.0}) {
+    for (double sy : {-1.0, 1.0}) best = std::min(best, seg_point(a, b, Vec2(sx * o.hx, sy * o.hy)));
+  }
+  return best;
+}
+
+// The translated low path hits an obstacle (touching counts) or the pair overlaps at a sample.
+class ObstacleChecker {
+ public:
+  ObstacleChecker(const test_support::PairFixture& f, std::vector<TestObstacle> obstacles)
+      : pair_(f.high_positions, f.high_disc(), f.low_positions, f.low_disc()),
+        obstacles_(std::move(obstacles)),
+        r_(f.low_disc().radius) {
+    for (const Vec3& v : f.robots[1].path->linear_vertices()) path_.emplace_back(v.x(), v.y());
+  }
+  bool collides(const Vec2& delta) {
+    for (const TestObstacle& o : obstacles_) {
+      for (std::size_t i = 1; i < path_.size(); ++i) {
+        if (segment_obstacle_distance(path_[i - 1] + delta, path_[i] + delta, o) <= r_) return true;
+      }
+    }
+    return pair_.collides(delta);
+  }
+
+ private:
+  test_support::TranslationChecker pair_;
+  std::vector<TestObstacle> obstacles_;
+  std::vector<Vec2> path_;
+  double r_;
+};
+
+// The disc pair's translations with boxes and cylinders beside the low path: the closed form
+// (discs and rounded polygons) against a polar search and ray searches with the checks above;
+// the optimal translation computed alone equals the analysis's; the certified vector is free at
+// ten times the servo rate.
+TEST(PairAnalysisTest, TranslationsWithStaticObstaclesMatchBruteForce) {
+  std::mt19937 rng(9191);
+  test_support::PairOptions options;
+  options.servo_period = 0.02;
+  options.heights_probability = 0.0;
+  int done = 0, attempts = 0, moved_by_obstacles = 0;
+  while (done < 6 && attempts < 200) {
+    ++attempts;
+    Scenario sc = test_support::random_crossing_pair(rng, options);
+    const test_support::PairFixture bare = test_support::make_pair_fixture(sc);
+    if (!test_support::direct_collides(bare.high_positions, bare.high_disc(), bare.low_positions,
+                                       bare.low_disc())) {
+      continue;
+    }
+    const PairAnalysis free_space = analyze_scenario(sc).pairs.at(0);
+    ASSERT_TRUE(free_space.optimal.found);
+    // Obstacles near where the free-space optimum would move the low path.
+    const std::vector<Vec3> lv = bare.robots[1].path->linear_vertices();
+    const Vec2 mid(0.5 * (lv.front().x() + lv.back().x()), 0.5 * (lv.front().y() + lv.back().y()));
+    const Vec2 v0 = free_space.optimal.vector;
+    const Vec2 away = v0.norm() > 0.0 ? Vec2(v0.normalized()) : Vec2(1.0, 0.0);
+    std::vector<TestObstacle> obstacles;
+    const int count = 1 + static_cast<int>(rng() % 2);
+    for (int j = 0; j < count; ++j) {
+      TestObstacle o;
+      o.box = j == 0 || test_support::chance(rng, 0.5);
+      o.center = mid + (v0.norm() + test_support::uniform(rng, 0.6, 1.4)) * away +
+                 test_support::uniform(rng, -1.0, 1.0) * Vec2(-away.y(), away.x());
+      ObstacleSpec spec;
+      spec.name = "o" + std::to_string(j);
+      spec.position = Vec3(o.center.x(), o.center.y(), 0.0);
+      if (o.box) {
+        o.hx = test_support::uniform(rng, 0.1, 0.5);
+        o.hy = test_support::uniform(rng, 0.1, 0.5);
+        spec.yaw_deg = test_support::uniform(rng, -90.0, 90.0);
+        o.yaw = spec.yaw_deg * test_support::kPi / 180.0;
+        spec.shape.type = ShapeSpec::Type::Box;
+        spec.shape.size = Vec3(2.0 * o.hx, 2.0 * o.hy, 1.0);
+      } else {
+        o.radius = test_support::uniform(rng, 0.1, 0.4);
+        spec.shape.type = ShapeSpec::Type::Cylinder;
+        spec.shape.radius = o.radius;
+        spec.shape.height = 1.0;
+      }
+      obstacles.push_back(o);
+      sc.obstacles.push_back(spec);
+    }
+    ++done;
+    SCOPED_TRACE("scenario " + std::to_string(done));
+    const test_support::PairFixture f = test_support::make_pair_fixture(sc);
+    const std::vector<Obstacle> built = make_obstacles(sc);
+    const PairAnalysis p = analyze_scenario(sc).pairs.at(0);
+    ASSERT_TRUE(p.collides);
+    ObstacleChecker check(f, obstacles);
+    ASSERT_TRUE(p.optimal.found) << p.optimal.reason;
+    EXPECT_FALSE(check.collides(p.optimal.vector));
+    if (p.optimal.distance > free_space.optimal.distance + 1e-3) ++moved_by_obstacles;
+    // No free translation of a polar search is shorter by more than its ring spacing.
+    const double h = 3e-3;
+    for (double rho = h; rho < p.optimal.distance - 1e-6; rho += h) {
+      const int n = std::max(8, static_cast<int>(std::ceil(2.0 * test_support::kPi * rho / h)));
+      for (int i = 0; i < n; ++i) {
+        const double a = 2.0 * test_support::kPi * i / n;
+        ASSERT_TRUE(check.collides(rho * Vec2(std::cos(a), std::sin(a)))) << rho << " " << a;
+      }
+    }
+    // The four cases: the first free step of 1 mm along each direction.
+    for (const TranslationAvoidance& t : p.translations) {
+      ASSERT_TRUE(t.exact_distance) << t.reason;
+      EXPECT_FALSE(check.collides(*t.exact_distance * t.direction));
+      double d = 0.0;
+      while (d < 10.0 && check.collides(d * t.direction)) d += 1e-3;
+      EXPECT_LE(*t.exact_distance, d + 1e-6);
+      EXPECT_GE(*t.exact_distance, d - 1e-3 - 1e-6);
+    }
+    // Alone: the same result.
+    const OptimalTranslation alone = optimal_translation(f.robots, built, 0, 1, f.grid);
+    EXPECT_EQ(alone.found, p.optimal.found);
+    EXPECT_LE((alone.vector - p.optimal.vector).norm(), 1e-12);
+    ASSERT_TRUE(alone.certificate && p.optimal.certificate);
+    EXPECT_EQ(alone.certificate->certified, p.optimal.certificate->certified);
+    EXPECT_EQ(alone.certified_vector.has_value(), p.optimal.certified_vector.has_value());
+    // The certified vector: free at ten times the servo rate, pair and obstacles.
+    ASSERT_TRUE(p.optimal.certified_vector);
+    const Vec2 cv = *p.optimal.certified_vector;
+    const double end = std::max(f.high.timing()->arrival_time(), f.low.timing()->arrival_time());
+    const double rsum = f.high_disc().radius + f.low_disc().radius;
+    for (double t = 0.0; t <= end; t += f.dt() / 10.0) {
+      const Vec3 ph = f.high.position(t), pl = f.low.position(t);
+      const Vec2 l(pl.x() + cv.x(), pl.y() + cv.y());
+      ASSERT_GT((Vec2(ph.x(), ph.y()) - l).norm(), rsum) << t;
+      for (const TestObstacle& o : obstacles) {
+        ASSERT_GT(segment_obstacle_distance(l, l, o), f.low_disc().radius) << t;
+      }
+    }
+  }
+  EXPECT_EQ(done, 6);
+  EXPECT_GE(moved_by_obstacles, 2);  // the obstacles change the answer: the test sees them
+}
+
+// The optimal translation alone equals the analysis's also for shapes other than discs (the ray
+// scan with queries).
+TEST(PairAnalysisTest, OptimalTranslationAloneEqualsTheAnalysisForBoxes) {
+  Scenario sc = make_scenario({line_robot("h", 0.3, {0.0, -2.0}, {0.0, 2.0}, 1.0, 0.5),
+                               line_robot("l", 0.3, {-2.0, 0.0}, {2.0, 0.0}, 1.0, 0.5)},
+                              0.02);
+  for (RobotSpec& r : sc.robots) {
+    r.shape.type = ShapeSpec::Type::Box;
+    r.shape.size = Vec3(0.5, 0.4, 1.0);
+  }
+  const std::vector<Robot> robots = make_robots(sc);
+  const TimeGrid grid = scenario_grid(sc, robots);
+  const PairAnalysis p = analyze_pair(robots, {}, 0, 1, grid);
+  ASSERT_TRUE(p.collides);
+  ASSERT_TRUE(p.optimal.found);
+  const OptimalTranslation alone = optimal_translation(robots, {}, 0, 1, grid);
+  EXPECT_TRUE(alone.found);
+  EXPECT_LE((alone.vector - p.optimal.vector).norm(), 1e-12);
+  EXPECT_GT(alone.distance, 0.1);
 }
 
 TEST(PairAnalysisTest, DelayAndSpeedReductionOfThePaperScenario) {

@@ -4,6 +4,7 @@
 #include <collmap/core/types.hpp>
 
 #include <optional>
+#include <utility>
 #include <vector>
 
 namespace collmap::analysis {
@@ -12,10 +13,27 @@ namespace collmap::analysis {
 /// robot's path translated by delta collides }, which for discs is exactly the union over
 /// samples of the discs of radius r_high + r_low around c_k = p_high(t_k) - p_low(t_k) (xy),
 /// over the samples whose height ranges meet.
+///
+/// Static obstacles join it as rounded convex polygons: a disc of radius r on a path segment
+/// [a, b] touches an upright convex prism Q (heights meeting) for some point of the segment
+/// exactly when its translation lies in hull((Q - a) u (Q - b)) (+) disc(r), the Minkowski sum
+/// of Q with the reflected segment and the disc — the same continuous-in-s test the region's
+/// obstacle intervals make.
 class DiscCollisionArea {
  public:
-  /// centers: the c_k (m); radius: r_high + r_low (m, > 0).
-  DiscCollisionArea(std::vector<Vec2> centers, double radius);
+  /// A convex polygon (counter-clockwise vertices; one vertex is a point, two a segment) grown by
+  /// a radius: { p : distance(p, polygon) <= radius }.
+  struct RoundedPolygon {
+    std::vector<Vec2> vertices;  //!< m, counter-clockwise, convex
+    double radius = 0.0;         //!< m, > 0
+  };
+
+  /// centers: the c_k (m); radius: r_high + r_low (m, > 0); pieces: further parts of A (each
+  /// radius > 0, at least one vertex).
+  DiscCollisionArea(std::vector<Vec2> centers, double radius, std::vector<RoundedPolygon> pieces = {});
+
+  /// Signed gap from p to a rounded polygon (m): distance to the polygon minus its radius.
+  static double gap(const Vec2& p, const RoundedPolygon& piece);
 
   /// True when the low path translated by delta collides (touching counts).
   bool contains(const Vec2& delta) const;
@@ -30,6 +48,8 @@ class DiscCollisionArea {
   const std::vector<Vec2>& centers() const { return centers_; }
   /// Disc radius, m.
   double radius() const { return radius_; }
+  /// The rounded polygons, m.
+  const std::vector<RoundedPolygon>& pieces() const { return pieces_; }
 
  private:
   bool strictly_inside_any(const Vec2& p, double slack) const;
@@ -38,6 +58,8 @@ class DiscCollisionArea {
 
   std::vector<Vec2> centers_;
   double radius_;
+  std::vector<RoundedPolygon> pieces_;
+  std::vector<std::pair<Vec2, double>> piece_bounds_;  // a circle around each piece
   double cell_;
   Vec2 origin_;
   long nx_ = 0, ny_ = 0;

@@ -120,6 +120,16 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
                           std::size_t high, std::size_t low, const TimeGrid& grid,
                           const AnalysisOptions& options = {});
 
+/// The optimal translation of the pair (high, low) alone, computed as analyze_pair computes it
+/// (same area or ray scan, same certificates), without the region, delays, speed reduction and
+/// the four cases: for callers that need only it and for timing it on its own (collmap compare).
+/// Whether the pair collides is read from the translation-plane area (discs) or the sample
+/// queries (other shapes) instead of the region; the two agree but for touching contacts.
+OptimalTranslation optimal_translation(const std::vector<Robot>& robots,
+                                       const std::vector<Obstacle>& obstacles, std::size_t high,
+                                       std::size_t low, const TimeGrid& grid,
+                                       const AnalysisOptions& options = {});
+
 /// Summary of one robot of a scenario.
 struct RobotSummary {
   std::string name;        //!< name
