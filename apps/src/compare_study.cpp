@@ -112,6 +112,11 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   if (md.delay) delayed = std::make_shared<VelocityProfile>(low.profile->delayed(*md.delay));
   (void)analysis::reduce_speed(region, *low.profile, delayed.get());
   const double t_speed = seconds_since(t0);
+  // The optimal translation timed on its own (the same computation as in the pair analysis).
+  t0 = Clock::now();
+  const analysis::OptimalTranslation optimal =
+      analysis::optimal_translation(robots, obstacles, 0, 1, grid, aopt);
+  const double t_optimal = seconds_since(t0);
 
   const double length = low.path->length();
   const double original_arrival = low.profile->arrival_time();
@@ -197,20 +202,35 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   }
   {
     MethodResult r = row("optimal_translation");
-    r.success = pa.optimal.found;
-    r.certified = r.success && pa.optimal.certificate && pa.optimal.certificate->certified;
-    r.compute_time = t_pair;
+    r.success = optimal.found;
+    r.certified = r.success && optimal.certificate && optimal.certificate->certified;
+    r.compute_time = t_optimal;
     if (r.success) {
       r.arrival_time = original_arrival;
       r.path_length = length;
-      r.max_deviation = pa.optimal.distance;
+      r.max_deviation = optimal.distance;
+    }
+    rows.push_back(r);
+  }
+  {  // The optimal direction pushed out until free in continuous time (the same computation).
+    MethodResult r = row("optimal_translation_certified");
+    r.success = optimal.certified_vector.has_value();
+    r.certified = r.success;
+    r.compute_time = t_optimal;
+    if (r.success) {
+      r.arrival_time = original_arrival;
+      r.path_length = length;
+      r.max_deviation = optimal.certified_vector->norm();
     }
     rows.push_back(r);
   }
 
+  // The planners aim at collmap's best certified arrival.
   std::optional<double> best;
   for (const MethodResult& r : rows) {
-    if (r.success && r.arrival_time && (!best || *r.arrival_time < *best)) best = r.arrival_time;
+    if (r.success && r.certified && r.arrival_time && (!best || *r.arrival_time < *best)) {
+      best = r.arrival_time;
+    }
   }
   const std::vector<Vec2> original = xy_polyline(*low.path);
   for (const std::string& planner : options.planners) {
@@ -397,7 +417,8 @@ struct ScenarioBest {
 std::map<std::string, ScenarioBest> bests(const std::vector<MethodResult>& rows) {
   std::map<std::string, ScenarioBest> out;
   for (const MethodResult& r : rows) {
-    if (!r.success || !r.arrival_time) continue;
+    // Like with like: only results certified free in continuous time count, on both sides.
+    if (!r.success || !r.certified || !r.arrival_time) continue;
     ScenarioBest& b = out[r.scenario];
     if (r.family == "collmap") {
       // Earliest arrival; among equal arrivals the fastest method.
@@ -443,9 +464,9 @@ std::string compare_summary(const std::vector<MethodResult>& rows) {
     if (b.collmap_arrival && b.ompl_arrival) quality.push_back(*b.ompl_arrival / *b.collmap_arrival);
     if (b.collmap_time) collmap_times.push_back(*b.collmap_time);
   }
-  os << "quality: median of OMPL's best arrival / collmap's best arrival = " << median(quality)
+  os << "quality: median of OMPL's best certified arrival / collmap's best certified arrival = " << median(quality)
      << " (" << quality.size() << " scenarios where both succeed)\n";
-  os << "collmap: median compute time of its best method = " << median(collmap_times) << " s\n";
+  os << "collmap: median compute time of its best certified method = " << median(collmap_times) << " s\n";
   std::vector<double> all_ratios;
   for (const std::string& m : method_order(rows)) {
     std::vector<double> ratios, firsts;

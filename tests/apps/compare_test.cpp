@@ -12,7 +12,9 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -96,7 +98,7 @@ TEST(CompareStudyTest, EveryOmplSuccessIsCertifiedAndRowsAreComplete) {
   options.planners = {"RRTConnect", "KPIECE1"};
   options.time_limit = 0.3;
   const std::vector<MethodResult> rows = run_study(scenarios, {0, 1, 2}, options);
-  ASSERT_EQ(rows.size(), 3u * (12u + 2u));
+  ASSERT_EQ(rows.size(), 3u * (13u + 2u));
   int ompl_successes = 0;
   for (const MethodResult& r : rows) {
     if (r.family == "ompl") {
@@ -114,6 +116,22 @@ TEST(CompareStudyTest, EveryOmplSuccessIsCertifiedAndRowsAreComplete) {
     }
   }
   EXPECT_GT(ompl_successes, 0);
+  // The certified optimal translation: never shorter than the exact one, always certified.
+  std::map<std::string, const MethodResult*> exact;
+  for (const MethodResult& r : rows) {
+    if (r.method == "optimal_translation") exact[r.scenario] = &r;
+  }
+  int certified_rows = 0;
+  for (const MethodResult& r : rows) {
+    if (r.method != "optimal_translation_certified" || !r.success) continue;
+    ++certified_rows;
+    EXPECT_TRUE(r.certified);
+    const MethodResult* e = exact.at(r.scenario);
+    ASSERT_TRUE(e->success);
+    EXPECT_GE(*r.max_deviation, *e->max_deviation - 1e-12) << r.scenario;
+    EXPECT_LE(*r.max_deviation, *e->max_deviation + 0.05) << r.scenario;
+  }
+  EXPECT_EQ(certified_rows, 3);
 }
 
 TEST(CompareCliTest, WritesCsvLogFiguresAndScenarioFiles) {
@@ -123,7 +141,7 @@ TEST(CompareCliTest, WritesCsvLogFiguresAndScenarioFiles) {
                                 dir.path().string()});
   ASSERT_EQ(r.code, 0) << r.err;
   const std::vector<std::string> lines = lines_of(read_text_file(dir.file("results.csv")));
-  ASSERT_EQ(lines.size(), 1u + 2u * 14u);
+  ASSERT_EQ(lines.size(), 1u + 2u * 15u);
   EXPECT_EQ(lines[0],
             "scenario,method,family,success,certified,compute_time_s,arrival_time_s,"
             "path_length_m,max_deviation_m,time_to_match_s");
@@ -139,7 +157,7 @@ TEST(CompareCliTest, WritesCsvLogFiguresAndScenarioFiles) {
   read_scenario(dir.file("scenarios/head-on_001.yaml"));
   EXPECT_NE(read_text_file(dir.file("compute_time.svg")).find("<svg"), std::string::npos);
   EXPECT_NE(read_text_file(dir.file("arrival_time.svg")).find("RRTConnect"), std::string::npos);
-  EXPECT_NE(r.out.find("quality: median of OMPL's best arrival"), std::string::npos);
+  EXPECT_NE(r.out.find("quality: median of OMPL's best certified arrival"), std::string::npos);
   EXPECT_TRUE(r.err.empty()) << r.err;  // no progress bar: stderr is not a terminal here
 
   // OMPL's own tool turns the log into a Planner Arena database with every method and run.
@@ -164,9 +182,9 @@ TEST(CompareCliTest, WritesCsvLogFiguresAndScenarioFiles) {
             "collmap_translation_1_paper,collmap_translation_1_exact,collmap_translation_2_paper,"
             "collmap_translation_2_exact,collmap_translation_3_paper,collmap_translation_3_exact,"
             "collmap_translation_4_paper,collmap_translation_4_exact,collmap_optimal_translation,"
-            "RRTConnect,RRT");
-  EXPECT_EQ(q[1], "28");
-  EXPECT_EQ(q[2], "28");
+            "collmap_optimal_translation_certified,RRTConnect,RRT");
+  EXPECT_EQ(q[1], "30");
+  EXPECT_EQ(q[2], "30");
 }
 
 TEST(CompareCliTest, ShardsConcatenateJobsAndSeedDoNotChangeCollmapRows) {
@@ -184,7 +202,7 @@ TEST(CompareCliTest, ShardsConcatenateJobsAndSeedDoNotChangeCollmapRows) {
   const std::string s2 = run("s2", {"--shard", "2/2"});
   const std::string jobs = run("jobs", {"--jobs", "2"});
   const std::string again = run("again", {});
-  EXPECT_EQ(lines_of(whole).size(), 1u + 5u * 12u);
+  EXPECT_EQ(lines_of(whole).size(), 1u + 5u * 13u);
   EXPECT_EQ(lines_of(s1)[0], results_csv_header());
   EXPECT_NE(lines_of(s2)[0], results_csv_header());  // header only in shard 1
   EXPECT_EQ(collmap_rows(s1 + s2), collmap_rows(whole));
