@@ -284,7 +284,7 @@ Vec2 DiscCollisionArea::nearest_free() const {
   // An upper bound from exits along many rays: only circles within bound + r of the origin can
   // carry the answer.
   double bound = std::numeric_limits<double>::infinity();
-  constexpr int kRays = 64;
+  constexpr int kRays = 24;
   for (int i = 0; i < kRays; ++i) {
     const double a = 2.0 * M_PI * i / kRays;
     if (const auto d = ray_exit(Vec2(std::cos(a), std::sin(a)), bound)) bound = std::min(bound, *d);
@@ -292,7 +292,7 @@ Vec2 DiscCollisionArea::nearest_free() const {
   const double reach = bound + r;
   std::vector<std::size_t> relevant;
   for (std::size_t i = 0; i < centers_.size(); ++i) {
-    if (centers_[i].norm() <= reach) relevant.push_back(i);
+    if (centers_[i].squaredNorm() <= reach * reach) relevant.push_back(i);
   }
   // The centers are in time order and neighbours in time overlap heavily: most candidates lie
   // strictly inside the circle of a center next to theirs in time. Dropping those here (the test
@@ -319,7 +319,7 @@ Vec2 DiscCollisionArea::nearest_free() const {
   }
   for (std::size_t i : relevant) {
     for_each_near(centers_[i], 2.0 * r, [&](std::size_t j) {
-      if (j <= i || centers_[j].norm() > reach) return false;
+      if (j <= i || centers_[j].squaredNorm() > reach * reach) return false;
       const Vec2 d = centers_[j] - centers_[i];
       const double dist2 = d.squaredNorm();
       if (dist2 > 4.0 * r * r || dist2 == 0.0) return false;

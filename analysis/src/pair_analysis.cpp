@@ -209,18 +209,34 @@ class PairContext {
       // Closed-form clearances: an upright prism's gap to a disc whose heights meet it is the xy
       // gap of the outlines; one whose heights do not meet it is not in the way (translations
       // keep the height).
-      std::vector<RoundedPolygon> near;
+      struct Near {
+        RoundedPolygon outline;  // grown by the low disc's radius
+        Vec2 center;             // of a circle around the outline's vertices
+        double reach;            // its radius plus the outline's
+      };
+      std::vector<Near> near;
       const double z = low.position(0.0).z();
       bool planar = true;
       for (const Vec3& p : low.path()->linear_vertices()) planar = planar && std::abs(p.z() - z) <= 1e-12;
       for (const Prism& q : *prisms) {
-        if (!planar || heights_meet(q, z, *l.disc)) near.push_back({q.outline.vertices, q.outline.radius + l.disc->radius});
+        if (planar && !heights_meet(q, z, *l.disc)) continue;
+        Near n{{q.outline.vertices, q.outline.radius + l.disc->radius}, Vec2::Zero(), 0.0};
+        for (const Vec2& v : q.outline.vertices) n.center += v;
+        n.center /= static_cast<double>(q.outline.vertices.size());
+        for (const Vec2& v : q.outline.vertices) n.reach = std::max(n.reach, (v - n.center).norm());
+        n.reach += n.outline.radius;
+        near.push_back(std::move(n));
       }
       return certify_clearance(
           [&](double t) {
             const Vec3 pl = low.position(t);
+            const Vec2 xy(pl.x(), pl.y());
             double c = disc_clearance(th.position(t), *h.disc, pl, *l.disc);
-            for (const RoundedPolygon& q : near) c = std::min(c, DiscCollisionArea::gap(Vec2(pl.x(), pl.y()), q));
+            for (const Near& q : near) {
+              // The gap is at least the distance to the bounding circle: skip the far ones.
+              if ((xy - q.center).norm() - q.reach >= c) continue;
+              c = std::min(c, DiscCollisionArea::gap(xy, q.outline));
+            }
             return c;
           },
           lipschitz, 0.0, t1, dt, tol, 2'000'000L, -1e300);
