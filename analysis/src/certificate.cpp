@@ -102,8 +102,10 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
 
 double disc_clearance(const Vec3& p_high, const shapes::Disc& high, const Vec3& p_low,
                       const shapes::Disc& low) {
-  const double xy = std::hypot(p_high.x() - p_low.x(), p_high.y() - p_low.y()) -
-                    (high.radius + low.radius);
+  // sqrt of the sum of squares, not std::hypot: positions are metres (no overflow to guard),
+  // and hypot was an eighth of an optimal translation's time.
+  const double dx = p_high.x() - p_low.x(), dy = p_high.y() - p_low.y();
+  const double xy = std::sqrt(dx * dx + dy * dy) - (high.radius + low.radius);
   const double z = std::max(p_low.z() - (p_high.z() + high.height),
                             p_high.z() - (p_low.z() + low.height));
   return std::max(xy, z);

@@ -323,9 +323,17 @@ Vec2 DiscCollisionArea::nearest_free() const {
       const Vec2 d = centers_[j] - centers_[i];
       const double dist2 = d.squaredNorm();
       if (dist2 > 4.0 * r * r || dist2 == 0.0) return false;
-      const double dist = std::sqrt(dist2);
       const double h = std::sqrt(std::max(0.0, r * r - 0.25 * dist2));
       const Vec2 mid = centers_[i] + 0.5 * d;
+      // Both crossings lie h from mid: a center between i and j in time that close to mid holds
+      // them strictly inside its disc (the common case along a dense chain), so they are not on
+      // the boundary.
+      if (j > i + 1) {
+        const Vec2& between = centers_[(i + j) / 2];
+        const double gap = r - 1e-9 - h;
+        if (gap > 0.0 && (between - mid).squaredNorm() < gap * gap) return false;
+      }
+      const double dist = std::sqrt(dist2);
       const Vec2 perp(-d.y() / dist, d.x() / dist);
       for (double sgn : {-1.0, 1.0}) {
         const Vec2 p = mid + sgn * h * perp;

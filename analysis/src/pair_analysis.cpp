@@ -106,27 +106,52 @@ std::optional<std::vector<RoundedPolygon>> obstacle_pieces(const std::vector<Pri
 // in half a substep; a translation outside it is collision-free at every time.
 DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const Timing& high_timing,
                                       const TimeGrid& grid, std::vector<RoundedPolygon> pieces,
-                                      int substeps = 1) {
+                                      int substeps = 1, const Vec2* near_line = nullptr) {
   std::vector<Vec2> centers;
-  const std::size_t n = (grid.size() - 1) * static_cast<std::size_t>(substeps) + 1;
-  centers.reserve(n);
   const double h = grid.period() / substeps;
   const paths::Trajectory th(high.path, std::shared_ptr<const Timing>(&high_timing, [](const Timing*) {}),
                              high.heading);
   const paths::Trajectory tl = low.trajectory();
-  for (std::size_t k = 0; k < n; ++k) {
-    const double t = static_cast<double>(k) * h;
+  // Between two centers the relative position moves at most (v_H + v_L) h.
+  const double speed = high_timing.max_speed() + low.profile->max_speed();
+  const double grow = substeps > 1 ? 0.5 * h * speed : 0.0;
+  const double radius = high.disc->radius + low.disc->radius + grow;
+  auto center_at = [&](double t, bool any_height) -> std::optional<Vec2> {
     const Vec3 ph = th.position(t);
     const Vec3 pl = tl.position(t);
     const bool heights_meet =
         ph.z() - low.disc->height <= pl.z() && pl.z() <= ph.z() + high.disc->height;
-    if (heights_meet || substeps > 1) centers.emplace_back(ph.x() - pl.x(), ph.y() - pl.y());
+    if (!heights_meet && !any_height) return std::nullopt;
+    return Vec2(ph.x() - pl.x(), ph.y() - pl.y());
+  };
+  if (near_line != nullptr && substeps > 1) {
+    // Only the discs that can meet the line through the origin along *near_line (all a ray exit
+    // along it sees): the sub-samples of a period lie within half a period's relative motion of
+    // one of its ends.
+    std::vector<Vec2> coarse;
+    coarse.reserve(grid.size());
+    for (std::size_t k = 0; k < grid.size(); ++k) coarse.push_back(*center_at(grid.time(k), true));
+    const double keep = radius + 0.5 * grid.period() * speed;
+    auto near = [&](const Vec2& c) {
+      return std::abs(near_line->x() * c.y() - near_line->y() * c.x()) <= keep;
+    };
+    for (std::size_t k = 0; k + 1 < coarse.size(); ++k) {
+      if (!near(coarse[k]) && !near(coarse[k + 1])) continue;
+      centers.push_back(coarse[k]);
+      for (int m = 1; m < substeps; ++m) {
+        centers.push_back(*center_at(static_cast<double>(k * static_cast<std::size_t>(substeps) + static_cast<std::size_t>(m)) * h, true));
+      }
+      centers.push_back(coarse[k + 1]);
+    }
+    if (coarse.size() == 1 && near(coarse[0])) centers.push_back(coarse[0]);
+    return DiscCollisionArea(std::move(centers), radius, std::move(pieces));
   }
-  // Between two centers the relative position moves at most (v_H + v_L) h.
-  const double grow =
-      substeps > 1 ? 0.5 * h * (high_timing.max_speed() + low.profile->max_speed()) : 0.0;
-  return DiscCollisionArea(std::move(centers), high.disc->radius + low.disc->radius + grow,
-                           std::move(pieces));
+  const std::size_t n = (grid.size() - 1) * static_cast<std::size_t>(substeps) + 1;
+  centers.reserve(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    if (const auto c = center_at(static_cast<double>(k) * h, substeps > 1)) centers.push_back(*c);
+  }
+  return DiscCollisionArea(std::move(centers), radius, std::move(pieces));
 }
 
 // ray_exit along each direction.
@@ -290,8 +315,9 @@ std::optional<double> certified_along(const PairContext& c, const Vec2& dir, dou
 // The optimal translation from the disc closed form: the nearest point of the complement of the
 // area, certified in continuous time; certified_vector: its direction pushed out of the
 // continuous-time superset.
+template <class ContinuousExit>
 OptimalTranslation closed_form_optimal(const PairContext& c, const DiscCollisionArea& area,
-                                       const DiscCollisionArea& continuous) {
+                                       ContinuousExit&& continuous_exit) {
   OptimalTranslation out;
   const Vec2 best = area.nearest_free();
   if (best.norm() > c.options.max_translation) {
@@ -303,7 +329,7 @@ OptimalTranslation closed_form_optimal(const PairContext& c, const DiscCollision
   out.distance = best.norm();
   out.certificate = c.certify(c.moved(best));
   const Vec2 dir = best.norm() > 0.0 ? Vec2(best.normalized()) : Vec2(1.0, 0.0);
-  const auto safe = continuous.ray_exit(dir, c.options.max_translation);
+  const std::optional<double> safe = continuous_exit(dir);
   if (safe && c.certify(c.moved(*safe * dir)).certified) out.certified_vector = *safe * dir;
   return out;
 }
@@ -419,7 +445,9 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
       const auto safe = continuous.ray_exit(directions[i], options.max_translation);
       if (safe && c.certify(c.moved(*safe * directions[i])).certified) t.certified_distance = safe;
     }
-    out.optimal = closed_form_optimal(c, area, continuous);
+    out.optimal = closed_form_optimal(c, area, [&](const Vec2& dir) {
+      return continuous.ray_exit(dir, options.max_translation);
+    });
     return out;
   }
 
@@ -452,9 +480,12 @@ OptimalTranslation optimal_translation(const std::vector<Robot>& robots,
     const Timing& high_timing = *c.h.motion_timing();
     const DiscCollisionArea area = disc_collision_area(c.h, c.l, high_timing, grid, *c.pieces);
     if (!area.contains(Vec2::Zero())) return no_translation_needed(c.certify(c.tl));
-    const DiscCollisionArea continuous =
-        disc_collision_area(c.h, c.l, high_timing, grid, *c.pieces, options.certified_substeps);
-    return closed_form_optimal(c, area, continuous);
+    // The continuous-time superset only near the one line its ray exit needs.
+    return closed_form_optimal(c, area, [&](const Vec2& dir) {
+      return disc_collision_area(c.h, c.l, high_timing, grid, *c.pieces,
+                                 options.certified_substeps, &dir)
+          .ray_exit(dir, options.max_translation);
+    });
   }
   const Surroundings around{{&c.h}, &obstacles, std::nullopt};
   internal::MotionOracle oracle(c.l, around, grid, c.l.motion_timing());

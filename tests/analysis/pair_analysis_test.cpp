@@ -291,7 +291,10 @@ TEST(PairAnalysisTest, TranslationsWithStaticObstaclesMatchBruteForce) {
     EXPECT_LE((alone.vector - p.optimal.vector).norm(), 1e-12);
     ASSERT_TRUE(alone.certificate && p.optimal.certificate);
     EXPECT_EQ(alone.certificate->certified, p.optimal.certificate->certified);
-    EXPECT_EQ(alone.certified_vector.has_value(), p.optimal.certified_vector.has_value());
+    ASSERT_EQ(alone.certified_vector.has_value(), p.optimal.certified_vector.has_value());
+    if (alone.certified_vector) {
+      EXPECT_LE((*alone.certified_vector - *p.optimal.certified_vector).norm(), 1e-12);
+    }
     // The certified vector: free at ten times the servo rate, pair and obstacles.
     ASSERT_TRUE(p.optimal.certified_vector);
     const Vec2 cv = *p.optimal.certified_vector;
