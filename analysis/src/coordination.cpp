@@ -132,9 +132,7 @@ class Resolver {
                            " m");
     }
     // Sample-exact exit; pushed on by 1, 2, 4 ... 32 mm until certified.
-    for (int i = 0; i <= 6; ++i) {
-      const double dist = *d + (i == 0 ? 0.0 : 1e-3 * std::pow(2.0, i - 1));
-      if (dist > limits_.max_translation) break;
+    for (const double dist : internal::certification_pushes(*d, limits_.max_translation)) {
       const Vec2 delta = dist * dir;
       paths::PathPtr moved = paths::translate(low_.path, Vec3(delta.x(), delta.y(), 0.0));
       if (around_.workspace) {

@@ -16,6 +16,18 @@
 
 namespace collmap::analysis::internal {
 
+// The distances a sample-exact exit d is tried at until the continuous-time certificate holds:
+// d, then d + 1, 2, 4 ... 32 mm, as far as max_distance.
+inline std::vector<double> certification_pushes(double d, double max_distance) {
+  std::vector<double> out;
+  for (int i = 0; i <= 6; ++i) {
+    const double dist = d + (i == 0 ? 0.0 : 1e-3 * std::pow(2.0, i - 1));
+    if (dist > max_distance) break;
+    out.push_back(dist);
+  }
+  return out;
+}
+
 // "Does the low robot, on its path translated by delta with `timing`, touch something at a
 // sample?" by direct queries, the sample that collided last time first.
 class MotionOracle {

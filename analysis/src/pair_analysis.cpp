@@ -304,9 +304,7 @@ class PairContext {
 // A distance along dir from `from` on that the certificate proves free: from + 0, 1, 2, 4 ...
 // 32 mm.
 std::optional<double> certified_along(const PairContext& c, const Vec2& dir, double from) {
-  for (int i = 0; i <= 6; ++i) {
-    const double d = from + (i == 0 ? 0.0 : 1e-3 * std::pow(2.0, i - 1));
-    if (d > c.options.max_translation) break;
+  for (const double d : internal::certification_pushes(from, c.options.max_translation)) {
     if (c.certify(c.moved(d * dir)).certified) return d;
   }
   return std::nullopt;
