@@ -301,11 +301,12 @@ class PairContext {
   std::optional<std::vector<RoundedPolygon>> pieces;  // their part of the disc collision area
 };
 
-// A distance along dir from `from` on that the certificate proves free: from + 0, 1, 2, 4 ...
-// 32 mm.
-std::optional<double> certified_along(const PairContext& c, const Vec2& dir, double from) {
-  for (const double d : internal::certification_pushes(from, c.options.max_translation)) {
-    if (c.certify(c.moved(d * dir)).certified) return d;
+// A distance along dir beyond `from` (whose certificate failed already) that the certificate
+// proves free: from + 1, 2, 4 ... 32 mm.
+std::optional<double> certified_beyond(const PairContext& c, const Vec2& dir, double from) {
+  const std::vector<double> pushes = internal::certification_pushes(from, c.options.max_translation);
+  for (std::size_t i = 1; i < pushes.size(); ++i) {
+    if (c.certify(c.moved(pushes[i] * dir)).certified) return pushes[i];
   }
   return std::nullopt;
 }
@@ -346,7 +347,7 @@ OptimalTranslation query_optimal(const PairContext& c, internal::MotionOracle& o
   out.distance = best_d;
   out.certificate = c.certify(c.moved(out.vector));
   const auto safe = out.certificate->certified ? std::optional<double>(best_d)
-                                               : certified_along(c, dir, best_d);
+                                               : certified_beyond(c, dir, best_d);
   if (safe) out.certified_vector = *safe * dir;
   return out;
 }
@@ -463,7 +464,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
     t.certificate = c.certify(c.moved(*t.exact_distance * directions[i]));
     t.certified_distance = t.certificate->certified
                                ? t.exact_distance
-                               : certified_along(c, directions[i], *t.exact_distance);
+                               : certified_beyond(c, directions[i], *t.exact_distance);
   }
   out.optimal = query_optimal(c, oracle);
   return out;
