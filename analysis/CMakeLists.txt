@@ -8,6 +8,7 @@ add_library(collmap_analysis
   src/coordination.cpp
   src/disc_collision_area.cpp
   src/disc_region.cpp
+  src/footprint_projection.cpp
   src/general_region.cpp
   src/library_versions.cpp
   src/multi_robot.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/collision_area.hpp>
 
+#include "footprint_projection_internal.hpp"
 #include "polygon_union_internal.hpp"
 
 #include <collmap/core/error.hpp>
@@ -38,7 +39,6 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>
 #include <CGAL/Polygon_set_2.h>
-#include <CGAL/Polygon_vertical_decomposition_2.h>
 #include <CGAL/Polygon_with_holes_2.h>
 #include <CGAL/convex_hull_2.h>
 #pragma GCC diagnostic pop
@@ -116,10 +116,12 @@ std::vector<AreaPolygon> to_polygons(const ExactSet& set) {
   return out;
 }
 
-// A body's footprint in its frame: a circle (radius > 0, pieces = {the origin}) or convex pieces.
+// A body's footprint in its frame: a circle (radius > 0, pieces = {the origin}) or convex pieces
+// whose union contains the body's projection and lies within error (m) of it.
 struct Footprint {
   double radius = 0.0;
   std::vector<Ring> pieces;
+  double error = 0.0;
 };
 
 bool is_round(const shapes::Body& body) {
@@ -128,40 +130,38 @@ bool is_round(const shapes::Body& body) {
          t == ShapeSpec::Type::Sphere || t == ShapeSpec::Type::Capsule;
 }
 
-// Union of the mesh's projected triangles, cut into convex pieces.
-std::vector<Ring> projected_mesh_pieces(const shapes::TriangleMesh& mesh) {
-  std::vector<ExactPolygon> triangles;
-  for (const auto& t : mesh.triangles) {
-    Ring tri;
-    for (int i : t) {
-      const Vec3& v = mesh.vertices[static_cast<std::size_t>(i)];
-      tri.emplace_back(v.x(), v.y());
-    }
-    const double twice_area = cross(tri[1] - tri[0], tri[2] - tri[0]);
-    if (std::abs(twice_area) < 1e-14) continue;  // a vertical wall: no area of its own
-    ExactPolygon p = to_exact(tri);
-    if (p.orientation() == CGAL::ZERO) continue;
-    if (p.orientation() == CGAL::CLOCKWISE) p.reverse_orientation();
-    triangles.push_back(std::move(p));
-  }
-  ExactSet set;
-  set.join(triangles.begin(), triangles.end());
-  std::vector<ExactPolygonWithHoles> pwh;
-  set.polygons_with_holes(std::back_inserter(pwh));
-  std::vector<Ring> out;
-  CGAL::Polygon_vertical_decomposition_2<Epeck> decompose;
-  for (const ExactPolygonWithHoles& p : pwh) {
-    std::vector<ExactPolygon> convex;
-    decompose(p, std::back_inserter(convex));
-    for (const ExactPolygon& c : convex) {
-      Ring r = convex_hull(to_ring(c));  // drops vertices that rounding made collinear
-      if (r.size() >= 3) out.push_back(std::move(r));
-    }
-  }
-  return out;
+// The minimal width of a footprint's convex hull (the diameter of a circle), m.
+double footprint_width(const shapes::Body& body) {
+  if (is_round(body)) return 2.0 * body.radius_about_z();
+  return internal::minimal_width(body.footprint_hull());
 }
 
-Footprint footprint_of(const shapes::Body& body, FootprintModel model) {
+double footprint_width(const Robot& r) {
+  return r.disc ? 2.0 * r.disc->radius : footprint_width(r.body);
+}
+
+// The mesh's projection (the union of its projected triangles) as convex pieces within budget
+// (m) of it: holes narrower than every partner (partner_width, m) filled (exact for the sums),
+// then the convex hull when it is within budget, else the outline simplified outwards within
+// budget and cut into convex pieces.
+Footprint projected_footprint(const shapes::TriangleMesh& mesh, double partner_width, double budget) {
+  Footprint f;
+  const internal::Rings rings = internal::fill_narrow_holes(internal::project_mesh(mesh), partner_width);
+  if (rings.empty()) return f;
+  Ring hull = internal::hull_within(rings, budget, &f.error);
+  if (!hull.empty()) {
+    f.pieces = {std::move(hull)};
+    return f;
+  }
+  for (Ring& piece : internal::convex_pieces(internal::simplify_outward(rings, budget, &f.error))) {
+    Ring r = convex_hull(piece);  // drops collinear vertices
+    if (r.size() >= 3) f.pieces.push_back(std::move(r));
+  }
+  return f;
+}
+
+Footprint footprint_of(const shapes::Body& body, FootprintModel model, double partner_width,
+                       double budget) {
   Footprint f;
   if (is_round(body)) {
     f.radius = body.radius_about_z();
@@ -169,14 +169,14 @@ Footprint footprint_of(const shapes::Body& body, FootprintModel model) {
     return f;
   }
   if (model == FootprintModel::MeshProjection && !body.mesh().triangles.empty()) {
-    f.pieces = projected_mesh_pieces(body.mesh());
+    f = projected_footprint(body.mesh(), partner_width, budget);
   }
-  if (f.pieces.empty()) f.pieces = {body.footprint_hull()};
+  if (f.pieces.empty()) f = Footprint{0.0, {body.footprint_hull()}, 0.0};
   return f;
 }
 
-Footprint footprint_of(const Robot& r, FootprintModel model) {
-  if (!r.disc) return footprint_of(r.body, model);
+Footprint footprint_of(const Robot& r, FootprintModel model, double partner_width, double budget) {
+  if (!r.disc) return footprint_of(r.body, model, partner_width, budget);
   Footprint f;
   f.radius = r.disc->radius;
   f.pieces = {Ring{Vec2::Zero()}};
@@ -205,30 +205,51 @@ struct Sample {
   bool meets = true;
 };
 
-// How far S (+) [0, d] reaches beyond S u (S + d), per unit |d| / 2, for convex pieces S: the
-// notch between the copies at a vertex with exterior angle theta is (|d| / 2) tan(theta / 2) deep
-// at most, and never more than |d| / 2 from a copy. The largest over all vertices, capped at 1.
-double notch_factor(const std::vector<Ring>& pieces) {
-  double f = 0.0;
-  for (const Ring& r : pieces) {
-    for (std::size_t i = 0; i < r.size(); ++i) {
-      const Vec2 a = r[i] - r[(i + r.size() - 1) % r.size()];
-      const Vec2 b = r[(i + 1) % r.size()] - r[i];
-      const double theta = std::atan2(std::abs(cross(a, b)), a.dot(b));
-      f = std::max(f, theta >= 0.5 * M_PI ? 1.0 : std::tan(0.5 * theta));
+// How far S (+) [0, d] reaches beyond S u (S + d), per unit |d| / 2, for a convex polygon S and
+// |d| <= gap. Take d horizontal and the notch at the top: with v the top vertex, the notch is at
+// most as deep as the larger drop of the boundary below v's level at a horizontal distance
+// |d| / 2 from v. The boundary's slope there is at most T, the exterior angle at v plus those of
+// the vertices within arc length |d| of v on that side, provided T <= 60 deg (then |d| of arc
+// covers |d| / 2 horizontally), so the drop is at most (|d| / 2) tan T. Every point of the sweep
+// is also within |d| / 2 of a copy: the factor is tan T for T < 45 deg, else 1. (Short edges
+// count together: a finely rounded corner swept far notches like a sharp one.)
+class NotchFactor {
+ public:
+  explicit NotchFactor(const Ring& s) {
+    const std::size_t n = s.size();
+    for (std::size_t i = 0; i < n && n >= 3; ++i) {
+      const Vec2 a = s[i] - s[(i + n - 1) % n];
+      const Vec2 b = s[(i + 1) % n] - s[i];
+      turn_.push_back(std::atan2(std::abs(cross(a, b)), a.dot(b)));
+      edge_.push_back(b.norm());
     }
   }
-  return std::min(f, 1.0);
-}
+  double operator()(double gap) const {
+    const std::size_t n = turn_.size();
+    double worst = 0.0;
+    for (std::size_t i = 0; i < n; ++i) {
+      double forward = turn_[i], backward = turn_[i], arc = 0.0;
+      for (std::size_t j = i; j + 1 < i + n && (arc += edge_[j % n]) <= gap; ++j) forward += turn_[(j + 1) % n];
+      arc = 0.0;
+      for (std::size_t j = i + n; j > i + 1 && (arc += edge_[(j - 1) % n]) <= gap; --j) backward += turn_[(j - 1) % n];
+      worst = std::max({worst, forward, backward});
+      if (worst >= 0.25 * M_PI) return 1.0;
+    }
+    return std::tan(worst);
+  }
+
+ private:
+  std::vector<double> turn_, edge_;
+};
 
 // A bound on how far S (+) conv(c[a..b]) reaches beyond the union of the S + c_i: with w the
 // largest distance of a c_i from the line c_a c_b and g the largest gap between their sorted
 // projections on it, the hull lies within w of the projected centers' segment, those within w of
 // the c_i, and the sweep along the line within notch(g) of the copies: notch(g) + 2 w, where
-// notch(g) = factor g / 2 for polygons and sqrt(R^2 + g^2 / 4) - R for a circle of radius R
+// notch(g) = factor(g) g / 2 for polygons and sqrt(R^2 + g^2 / 4) - R for a circle of radius R
 // (radius > 0: S is that circle's circumscribed polygon, already within the circle's budget).
-double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b, double factor,
-                   double radius) {
+double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b,
+                   const NotchFactor& factor, double radius) {
   const Vec2 base = s[a].c;
   const Vec2 axis = s[b].c - base;
   const double len = axis.norm();
@@ -249,64 +270,125 @@ double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b, d
   std::sort(t.begin(), t.end());
   double gap = 0.0;
   for (std::size_t i = 1; i < t.size(); ++i) gap = std::max(gap, t[i] - t[i - 1]);
-  double notch = factor * 0.5 * gap;
+  double notch = factor(gap) * 0.5 * gap;
   if (radius > 0.0) notch = std::min(notch, std::sqrt(radius * radius + 0.25 * gap * gap) - radius);
   return notch + 2.0 * w;
 }
 
+// |a - b| as an angle in [0, pi], rad.
+double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
+
+double max_norm(const Ring& r) {
+  double m = 0.0;
+  for (const Vec2& p : r) m = std::max(m, p.norm());
+  return m;
+}
+
 // Appends to sums convex polygons whose union contains the union over the meeting samples of
-//   S(yaw_h, yaw_l) + c,  S = R(yaw_h) F_A (+) (-R(yaw_l) F_L) (+) the circle of both radii,
+//   S_k + c_k,  S_k = R(yaw_h,k) F_A (+) (-R(yaw_l,k) F_L) (+) the circle of both radii,
 // F_A the other body's footprint (the high robot's or a static obstacle's), c its position minus
-// the low robot's, and lies within tol of it. Runs of consecutive meeting samples with the same
-// yaws are merged while the hull of their offsets stays within the budget of their union.
+// the low robot's, and lies within tol of it, piece by piece of F_A and F_L. Runs of consecutive
+// meeting samples are replaced by the hull of their sums while that stays within the budget of
+// their union: with S_a the run's first shape and rho the pieces' largest vertex distances from
+// their frames' origins, every S_k lies within delta = max_k (rho_A |yaw_h,k - yaw_h,a| + rho_L
+// |yaw_l,k - yaw_l,a|) of S_a and S_a of S_k, so the hull lies within chain_error(S_a) + 2 delta
+// of the union (0 when the yaws stay constant).
 void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<Sample>& samples,
-                    double tol, std::vector<ExactPolygon>* sums) {
+                    double tol, std::vector<ExactPolygon>* sums, bool merge_pieces = true) {
+  // Constant yaws and several pieces: the sum of the bodies M = R F_A (+) (-R F_L) is the same
+  // at every sample; it is formed once (an exact union of the piece sums), simplified outwards
+  // within tol / 8 and cut into convex pieces again, which are far fewer than the pairs.
+  const Sample* first_meeting = nullptr;
+  bool constant = true;
+  for (const Sample& s : samples) {
+    if (!s.meets) continue;
+    if (!first_meeting) first_meeting = &s;
+    constant = constant && s.yaw_h == first_meeting->yaw_h && s.yaw_l == first_meeting->yaw_l;
+  }
+  if (!first_meeting) return;
+  if (merge_pieces && constant && fa.pieces.size() * fl.pieces.size() > 1) {
+    std::vector<ExactPolygon> pair_sums;
+    for (const Ring& p : fa.pieces) {
+      for (const Ring& q : fl.pieces) {
+        const Ring m = convex_sum(rotated(p, first_meeting->yaw_h, 1.0), rotated(q, first_meeting->yaw_l, -1.0));
+        if (m.size() >= 3) pair_sums.push_back(to_exact(m));
+      }
+    }
+    ExactSet m_set;
+    m_set.join(pair_sums.begin(), pair_sums.end());
+    internal::Rings rings;
+    for (AreaPolygon& a : to_polygons(m_set)) {
+      rings.push_back(std::move(a.outer));
+      for (Ring& h : a.holes) rings.push_back(std::move(h));
+    }
+    Footprint m;
+    double used = 0.0;
+    for (Ring& piece : internal::convex_pieces(internal::simplify_outward(rings, 0.125 * tol, &used))) {
+      Ring r = convex_hull(piece);
+      if (r.size() >= 3) m.pieces.push_back(std::move(r));
+    }
+    if (!m.pieces.empty()) {
+      m.radius = fa.radius;
+      m.error = fa.error + fl.error + used;
+      Footprint point;
+      point.radius = fl.radius;
+      point.pieces = {Ring{Vec2::Zero()}};
+      std::vector<Sample> turned = samples;
+      for (Sample& s : turned) s.yaw_h = s.yaw_l = 0.0;
+      add_swept_sums(m, point, turned, tol, sums, false);
+      return;
+    }
+  }
   const double radius = fa.radius + fl.radius;
   double circle_error = 0.0;
   const Ring circle = radius > 0.0 ? circumscribed_polygon(radius, 0.5 * tol, &circle_error) : Ring{};
-  const double chain_budget = tol - circle_error;
-  auto shape = [&](double yaw_h, double yaw_l) {
-    std::vector<Ring> pieces;
-    for (const Ring& p : fa.pieces) {
-      const Ring a = rotated(p, yaw_h, 1.0);
-      for (const Ring& q : fl.pieces) {
-        Ring s = convex_sum(a, rotated(q, yaw_l, -1.0));
-        if (!circle.empty()) s = convex_sum(s, circle);
-        if (s.size() >= 3) pieces.push_back(std::move(s));
+  const double chain_budget = tol - circle_error - fa.error - fl.error;
+  const bool pure_circle = fa.radius > 0.0 && fl.radius > 0.0;
+  auto body_sum = [&](const Ring& p, const Ring& q, double yaw_h, double yaw_l) {
+    return convex_sum(rotated(p, yaw_h, 1.0), rotated(q, yaw_l, -1.0));
+  };
+  for (const Ring& p : fa.pieces) {
+    const double rho_p = max_norm(p);
+    for (const Ring& q : fl.pieces) {
+      const double rho_q = max_norm(q);
+      for (std::size_t a = 0; a < samples.size();) {
+        if (!samples[a].meets) {
+          ++a;
+          continue;
+        }
+        const Sample& first = samples[a];
+        Ring shape = body_sum(p, q, first.yaw_h, first.yaw_l);
+        if (!circle.empty()) shape = convex_sum(shape, circle);
+        const NotchFactor factor(shape);
+        std::size_t b = a;
+        double delta = 0.0;
+        while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets) {
+          const Sample& next = samples[b + 1];
+          const double d = std::max(delta, rho_p * angle_between(next.yaw_h, first.yaw_h) +
+                                               rho_q * angle_between(next.yaw_l, first.yaw_l));
+          if (chain_error(samples, a, b + 1, factor, pure_circle ? radius : 0.0) + 2.0 * d > chain_budget) break;
+          delta = d;
+          ++b;
+        }
+        Ring s;
+        if (delta == 0.0) {
+          std::vector<Vec2> offsets;
+          for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
+          const Ring hull = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
+          s = convex_sum(shape, hull.empty() ? Ring{offsets.front()} : hull);
+        } else {
+          std::vector<Vec2> points;
+          for (std::size_t i = a; i <= b; ++i) {
+            const Ring at = body_sum(p, q, samples[i].yaw_h, samples[i].yaw_l);
+            for (const Vec2& v : at) points.push_back(v + samples[i].c);
+          }
+          s = convex_hull(points);
+          if (!circle.empty()) s = convex_sum(s, circle);
+        }
+        if (s.size() >= 3) sums->push_back(to_exact(s));
+        a = b + 1;
       }
     }
-    return pieces;
-  };
-
-  const bool pure_circle = fa.radius > 0.0 && fl.radius > 0.0;
-  std::vector<Ring> cached;
-  double factor = 1.0;
-  double cached_h = std::numeric_limits<double>::quiet_NaN(), cached_l = cached_h;
-  for (std::size_t a = 0; a < samples.size();) {
-    if (!samples[a].meets) {
-      ++a;
-      continue;
-    }
-    if (!(samples[a].yaw_h == cached_h && samples[a].yaw_l == cached_l)) {
-      cached = shape(samples[a].yaw_h, samples[a].yaw_l);
-      factor = notch_factor(cached);
-      cached_h = samples[a].yaw_h;
-      cached_l = samples[a].yaw_l;
-    }
-    std::size_t b = a;
-    while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets &&
-           samples[b + 1].yaw_h == samples[a].yaw_h && samples[b + 1].yaw_l == samples[a].yaw_l &&
-           chain_error(samples, a, b + 1, factor, pure_circle ? radius : 0.0) <= chain_budget) {
-      ++b;
-    }
-    std::vector<Vec2> offsets;
-    for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
-    const Ring hull = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
-    for (const Ring& piece : cached) {
-      const Ring s = convex_sum(piece, hull.empty() ? Ring{offsets.front()} : hull);
-      if (s.size() >= 3) sums->push_back(to_exact(s));
-    }
-    a = b + 1;
   }
 }
 
@@ -581,13 +663,26 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
   // also collides where the low body meets an obstacle, A_o = F_O (+) (-F_L(t_k)) placed at
   // p_O - p_L(t_k) (one pose per distinct low pose; time-invariant while the low robot's heading
   // stays fixed), for the obstacles whose height range meets the low body's.
-  const Footprint fl = footprint_of(low, options.footprint);
-  std::vector<ExactPolygon> sums;
-  add_swept_sums(footprint_of(high, options.footprint), fl, samples, tol, &sums);
+  // Mesh projections each use at most a sixteenth of the tolerance (outward simplification);
+  // circles at most a half; the runs of samples the rest. The low robot's holes are filled where
+  // no partner (the high robot, an obstacle it may meet) fits into them.
+  const double budget = 0.0625 * tol;
+  const double high_width = footprint_width(high), low_width = footprint_width(low);
+  std::vector<const Obstacle*> met;
+  double partner_width = high_width;
   for (const Obstacle& o : obstacles) {
     const Vec3 po = o.placement.translation();
     const shapes::Bounds bo = o.body.local_bounds();
     if (!(po.z() + bo.min.z() <= z_l + bl.max.z() && z_l + bl.min.z() <= po.z() + bo.max.z())) continue;
+    met.push_back(&o);
+    partner_width = std::min(partner_width, footprint_width(o.body));
+  }
+  const Footprint fl = footprint_of(low, options.footprint, partner_width, budget);
+  std::vector<ExactPolygon> sums;
+  add_swept_sums(footprint_of(high, options.footprint, low_width, budget), fl, samples, tol, &sums);
+  for (const Obstacle* op : met) {
+    const Obstacle& o = *op;
+    const Vec3 po = o.placement.translation();
     const double yaw_o = std::atan2(o.placement.linear()(1, 0), o.placement.linear()(0, 0));
     std::vector<Sample> fixed;
     for (const Sample& s : samples) {
@@ -600,7 +695,7 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
       f.yaw_l = s.yaw_l;
       fixed.push_back(f);
     }
-    add_swept_sums(footprint_of(o.body, options.footprint), fl, fixed, tol, &sums);
+    add_swept_sums(footprint_of(o.body, options.footprint, low_width, budget), fl, fixed, tol, &sums);
   }
   out.sums = sums.size();
   ExactSet area;

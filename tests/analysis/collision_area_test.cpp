@@ -480,6 +480,87 @@ TEST(CollisionAreaTest, NonConvexFootprintFromTheMeshProjection) {
   EXPECT_GT(in_notch, 10);  // free points that the convex hull model wrongly calls colliding
 }
 
+// The Crazyflie's mesh (an X of four arms, scaled 5x to 0.5 m and raised to z >= 0) drives along x
+// as a ground robot; a tall post (a box taller than it, so that the two meet exactly where their
+// outlines overlap) drives beside it and stops earlier. (The RB-KAIROS frame and the Jackal would
+// show little: the frame is hollow in 3-D but its outline is convex but for bolt holes narrower
+// than any partner, the Jackal's outline is convex within a few mm.)
+Scenario quad_and_post_scenario() {
+  const std::string text = std::string(R"(collmap: 1
+servo_period: 0.01
+robots:
+  - name: quad
+    shape: {type: mesh, file: )") + COLLMAP_DATA_DIR + R"(/meshes/cf.obj, scale: 5, offset: [0, 0, 0.1]}
+    path: {type: line, points: [[0, 0], [3, 0]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+  - name: post
+    shape: {type: box, size: [0.04, 0.04, 1.0]}
+    path: {type: line, points: [[0.3, 0.1], [3.0, 0.1]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+)";
+  return parse_scenario(text, "quad_and_post.yaml");
+}
+
+TEST(CollisionAreaTest, NonConvexMeshFootprintMatchesDirectOverlapQueries) {
+  const Built b = build(quad_and_post_scenario());
+  const double tol = 1e-3;
+  AreaOptions options;
+  options.area_tolerance = tol;
+  options.footprint = FootprintModel::MeshProjection;
+  const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+  ASSERT_EQ(area.status, AreaStatus::Computed);
+  expect_rings_oriented(area);
+  options.footprint = FootprintModel::ConvexHull;
+  const CollisionArea hull = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+  // The X's outline is not convex: its hull model calls more translations colliding.
+  EXPECT_GT(hull.collision_size(), area.collision_size() + 0.01)
+      << hull.collision_size() << " vs " << area.collision_size();
+  // Oracle: FCL overlap of the mesh and the post at every servo sample (bounding circles
+  // skip the samples where they are far apart).
+  shapes::ProximityQuery query(b.robots[0].body, b.robots[1].body);
+  const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
+  std::vector<shapes::Placement> high, low;
+  for (std::size_t k = 0; k < b.grid.size(); ++k) {
+    const paths::Pose ph = th.pose(b.grid.time(k)), pl = tl.pose(b.grid.time(k));
+    high.push_back(shapes::placement(ph.position, ph.yaw));
+    low.push_back(shapes::placement(pl.position, pl.yaw));
+  }
+  const double reach = b.robots[0].body.radius_about_z() + b.robots[1].body.radius_about_z();
+  auto collides_at_a_sample = [&](const Vec2& delta) {
+    for (std::size_t k = 0; k < low.size(); ++k) {
+      shapes::Placement pl = low[k];
+      pl.translation() += Vec3(delta.x(), delta.y(), 0.0);
+      if ((pl.translation() - high[k].translation()).head<2>().norm() > reach) continue;
+      if (query.overlaps(high[k], pl)) return true;
+    }
+    return false;
+  };
+  // Deltas around A: its hull model's bounding box grown by 5 cm.
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const AreaPolygon& poly : hull.collision) {
+    for (const Vec2& v : poly.outer) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  }
+  std::mt19937 rng(20240615);
+  std::uniform_real_distribution<double> ux(lo.x() - 0.05, hi.x() + 0.05);
+  std::uniform_real_distribution<double> uy(lo.y() - 0.05, hi.y() + 0.05);
+  int checked = 0, collide = 0, hull_only = 0;
+  for (int i = 0; i < 10000; ++i) {
+    const Vec2 p(ux(rng), uy(rng));
+    if (boundary_distance(area, p) <= tol) continue;
+    const bool c = collides_at_a_sample(p);
+    ASSERT_EQ(area.contains(p), c) << p.transpose();
+    ++checked;
+    collide += c;
+    hull_only += !c && hull.contains(p) && boundary_distance(hull, p) > tol;
+  }
+  EXPECT_GT(checked, 9700);
+  EXPECT_GT(collide, 3000);
+  EXPECT_GT(hull_only, 200);  // free translations that the hull model wrongly calls colliding  // free translations that the hull model wrongly calls colliding
+}
+
 TEST(CollisionAreaTest, MeshPairAgreesWithTheRegionSearches) {
   const Built b = build_file("mir100_vs_jackal.yaml");
   const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);
