@@ -28,6 +28,7 @@ struct AreasOptions {
   std::string scenario;
   std::string window;
   double tolerance = 1e-3;
+  std::string footprint = "hull";
   std::string out = "collmap-out";
 };
 
@@ -65,6 +66,13 @@ int run_areas(const AreasOptions& o, std::ostream& out) {
   }
   analysis::AreaOptions options;
   options.area_tolerance = o.tolerance;
+  if (o.footprint == "hull") {
+    options.footprint = analysis::FootprintModel::ConvexHull;
+  } else if (o.footprint == "projection") {
+    options.footprint = analysis::FootprintModel::MeshProjection;
+  } else {
+    throw InvalidInput("--footprint: expected hull or projection, got '" + o.footprint + "'");
+  }
   if (!o.window.empty()) options.window = parse_window(o.window);
 
   const Scenario scenario = read_scenario(o.scenario);
@@ -141,6 +149,10 @@ void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> 
                     "area's bounding box grown by 1 m)");
   areas->add_option("--tolerance", options->tolerance,
                     "Distance (m) within which the polygons approximate the collision area")
+      ->capture_default_str();
+  areas->add_option("--footprint", options->footprint,
+                    "Footprint of mesh bodies: hull (their convex hull; conservative, fast) or "
+                    "projection (the union of the projected triangles, within --tolerance)")
       ->capture_default_str();
   areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
   areas->callback([options, select, &out] {

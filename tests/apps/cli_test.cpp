@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -500,6 +501,40 @@ TEST(CliAreasTest, AreasWritesAValidReportWithCollisionAndFreeAreas) {
   const double exact = report.at("pairs").at(0).at("avoidance").at("optimal_translation").at(
       "distance").get<double>();
   EXPECT_NEAR(d, exact, 1e-3);
+}
+
+// The collision area's size as `collmap areas` prints it ("collision area X m^2").
+double printed_collision_size(const std::string& out) {
+  const std::size_t at = out.find("collision area ");
+  return at == std::string::npos ? -1.0 : std::stod(out.substr(at + 15));
+}
+
+TEST(CliAreasTest, ProjectionFootprintIsSmallerThanTheHullForANonConvexMesh) {
+  // The Crazyflie's X-shaped mesh (scaled to 0.5 m) beside a tall post: its outline is far from
+  // convex, so --footprint projection finds a smaller area than the default hull.
+  const TempFolder dir("apps_areas_footprint");
+  const std::string scenario = dir.file("quad.yaml");
+  std::ofstream(scenario) << "collmap: 1\nservo_period: 0.01\nrobots:\n"
+                             "  - name: quad\n    shape: {type: mesh, file: "
+                          << scenario_file("../meshes/cf.obj")
+                          << ", scale: 5, offset: [0, 0, 0.1]}\n"
+                             "    path: {type: line, points: [[0, 0], [1.5, 0]]}\n"
+                             "    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}\n"
+                             "  - name: post\n    shape: {type: box, size: [0.04, 0.04, 1.0]}\n"
+                             "    path: {type: line, points: [[0.3, 0.1], [1.5, 0.1]]}\n"
+                             "    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}\n";
+  const CliRun hull = run_collmap({"areas", scenario, "--out", dir.file("hull")});
+  ASSERT_EQ(hull.code, kExitDone) << hull.err;
+  const CliRun projection =
+      run_collmap({"areas", scenario, "--footprint", "projection", "--out", dir.file("projection")});
+  ASSERT_EQ(projection.code, kExitDone) << projection.err;
+  const double h = printed_collision_size(hull.out), p = printed_collision_size(projection.out);
+  EXPECT_GT(p, 0.3) << projection.out;
+  EXPECT_LT(p, h - 0.02) << hull.out << projection.out;
+  const CliRun bad = run_collmap({"areas", scenario, "--footprint", "convex", "--out", dir.file("bad")});
+  EXPECT_EQ(bad.code, kExitBadInput);
+  EXPECT_NE(bad.err.find("--footprint: expected hull or projection, got 'convex'"), std::string::npos)
+      << bad.err;
 }
 
 TEST(CliAreasTest, AreasRefusesABadWindow) {
