@@ -144,14 +144,18 @@ BENCHMARK_CAPTURE(region_dense, crazyflies_3d, std::string("crazyflies_3d"))
 
 namespace {
 
-// The collision and non-collision areas of robots 0 and 1 (CGAL), area_tolerance 1e-3 m.
-void areas(benchmark::State& state, const std::string& name, double dt) {
+// The collision and non-collision areas of robots 0 and 1 (CGAL), area_tolerance 1e-3 m, with
+// the given model of mesh footprints.
+void areas(benchmark::State& state, const std::string& name, double dt,
+           analysis::FootprintModel footprint) {
   const Scenario s = load(name, dt);
   const std::vector<analysis::Robot> robots = analysis::make_robots(s);
   const TimeGrid grid = analysis::scenario_grid(s, robots);
+  analysis::AreaOptions options;
+  options.footprint = footprint;
   std::size_t sums = 0;
   for (auto _ : state) {
-    auto area = analysis::compute_collision_area(robots[0], robots[1], grid);
+    auto area = analysis::compute_collision_area(robots[0], robots[1], grid, options);
     sums = area.sums;
     benchmark::DoNotOptimize(area);
   }
@@ -198,10 +202,22 @@ BENCHMARK_CAPTURE(region_outline, mir100_vs_jackal/10ms, std::string("mir100_vs_
 BENCHMARK_CAPTURE(region_outline, turtlebot_under_rbkairos/10ms, std::string("turtlebot_under_rbkairos"), 0.01)
     ->Name("region_outline/turtlebot_under_rbkairos/10ms")->Unit(benchmark::kMillisecond);
 
-BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01)
+BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01,
+                  analysis::FootprintModel::ConvexHull)
     ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01)
-    ->Name("areas/mir100_vs_jackal")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01,
+                  analysis::FootprintModel::ConvexHull)
+    ->Name("areas/mir100_vs_jackal/hull")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(areas, mir100_vs_jackal_projection, std::string("mir100_vs_jackal"), 0.01,
+                  analysis::FootprintModel::MeshProjection)
+    ->Name("areas/mir100_vs_jackal/projection")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"), 0.01,
+                  analysis::FootprintModel::ConvexHull)
+    ->Name("areas/turtlebot_under_rbkairos/hull")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos_projection,
+                  std::string("turtlebot_under_rbkairos"), 0.01,
+                  analysis::FootprintModel::MeshProjection)
+    ->Name("areas/turtlebot_under_rbkairos/projection")->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Prioritized planning of a generated warehouse (collmap generate warehouse --robots N --seed 1,
 // policy delay): resolution of every robot and the final pairwise certificate, no files.
