@@ -207,13 +207,13 @@ BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01,
     ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01,
                   analysis::FootprintModel::ConvexHull)
-    ->Name("areas/mir100_vs_jackal/hull")->Unit(benchmark::kMillisecond);
+    ->Name("areas/mir100_vs_jackal")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(areas, mir100_vs_jackal_projection, std::string("mir100_vs_jackal"), 0.01,
                   analysis::FootprintModel::MeshProjection)
     ->Name("areas/mir100_vs_jackal/projection")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"), 0.01,
                   analysis::FootprintModel::ConvexHull)
-    ->Name("areas/turtlebot_under_rbkairos/hull")->Unit(benchmark::kMillisecond);
+    ->Name("areas/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos_projection,
                   std::string("turtlebot_under_rbkairos"), 0.01,
                   analysis::FootprintModel::MeshProjection)

@@ -46,8 +46,13 @@ struct FreeArea {
 
 /// How the footprints of non-round bodies are modelled.
 enum class FootprintModel {
-  ConvexHull,      //!< Body::footprint_hull() (contains the body's projection)
-  MeshProjection,  //!< the union of the mesh's projected triangles, cut into convex pieces
+  /// Body::footprint_hull(): contains the body's projection; A is conservative (not within the
+  /// tolerance) for a mesh whose outline is not convex. Fast.
+  ConvexHull,
+  /// The union of the mesh's projected triangles (holes no partner fits into filled), simplified
+  /// outwards within area_tolerance / 16 and cut into convex pieces: A within the tolerance also
+  /// for non-convex outlines. Seconds or more on real robot meshes.
+  MeshProjection,
 };
 
 /// Options of compute_collision_area.
@@ -104,10 +109,11 @@ struct CollisionArea {
 /// A = { delta : the low robot translated by delta overlaps the high robot or an obstacle at some
 /// sample } for planar footprints. Round bodies (discs, cylinders, spheres, capsules) are
 /// circles, replaced by circumscribed regular polygons at most area_tolerance / 2 from them;
-/// other bodies use options.footprint. Where both yaws stay
-/// constant, runs of consecutive samples are replaced by the sum with the convex hull of their
-/// offsets when that stays within area_tolerance / 2 of the union. The footprint model is
-/// planar: the result is exact for upright prisms and contains A for other bodies.
+/// other bodies use options.footprint. Runs of consecutive samples are replaced by the hull of
+/// their sums while a bound of its excess over their union (the sample gaps, the boundary's
+/// turning within a gap, the rotation of turning footprints) stays within what the circles and
+/// mesh simplifications leave of area_tolerance. The footprint model is planar: the result is
+/// exact for upright prisms and contains A for other bodies.
 /// The non-collision areas are the components of window minus A, cut along the two rays that
 /// extend the curve c(t) = p_H(t) - p_L(t) beyond its ends (so that the areas on either side of
 /// A's band stay apart). Label rule: from a delta inside the component, take the nearest segment
