@@ -100,6 +100,96 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
   return out;
 }
 
+std::vector<PoseJump> pose_jumps(const paths::Trajectory& trajectory) {
+  std::vector<PoseJump> out;
+  if (!trajectory.heading().along_tangent) return out;
+  const std::vector<Vec3> v = trajectory.path()->linear_vertices();
+  if (v.size() < 3) return out;
+  const Timing& timing = *trajectory.timing();
+  double s = 0.0;
+  for (std::size_t i = 1; i + 1 < v.size(); ++i) {
+    s += (v[i] - v[i - 1]).norm();
+    const Vec3 a = v[i] - v[i - 1], b = v[i + 1] - v[i];
+    const double before = std::atan2(a.y(), a.x());
+    double turn = std::atan2(b.y(), b.x()) - before;
+    while (turn > M_PI) turn -= 2.0 * M_PI;
+    while (turn < -M_PI) turn += 2.0 * M_PI;
+    if (std::abs(turn) < 1e-12) continue;
+    // Arrives at the vertex at time_at(s); leaves it at the first time past it (later when it
+    // rests there): the body may turn at either end of the rest.
+    const double arrive = timing.time_at(s);
+    const double leave = timing.time_at(std::min(timing.length(), s + 1e-9));
+    out.push_back({arrive, before, before + turn});
+    if (leave - arrive > 1e-6) out.push_back({leave, before, before + turn});
+  }
+  return out;
+}
+
+Certificate certify_motions(
+    const std::function<double(const std::vector<paths::Trajectory>&, double)>& clearance,
+    const std::vector<paths::Trajectory>& motions, const std::vector<double>& turn_radius,
+    double lipschitz, double t0, double t1, double step, double tolerance, long max_evaluations,
+    double floor) {
+  struct Turn {
+    std::size_t body;
+    PoseJump jump;
+  };
+  std::vector<Turn> turns;
+  for (std::size_t i = 0; i < motions.size(); ++i) {
+    if (!(turn_radius.at(i) > 0.0)) continue;
+    for (const PoseJump& j : pose_jumps(motions[i])) {
+      if (j.time > t0 && j.time < t1) turns.push_back({i, j});
+    }
+  }
+  auto in_time = [&](double t) { return clearance(motions, t); };
+  if (turns.empty()) {
+    return certify_clearance(in_time, lipschitz, t0, t1, step, tolerance, max_evaluations, floor);
+  }
+  std::sort(turns.begin(), turns.end(),
+            [](const Turn& a, const Turn& b) { return a.jump.time < b.jump.time; });
+  constexpr double kOff = 1e-9;  // s, how far each piece stops short of a cut
+  Certificate out;
+  out.certified = true;
+  out.min_clearance = std::numeric_limits<double>::infinity();
+  auto merge = [&](const Certificate& c, double slack) {
+    out.certified = out.certified && c.certified && c.min_clearance - slack > tolerance;
+    if (c.min_clearance - slack < out.min_clearance) {
+      out.min_clearance = c.min_clearance - slack;
+      out.at_time = c.at_time;
+    }
+    out.evaluations += c.evaluations;
+  };
+  double from = t0;
+  for (const Turn& turn : turns) {
+    if (turn.jump.time - kOff > from) {
+      merge(certify_clearance(in_time, lipschitz, from, turn.jump.time - kOff, step, tolerance,
+                              max_evaluations, floor),
+            0.0);
+    }
+    from = std::max(from, turn.jump.time + kOff);
+    // The turn: the body at its vertex with a fixed yaw from yaw_before to yaw_after.
+    std::vector<paths::Trajectory> turned = motions;
+    const paths::Trajectory& m = motions[turn.body];
+    const double t = turn.jump.time;
+    const double y0 = std::min(turn.jump.yaw_before, turn.jump.yaw_after);
+    const double y1 = std::max(turn.jump.yaw_before, turn.jump.yaw_after);
+    Certificate c = certify_clearance(
+        [&](double yaw) {
+          turned[turn.body] = paths::Trajectory(m.path(), m.timing(), paths::Heading{false, yaw});
+          return clearance(turned, t);
+        },
+        turn_radius[turn.body], y0, y1, (y1 - y0) / 8.0, tolerance, max_evaluations, floor);
+    c.at_time = t;
+    // Within kOff of the turn the bodies move at most lipschitz * kOff more.
+    merge(c, lipschitz * kOff);
+  }
+  if (t1 > from) {
+    merge(certify_clearance(in_time, lipschitz, from, t1, step, tolerance, max_evaluations, floor),
+          0.0);
+  }
+  return out;
+}
+
 double disc_clearance(const Vec3& p_high, const shapes::Disc& high, const Vec3& p_low,
                       const shapes::Disc& low) {
   // sqrt of the sum of squares, not std::hypot: positions are metres (no overflow to guard),

@@ -94,14 +94,22 @@ Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
   const double tolerance =
       all_discs ? options.certificate_tolerance : options.query_certificate_tolerance;
   const long budget = all_discs ? 2'000'000L : options.query_certificate_evaluations;
-  return certify_clearance(
-      [&](double t) {
-        const shapes::Placement pl = place(motion, t);
-        const Vec3 low_position = motion.position(t);
+  // motions: the low robot's first, then the higher robots'; turns on the spot of non-disc
+  // bodies are certified over the yaw.
+  std::vector<paths::Trajectory> motions{motion};
+  std::vector<double> turn_radius{low.disc ? 0.0 : low.body.radius_about_z()};
+  for (std::size_t i = 0; i < highs.size(); ++i) {
+    motions.push_back(highs[i]);
+    turn_radius.push_back(around.higher[i]->disc ? 0.0 : around.higher[i]->body.radius_about_z());
+  }
+  return certify_motions(
+      [&](const std::vector<paths::Trajectory>& m, double t) {
+        const shapes::Placement pl = place(m[0], t);
+        const Vec3 low_position = m[0].position(t);
         double c = std::numeric_limits<double>::infinity();
         for (std::size_t i = 0; i < highs.size(); ++i) {
-          c = std::min(c, queries[i] ? queries[i]->clearance_bound(place(highs[i], t), pl)
-                                     : disc_clearance(highs[i].position(t), *around.higher[i]->disc,
+          c = std::min(c, queries[i] ? queries[i]->clearance_bound(place(m[i + 1], t), pl)
+                                     : disc_clearance(m[i + 1].position(t), *around.higher[i]->disc,
                                                       low_position, *low.disc));
         }
         for (std::size_t i = 0; i < fixed.size(); ++i) {
@@ -109,7 +117,7 @@ Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
         }
         return c;
       },
-      lipschitz, 0.0, t1, options.certificate_step > 0.0 ? options.certificate_step : period,
+      motions, turn_radius, lipschitz, 0.0, t1, options.certificate_step > 0.0 ? options.certificate_step : period,
       tolerance, budget, all_discs ? -1e300 : 0.0);
 }
 

@@ -273,16 +273,18 @@ class PairContext {
       const paths::Pose p = tr.pose(t);
       return shapes::placement(p.position, p.yaw);
     };
-    return certify_clearance(
-        [&](double t) {
-          const shapes::Placement pl = place(low, t);
-          double c = discs ? disc_clearance(th.position(t), *h.disc, low.position(t), *l.disc)
-                           : pair.clearance_bound(place(th, t), pl);
+    // motions: {high, low}; turns on the spot of non-disc bodies are certified over the yaw.
+    return certify_motions(
+        [&](const std::vector<paths::Trajectory>& m, double t) {
+          const shapes::Placement pl = place(m[1], t);
+          double c = discs ? disc_clearance(m[0].position(t), *h.disc, m[1].position(t), *l.disc)
+                           : pair.clearance_bound(place(m[0], t), pl);
           for (std::size_t i = 0; i < fixed.size(); ++i) {
             c = std::min(c, fixed[i].clearance_bound(obstacles[i].placement, pl));
           }
           return c;
         },
+        {th, low}, {h.disc ? 0.0 : h.body.radius_about_z(), l.disc ? 0.0 : l.body.radius_about_z()},
         lipschitz, 0.0, t1, dt, discs ? tol : options.query_certificate_tolerance,
         discs ? 2'000'000L : options.query_certificate_evaluations, discs ? -1e300 : 0.0);
   }

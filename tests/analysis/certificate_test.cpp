@@ -4,7 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <collmap/analysis/certificate.hpp>
+#include <collmap/analysis/multi_robot.hpp>
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/shapes/proximity_query.hpp>
 #include <limits>
 #include <string>
 
@@ -87,6 +89,69 @@ TEST(CertificateTest, EndsOfTheSpanAreEvaluated) {
 
 // ---------------------------------------------------------------------------------------------
 // Discs
+
+// ---------------------------------------------------------------------------------------------
+// Turns on the spot: a 1.0 x 0.2 m box with tangent heading on an L-shaped polyline turns by 90
+// degrees about the corner (0, 0). A post of radius 0.05 at (0.35, 0.35) is 0.2 m clear of the
+// box on both legs (y gap 0.35 - 0.1 - 0.05 before, x gap after) but 0.445 m from the corner,
+// inside the 0.51 m the box's ends reach while it turns: only the turn collides.
+
+Scenario turning_box(const Vec2& post) {
+  return parse_scenario(
+      "collmap: 1\n"
+      "servo_period: 0.05\n"
+      "robots:\n"
+      "  - name: box\n"
+      "    shape: {type: box, size: [1.0, 0.2, 0.5]}\n"
+      "    path: {type: polyline, points: [[-2, 0], [0, 0], [0, 2]]}\n"
+      "    profile: {type: trapezoidal, vmax: 1.0, accel: 1.0}\n"
+      "    heading: {mode: tangent}\n"
+      "obstacles:\n"
+      "  - name: post\n"
+      "    shape: {type: cylinder, radius: 0.05, height: 1}\n"
+      "    position: [" + std::to_string(post.x()) + ", " + std::to_string(post.y()) + "]\n",
+      "turning_box.yaml");
+}
+
+TEST(CertificateTest, PoseJumpsAreTheTurnsAtPolylineCornersUnderTangentHeading) {
+  const Scenario sc = turning_box(Vec2(0.35, 0.35));
+  const std::vector<Robot> robots = make_robots(sc);
+  const paths::Trajectory tr = robots[0].trajectory();
+  const std::vector<PoseJump> jumps = pose_jumps(tr);
+  ASSERT_EQ(jumps.size(), 1u);
+  EXPECT_NEAR(jumps[0].time, tr.timing()->time_at(2.0), 1e-12);
+  EXPECT_NEAR(jumps[0].yaw_before, 0.0, 1e-12);
+  EXPECT_NEAR(jumps[0].yaw_after, kPi / 2.0, 1e-12);
+  // A fixed heading does not jump.
+  EXPECT_TRUE(pose_jumps(paths::Trajectory(tr.path(), tr.timing(), paths::Heading{false, 0.3})).empty());
+}
+
+TEST(CertificateTest, ATurnOnTheSpotIntoAnObstacleIsNotCertified) {
+  for (const bool near : {true, false}) {
+    SCOPED_TRACE(near ? "post 0.445 m from the corner" : "post 0.80 m from the corner");
+    const Scenario sc = turning_box(near ? Vec2(0.35, 0.35) : Vec2(0.6, 0.6));
+    const std::vector<Robot> robots = make_robots(sc);
+    const std::vector<Obstacle> obstacles = make_obstacles(sc);
+    const Surroundings around{{}, &obstacles, std::nullopt};
+    const paths::Trajectory tr = robots[0].trajectory();
+    const Certificate c = certify_among(robots[0], tr, around, sc.servo_period, {});
+    // Independent: the box at the corner, turned every 0.1 degree, against the post.
+    shapes::ProximityQuery q(obstacles[0].body, robots[0].body);
+    bool turn_hits = false;
+    for (int i = 0; i <= 900; ++i) {
+      const double yaw = kPi / 2.0 * i / 900.0;
+      turn_hits = turn_hits || q.overlaps(obstacles[0].placement, shapes::placement(Vec3::Zero(), yaw));
+    }
+    EXPECT_EQ(turn_hits, near);
+    EXPECT_EQ(c.certified, !near);
+    if (near) {
+      EXPECT_LE(c.min_clearance, 0.0);
+      EXPECT_NEAR(c.at_time, tr.timing()->time_at(2.0), 1e-6);
+    } else {
+      EXPECT_GT(c.min_clearance, 0.2);
+    }
+  }
+}
 
 TEST(CertificateTest, DiscClearanceIsTheLargerOfTheXyAndVerticalGaps) {
   const shapes::Disc a{0.3, 1.0}, b{0.2, 1.0};

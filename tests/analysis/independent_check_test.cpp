@@ -108,6 +108,61 @@ class ScenarioGenerator {
     return s;
   }
 
+  /// One or two static obstacles beside the low robot's path near the crossing (a box turned
+  /// about z, an upright cylinder, a polygon prism or the box mesh), 0.3 to 1.0 m off the path,
+  /// where the translations of the low robot must avoid them (the mesh only with mesh_obstacles).
+  void add_obstacles(std::mt19937& rng, Scenario& s, bool mesh_obstacles) {
+    const paths::PathPtr low = paths::make_path(s.robots[1].path);
+    const int count = std::uniform_int_distribution<int>(1, 2)(rng);
+    for (int i = 0; i < count; ++i) {
+      const double lambda = uniform(rng, 0.3, 0.7);
+      const Vec3 at = low->point(lambda);
+      const Vec3 ahead = low->point(std::min(1.0, lambda + 0.01)) - low->point(std::max(0.0, lambda - 0.01));
+      Vec2 side(-ahead.y(), ahead.x());
+      side = side.norm() > 0.0 ? Vec2(side.normalized()) : Vec2(1.0, 0.0);
+      if (coin(rng)) side = -side;
+      ObstacleSpec o;
+      o.name = "o" + std::to_string(i);
+      const int type = std::uniform_int_distribution<int>(0, mesh_obstacles ? 3 : 2)(rng);
+      double half = 0.0;  // the obstacle's reach from its origin in xy
+      switch (type) {
+        case 0:
+          o.shape.type = ShapeSpec::Type::Box;
+          o.shape.size = Vec3(uniform(rng, 0.2, 0.6), uniform(rng, 0.2, 0.6), uniform(rng, 0.5, 1.5));
+          o.yaw_deg = uniform(rng, -90.0, 90.0);
+          half = 0.5 * std::hypot(o.shape.size.x(), o.shape.size.y());
+          break;
+        case 1:
+          o.shape.type = ShapeSpec::Type::Cylinder;
+          o.shape.radius = uniform(rng, 0.1, 0.3);
+          o.shape.height = uniform(rng, 0.5, 1.5);
+          half = o.shape.radius;
+          break;
+        case 2: {
+          o.shape.type = ShapeSpec::Type::Polygon;
+          const double r = uniform(rng, 0.15, 0.3);
+          for (int k = 0; k < 5; ++k) {
+            const double a = 2.0 * kPi * k / 5;
+            o.shape.points.emplace_back(r * std::cos(a), r * std::sin(a));
+          }
+          o.shape.height = uniform(rng, 0.5, 1.5);
+          half = r;
+          break;
+        }
+        default:
+          o.shape.type = ShapeSpec::Type::Mesh;
+          o.shape.file = box_mesh_;
+          o.shape.convex_hull_model = true;  // a solid box (surface-mesh distances are slow)
+          o.yaw_deg = uniform(rng, -90.0, 90.0);
+          half = 0.25;
+          break;
+      }
+      const double off = half + uniform(rng, 0.3, 1.0);
+      o.position = Vec3(at.x() + off * side.x(), at.y() + off * side.y(), 0.0);
+      s.obstacles.push_back(o);
+    }
+  }
+
   static std::string shape_name(int i) {
     static const char* const kNames[] = {"disc", "box", "polygon", "capsule", "mesh"};
     return kNames[i];
@@ -245,19 +300,37 @@ OracleRobot rebuild(const RobotSpec& spec) {
   return r;
 }
 
+/// A static obstacle rebuilt from its spec.
+struct OracleObstacle {
+  shapes::Body body;
+  shapes::Placement placement;
+};
+
+std::vector<OracleObstacle> rebuild_obstacles(const Scenario& s) {
+  std::vector<OracleObstacle> out;
+  for (const ObstacleSpec& o : s.obstacles) {
+    out.push_back({shapes::Body::from_spec(o.shape), shapes::placement(o.position, o.yaw_deg * kPi / 180.0)});
+  }
+  return out;
+}
+
 /// What the dense check of one trajectory found.
 struct DenseCheck {
   long overlaps_at_samples = 0;  //!< servo samples with an overlap
   long overlaps_between = 0;     //!< oracle samples strictly between servo samples with one
   double first_time = -1.0;      //!< time of the first overlap, s
+  std::string first_with;        //!< what the low robot overlaps first: "h" or an obstacle index
 };
 
 /// Places high and the low trajectory at every period / kSubsteps from 0 to both arrivals plus a
 /// period, and counts overlaps.
 DenseCheck dense_check(const OracleRobot& high, const OracleRobot& low_robot,
-                       const paths::Trajectory& low, double period) {
+                       const paths::Trajectory& low, double period,
+                       const std::vector<OracleObstacle>& obstacles = {}) {
   const paths::Trajectory th(high.path, high.profile, high.heading);
   shapes::ProximityQuery query(high.body, low_robot.body);
+  std::vector<shapes::ProximityQuery> fixed;
+  for (const OracleObstacle& o : obstacles) fixed.emplace_back(o.body, low_robot.body);
   const double t_end = std::max(high.profile->arrival_time(), low.timing()->arrival_time());
   const long steps = static_cast<long>(std::ceil(t_end / period)) * kSubsteps + kSubsteps;
   DenseCheck out;
@@ -265,9 +338,18 @@ DenseCheck dense_check(const OracleRobot& high, const OracleRobot& low_robot,
     const double t = static_cast<double>(j) * period / kSubsteps;
     const paths::Pose ph = th.pose(t);
     const paths::Pose pl = low.pose(t);
-    if (query.overlaps(shapes::placement(ph.position, ph.yaw),
-                       shapes::placement(pl.position, pl.yaw))) {
-      if (out.first_time < 0.0) out.first_time = t;
+    const shapes::Placement at_low = shapes::placement(pl.position, pl.yaw);
+    bool hit = query.overlaps(shapes::placement(ph.position, ph.yaw), at_low);
+    std::string with = "the high robot";
+    for (std::size_t i = 0; i < fixed.size() && !hit; ++i) {
+      hit = fixed[i].overlaps(obstacles[i].placement, at_low);
+      with = "obstacle " + std::to_string(i);
+    }
+    if (hit) {
+      if (out.first_time < 0.0) {
+        out.first_time = t;
+        out.first_with = with;
+      }
       if (j % kSubsteps == 0) {
         ++out.overlaps_at_samples;
       } else {
@@ -339,20 +421,23 @@ void check_scenario(const Scenario& scenario, const std::string& label, Tally& t
   const PairAnalysis& pair = analysis.pairs.front();
   const OracleRobot high = rebuild(scenario.robots[0]);
   const OracleRobot low = rebuild(scenario.robots[1]);
+  const std::vector<OracleObstacle> obstacles = rebuild_obstacles(scenario);
   const double period = scenario.servo_period;
 
   if (pair.collides) {
     ++tally.colliding_pairs;
     const DenseCheck d =
-        dense_check(high, low, paths::Trajectory(low.path, low.profile, low.heading), period);
+        dense_check(high, low, paths::Trajectory(low.path, low.profile, low.heading), period,
+                    obstacles);
     if (d.overlaps_at_samples == 0) ++tally.false_collides;
   }
   for (const FreeClaim& claim : free_claims(pair, low)) {
     ++tally.claims;
     if (claim.certified) ++tally.certified_claims;
-    const DenseCheck d = dense_check(high, low, claim.low, period);
+    const DenseCheck d = dense_check(high, low, claim.low, period, obstacles);
     const std::string where = label + ": " + claim.what + (claim.certified ? " (certified)" : "") +
-                              " overlaps at t = " + std::to_string(d.first_time) + " s";
+                              " overlaps " + d.first_with + " at t = " +
+                              std::to_string(d.first_time) + " s";
     if (d.overlaps_at_samples > 0) {
       ++tally.false_free_at_samples;
       tally.failures.push_back(where + " (at a servo sample)");
@@ -419,6 +504,45 @@ TEST(IndependentCheckTest, EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
   RecordProperty("scenarios", kScenarios);
   RecordProperty("false_collides", static_cast<int>(tally.false_collides));
   RecordProperty("sample_exact_touch_between", static_cast<int>(tally.sample_exact_touch_between));
+}
+
+// The same check with one or two static obstacles (boxes, cylinders, polygon prisms, a mesh)
+// beside the low robot's path, so that its translations must avoid them: disc pairs with prisms
+// take the closed form (discs and rounded polygons), the rest the ray searches with queries; the
+// oracle asks FCL about the obstacles too.
+TEST(IndependentCheckTest, AnswersWithStaticObstaclesAreFreeUnderDenseSampling) {
+  const test_support::TempFolder dir("independent_check_obstacles");
+  ScenarioGenerator generator(dir);
+  std::mt19937 rng(20261217);
+  AnalysisOptions options;
+  Tally tally;
+  constexpr int kScenarios = 250;
+  for (int i = 0; i < kScenarios; ++i) {
+    // Two disc robots in every other one (index a multiple of 25: the closed form where the low
+    // path is a line or polyline), every combination of shapes in the rest.
+    const int index = i % 2 == 0 ? 25 * (i / 2 % 40) : i;
+    Scenario scenario = generator.make(rng, index);
+    // No mesh obstacle with two discs: that pair leaves the closed form for ray scans with FCL
+    // queries, 5-25 s a scenario.
+    generator.add_obstacles(rng, scenario, i % 2 == 1);
+    const std::string label = "scenario " + std::to_string(i);
+    SCOPED_TRACE(label);
+    check_scenario(scenario, label, tally, options);
+    if (HasFatalFailure()) return;
+  }
+  for (const std::string& f : tally.failures) ADD_FAILURE() << f;
+  EXPECT_EQ(tally.false_free_at_samples, 0);
+  EXPECT_EQ(tally.false_free_certified, 0);
+  ASSERT_GT(tally.colliding_pairs, kScenarios / 5);
+  EXPECT_LE(tally.false_collides * 100, tally.colliding_pairs);
+  EXPECT_GT(tally.certified_claims, kScenarios);
+  std::printf(
+      "independent check with obstacles: %d scenarios; %ld collide (false \"collides\": %ld); %ld "
+      "collision-free answers, %ld certified: false \"free\" at samples %ld, between samples %ld "
+      "certified / %ld sample-exact\n",
+      kScenarios, tally.colliding_pairs, tally.false_collides, tally.claims,
+      tally.certified_claims, tally.false_free_at_samples, tally.false_free_certified,
+      tally.sample_exact_touch_between);
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <limits>
+#include <vector>
 
 namespace collmap::analysis {
 
@@ -42,5 +43,31 @@ double disc_clearance(const Vec3& p_high, const shapes::Disc& high, const Vec3& 
 Certificate certify_discs(const paths::Trajectory& high, const shapes::Disc& high_disc,
                           const paths::Trajectory& low, const shapes::Disc& low_disc,
                           double step, double tolerance = 1e-6);
+
+/// A turn on the spot: under tangent heading a body on a piecewise-linear path turns at each
+/// inner vertex at once, from the heading of one segment to that of the next (through the
+/// smaller angle).
+struct PoseJump {
+  double time = 0.0;        //!< s, when the body turns (twice, at both ends, if it rests there)
+  double yaw_before = 0.0;  //!< rad
+  double yaw_after = 0.0;   //!< rad, within pi of yaw_before
+};
+
+/// The pose jumps of a trajectory (none for a fixed heading or a path without corners).
+std::vector<PoseJump> pose_jumps(const paths::Trajectory& trajectory);
+
+/// certify_clearance for a clearance that depends on several bodies' trajectories
+/// (clearance(motions, t)), sound where a body turns on the spot: the clearance jumps there, so
+/// [t0, t1] is cut at every pose jump of a motion whose turn_radius is > 0 (its body's radius
+/// about z; 0 when the clearance does not depend on that body's yaw, e.g. a disc), each piece is
+/// certified on its own (1e-9 s off each cut), and each turn is certified over the yaw — the body
+/// at its vertex turning from yaw_before to yaw_after, its points moving at most turn_radius per
+/// radian, the other bodies where they are at that time. The result holds for every time of
+/// [t0, t1] and every pose of the turns; evaluations add up over the parts.
+Certificate certify_motions(
+    const std::function<double(const std::vector<paths::Trajectory>&, double)>& clearance,
+    const std::vector<paths::Trajectory>& motions, const std::vector<double>& turn_radius,
+    double lipschitz, double t0, double t1, double step, double tolerance = 1e-6,
+    long max_evaluations = 2'000'000, double floor = -std::numeric_limits<double>::infinity());
 
 }  // namespace collmap::analysis
