@@ -17,24 +17,9 @@
 // region outlines (internal::polygon_union), and the convex decomposition of non-convex
 // footprints. Only convex sums are formed, by hand, so no
 // minkowski_sum_2 is instantiated (it costs ~24 s of compile time).
-// Exact numbers from Boost.Multiprecision instead of GMP/MPFR, so that the installed static
-// library needs no GMP or MPFR symbol (tests/install/run_install_test.cmake checks this).
-#ifndef CGAL_DISABLE_GMP
-#define CGAL_DISABLE_GMP 1
-#endif
-#ifndef CGAL_NO_MPFR
-#define CGAL_NO_MPFR 1
-#endif
-#undef CGAL_USE_GMPXX  // set by the CGAL::CGAL target
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wuseless-cast"
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
+// Exact numbers from Boost.Multiprecision (cgal_begin_internal.hpp).
+// (It pushes the diagnostic state; the pop follows the CGAL headers.)
+#include "cgal_begin_internal.hpp"
 #include <CGAL/Exact_predicates_exact_constructions_kernel.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Polygon_2.h>

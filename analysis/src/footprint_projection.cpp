@@ -16,22 +16,8 @@
 // CGAL stays in this translation unit: an arrangement of the outline's edges (exact
 // constructions) and a constrained triangulation of the simplified outline. Exact numbers from
 // Boost.Multiprecision, as in collision_area.cpp (no GMP/MPFR symbols in the installed library).
-#ifndef CGAL_DISABLE_GMP
-#define CGAL_DISABLE_GMP 1
-#endif
-#ifndef CGAL_NO_MPFR
-#define CGAL_NO_MPFR 1
-#endif
-#undef CGAL_USE_GMPXX  // set by the CGAL::CGAL target
-#pragma GCC diagnostic push
-#pragma GCC diagnostic ignored "-Wshadow"
-#pragma GCC diagnostic ignored "-Wconversion"
-#pragma GCC diagnostic ignored "-Wsign-conversion"
-#pragma GCC diagnostic ignored "-Wold-style-cast"
-#pragma GCC diagnostic ignored "-Wuseless-cast"
-#pragma GCC diagnostic ignored "-Wnull-dereference"
-#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
-#pragma GCC diagnostic ignored "-Wunused-parameter"
+// (It pushes the diagnostic state; the pop follows the CGAL headers.)
+#include "cgal_begin_internal.hpp"
 #include <CGAL/Arr_curve_data_traits_2.h>
 #include <CGAL/Arr_extended_dcel.h>
 #include <CGAL/Arr_segment_traits_2.h>
