@@ -347,15 +347,29 @@ Vec2 DiscCollisionArea::nearest_free() const {
     });
   }
   // The rounded polygons' boundaries: each edge pushed out by the radius, a circle at each vertex
-  // (the parts of those circles inside the piece are dropped by the test below).
+  // (the parts of those circles inside the piece are dropped by the test below); only pieces
+  // that reach within the bound.
+  struct Boundary {
+    std::size_t piece;
+    std::vector<Circle> circles;
+    std::vector<Segment> segments;
+  };
+  std::vector<Boundary> boundaries;
+  for (std::size_t k = 0; k < pieces_.size(); ++k) {
+    const RoundedPolygon& q = pieces_[k];
+    if (polygon_distance(Vec2::Zero(), q.vertices) - q.radius > bound) continue;
+    Boundary b{k, {}, {}};
+    for (const Vec2& v : q.vertices) b.circles.push_back({v, q.radius});
+    for (const Edge& e : edges_of(q.vertices)) {
+      b.segments.push_back({e.a + q.radius * e.n, e.b + q.radius * e.n, e.n});
+    }
+    boundaries.push_back(std::move(b));
+  }
   std::vector<Circle> circles;
   std::vector<Segment> segments;
-  for (const RoundedPolygon& q : pieces_) {
-    if (polygon_distance(Vec2::Zero(), q.vertices) - q.radius > bound) continue;
-    for (const Vec2& v : q.vertices) circles.push_back({v, q.radius});
-    for (const Edge& e : edges_of(q.vertices)) {
-      segments.push_back({e.a + q.radius * e.n, e.b + q.radius * e.n, e.n});
-    }
+  for (const Boundary& b : boundaries) {
+    circles.insert(circles.end(), b.circles.begin(), b.circles.end());
+    segments.insert(segments.end(), b.segments.begin(), b.segments.end());
   }
   auto emit = [&](const Vec2& p, const Vec2& normal) {
     if (p.norm() > bound) return;
@@ -379,25 +393,18 @@ Vec2 DiscCollisionArea::nearest_free() const {
   for (std::size_t i = 0; i < segments.size(); ++i) {
     for (std::size_t j = i + 1; j < segments.size(); ++j) segment_segment(segments[i], segments[j], emit);
   }
-  // Crossings of the discs' circles with the pieces' boundaries.
-  for (const RoundedPolygon& q : pieces_) {
-    if (polygon_distance(Vec2::Zero(), q.vertices) - q.radius > bound) continue;
-    std::vector<Circle> qc;
-    std::vector<Segment> qs;
-    for (const Vec2& v : q.vertices) qc.push_back({v, q.radius});
-    for (const Edge& e : edges_of(q.vertices)) qs.push_back({e.a + q.radius * e.n, e.b + q.radius * e.n, e.n});
-    Vec2 qc_center = Vec2::Zero();
-    for (const Vec2& v : q.vertices) qc_center += v;
-    qc_center /= static_cast<double>(q.vertices.size());
-    double q_reach = 0.0;
-    for (const Vec2& v : q.vertices) q_reach = std::max(q_reach, (v - qc_center).norm());
+  // Crossings of the discs' circles with the pieces' boundaries (the pieces' bounding circles
+  // skip the far discs).
+  for (const Boundary& b : boundaries) {
+    const RoundedPolygon& q = pieces_[b.piece];
+    const auto& [center, piece_reach] = piece_bounds_[b.piece];
+    const double near = piece_reach + r;
     for (std::size_t i : relevant) {
-      const double near = q_reach + q.radius + r;
-      if ((centers_[i] - qc_center).squaredNorm() > near * near) continue;
+      if ((centers_[i] - center).squaredNorm() > near * near) continue;
       if (polygon_distance(centers_[i], q.vertices) > r + q.radius) continue;
       const Circle disc{centers_[i], r};
-      for (const Circle& c : qc) circle_circle(disc, c, emit);
-      for (const Segment& s : qs) circle_segment(disc, s, emit);
+      for (const Circle& c : b.circles) circle_circle(disc, c, emit);
+      for (const Segment& s : b.segments) circle_segment(disc, s, emit);
     }
   }
   std::sort(cands.begin(), cands.end(),
