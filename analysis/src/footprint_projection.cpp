@@ -375,13 +375,32 @@ Rings convex_pieces(const Rings& rings) {
     return orientation(points[static_cast<std::size_t>(a)], points[static_cast<std::size_t>(b)],
                        points[static_cast<std::size_t>(c)]);
   };
+  // The diagonals in the order of their ends' numbers: CGAL's edge iterator picks each edge's
+  // face by address, and the greedy merging depends on the order, so that order would make the
+  // pieces differ from run to run.
+  struct Diagonal {
+    std::pair<int, int> key;
+    Cdt::Face_handle f, g;  // f runs a -> b counter-clockwise, g b -> a
+    int a, b;
+  };
+  std::vector<Diagonal> diagonals;
   for (auto e = cdt.finite_edges_begin(); e != cdt.finite_edges_end(); ++e) {
     const Cdt::Face_handle f = e->first, g = f->neighbor(e->second);
     if (cdt.is_constrained(*e) || !f->info().inside() || !g->info().inside()) continue;
-    const std::size_t p = find(piece_of.at(f)), q = find(piece_of.at(g));
+    const int a = f->vertex(Cdt::ccw(e->second))->info(), b = f->vertex(Cdt::cw(e->second))->info();
+    if (a < b) {
+      diagonals.push_back({{a, b}, f, g, a, b});
+    } else {
+      diagonals.push_back({{b, a}, g, f, b, a});
+    }
+  }
+  std::sort(diagonals.begin(), diagonals.end(),
+            [](const Diagonal& x, const Diagonal& y) { return x.key < y.key; });
+  for (const Diagonal& d : diagonals) {
+    const std::size_t p = find(piece_of.at(d.f)), q = find(piece_of.at(d.g));
     if (p == q) continue;
     // The diagonal's ends: f runs a -> b (counter-clockwise), g runs b -> a.
-    const int a = f->vertex(Cdt::ccw(e->second))->info(), b = f->vertex(Cdt::cw(e->second))->info();
+    const int a = d.a, b = d.b;
     std::vector<int>& rp = ring[p];
     std::vector<int>& rq = ring[q];
     const auto ia = static_cast<std::size_t>(std::find(rp.begin(), rp.end(), a) - rp.begin());

@@ -561,6 +561,31 @@ TEST(CollisionAreaTest, NonConvexMeshFootprintMatchesDirectOverlapQueries) {
   EXPECT_GT(hull_only, 200);  // free translations that the hull model wrongly calls colliding  // free translations that the hull model wrongly calls colliding
 }
 
+// The projection model cuts the meshes' outlines into convex pieces by a greedy merge of a
+// triangulation's triangles. CGAL hands the triangulation's edges over in an order that depends
+// on the faces' addresses; the pieces, and so the polygons, must not.
+TEST(CollisionAreaTest, ProjectionAreaIsTheSameOnEveryRun) {
+  Scenario s = read_scenario(std::string(COLLMAP_DATA_DIR) + "/scenarios/mir100_vs_jackal.yaml");
+  s.servo_period = 0.25;  // few samples: the footprints' pieces are what is under test
+  const Built b = build(s);
+  AreaOptions options;
+  options.footprint = FootprintModel::MeshProjection;
+  options.free_areas = false;
+  const CollisionArea first = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+  ASSERT_FALSE(first.collision.empty());
+  std::vector<std::vector<double>> clutter;  // moves the later runs' allocations elsewhere
+  for (int run = 0; run < 6; ++run) {
+    clutter.emplace_back(static_cast<std::size_t>(1000 * (run + 1) * (run + 3)), 1.0);
+    const CollisionArea again = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+    EXPECT_EQ(again.sums, first.sums) << "run " << run;
+    ASSERT_EQ(again.collision.size(), first.collision.size()) << "run " << run;
+    for (std::size_t i = 0; i < first.collision.size(); ++i) {
+      EXPECT_EQ(again.collision[i].outer, first.collision[i].outer) << "run " << run << ", polygon " << i;
+      EXPECT_EQ(again.collision[i].holes, first.collision[i].holes) << "run " << run << ", polygon " << i;
+    }
+  }
+}
+
 TEST(CollisionAreaTest, MeshPairAgreesWithTheRegionSearches) {
   const Built b = build_file("mir100_vs_jackal.yaml");
   const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid);
