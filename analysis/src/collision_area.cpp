@@ -260,6 +260,163 @@ double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b,
   return notch + 2.0 * w;
 }
 
+// The largest distance of the offsets c[a..b] from the line c_a c_b, m (from c_a when c_b
+// coincides with it).
+double chain_deviation(const std::vector<Sample>& s, std::size_t a, std::size_t b) {
+  const Vec2 axis = s[b].c - s[a].c;
+  const double len = axis.norm();
+  double w = 0.0;
+  for (std::size_t i = a; i <= b; ++i) {
+    const Vec2 d = s[i].c - s[a].c;
+    w = std::max(w, len < 1e-15 ? d.norm() : std::abs(cross(axis, d)) / len);
+  }
+  return w;
+}
+
+// Appends convex polygons whose union U' contains U = union over k in [a, b] of M + c_k and
+// lies within 2 w + 2e-9 m of it (w = chain_deviation), for a polygon M given by its rings.
+// Frame: x along u, the direction c_a -> c_b, y along n (u turned by +90 deg); g the largest gap
+// between the sorted projections of the c_k on u. Horizontal lines through M's vertices cut it
+// into trapezoids; in one, the horizontal chord at height y is a stretch of M (of a length that
+// is linear in y). Where that length is >= g, the copies along the chain overlap: a point q of
+// T (+) conv(c_a..c_b), T a trapezoid's part with chords >= g, has q - c_k in T for the c_k whose
+// projection falls into the chord's reach (an interval >= g long that meets the projections'
+// range, whose gaps are <= g), up to the chain's deviation from its line. Those parts are swept
+// as one convex sum each; the thin rest (chords < g, where U is notched between the copies) is
+// kept at every c_k.
+void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& samples,
+                       std::size_t a, std::size_t b, std::vector<ExactPolygon>* sums) {
+  const Vec2 axis = samples[b].c - samples[a].c;
+  const Vec2 u = axis.norm() < 1e-12 ? Vec2(1.0, 0.0) : Vec2(axis.normalized());
+  const Vec2 n(-u.y(), u.x());
+  std::vector<double> proj;
+  for (std::size_t i = a; i <= b; ++i) proj.push_back(u.dot(samples[i].c));
+  std::sort(proj.begin(), proj.end());
+  double g = 0.0;
+  for (std::size_t i = 1; i < proj.size(); ++i) g = std::max(g, proj[i] - proj[i - 1]);
+
+  struct Edge {
+    double x0, y0, x1, y1;  // y0 < y1, frame coordinates
+    double x(double y) const {
+      if (y == y0) return x0;
+      if (y == y1) return x1;
+      return x0 + (y - y0) / (y1 - y0) * (x1 - x0);
+    }
+  };
+  std::vector<Edge> edges;
+  std::vector<double> ys;
+  for (const Ring& r : rings) {
+    for (std::size_t i = 0; i < r.size(); ++i) {
+      const Vec2& p = r[i];
+      const Vec2& q = r[(i + 1) % r.size()];
+      const double py = n.dot(p), qy = n.dot(q);
+      ys.push_back(py);
+      if (py < qy) edges.push_back({u.dot(p), py, u.dot(q), qy});
+      if (qy < py) edges.push_back({u.dot(q), qy, u.dot(p), py});
+    }
+  }
+  std::sort(ys.begin(), ys.end());
+  ys.erase(std::unique(ys.begin(), ys.end()), ys.end());
+
+  std::vector<Vec2> offsets;
+  for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
+  Ring path = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
+  if (path.empty()) path = {offsets.front()};
+  auto world = [&](double x, double y) { return Vec2(x * u + y * n); };
+  // Every part is grown by a square of half-side 1e-9 m: parts that touch in exact terms may
+  // miss each other by the rounding of their corners (1e-16 m), which would leave slits in A.
+  constexpr double overlap = 1e-9;
+  const Ring grain{Vec2(-overlap, -overlap), Vec2(overlap, -overlap), Vec2(overlap, overlap), Vec2(-overlap, overlap)};
+  auto sweep = [&](const Ring& t) {
+    if (t.size() < 3) return;
+    const Ring s = convex_sum(convex_sum(t, grain), path);
+    if (s.size() >= 3) sums->push_back(to_exact(s));
+  };
+  auto copies = [&](const Ring& t) {
+    if (t.size() < 3) return;
+    const Ring grown = convex_sum(t, grain);
+    for (const Vec2& c : offsets) {
+      Ring placed = grown;
+      for (Vec2& p : placed) p += c;
+      sums->push_back(to_exact(placed));
+    }
+  };
+  // Parts stacked across the slabs while their union stays convex (a convex M gives one swept
+  // band and one cap at either extreme in n): corners in frame coordinates. Kind 0: swept
+  // (chords >= g), kind 1: thin (kept at every c_k).
+  struct Stack {
+    std::vector<Vec2> corners;
+    double top_y, top_l, top_r;  // its top edge
+    Vec2 below_l, below_r;        // the corners below the top edge's ends
+  };
+  std::array<std::vector<Stack>, 2> open, next;
+  auto emit = [&](int kind, const Stack& st) {
+    std::vector<Vec2> pts;
+    for (const Vec2& c : st.corners) pts.push_back(world(c.x(), c.y()));
+    if (kind == 0) {
+      sweep(convex_hull(pts));
+    } else {
+      copies(convex_hull(pts));
+    }
+  };
+  auto add = [&](int kind, const Edge& l, const Edge& r, double ya, double yb) {
+    const Vec2 bl(l.x(ya), ya), br(r.x(ya), ya), tr(r.x(yb), yb), tl(l.x(yb), yb);
+    std::vector<Stack>& from = open[static_cast<std::size_t>(kind)];
+    std::vector<Stack>& to = next[static_cast<std::size_t>(kind)];
+    for (std::size_t m = 0; m < from.size(); ++m) {
+      Stack& st = from[m];
+      if (st.top_y != ya || st.top_l != bl.x() || st.top_r != br.x() || !(br.x() > bl.x())) continue;
+      // Convex at both ends of the shared edge; points interpolated along one edge of M are
+      // collinear up to rounding, so a turn within 1e-12 rad counts as straight (the hull of the
+      // stack covers the union either way).
+      auto turns_right = [](const Vec2& p, const Vec2& q) {
+        return cross(p, q) < -1e-12 * p.norm() * q.norm();
+      };
+      if (turns_right(bl - tl, st.below_l - bl) || turns_right(br - st.below_r, tr - br)) continue;
+      st.corners.push_back(tr);
+      st.corners.push_back(tl);
+      st.top_y = yb;
+      st.top_l = tl.x();
+      st.top_r = tr.x();
+      st.below_l = bl;
+      st.below_r = br;
+      to.push_back(std::move(st));
+      from.erase(from.begin() + static_cast<std::ptrdiff_t>(m));
+      return;
+    }
+    to.push_back(Stack{{bl, br, tr, tl}, yb, tl.x(), tr.x(), bl, br});
+  };
+  std::vector<const Edge*> across;
+  for (std::size_t i = 0; i + 1 < ys.size(); ++i) {
+    const double y0 = ys[i], y1 = ys[i + 1], ym = 0.5 * (y0 + y1);
+    across.clear();
+    for (const Edge& e : edges) {
+      if (e.y0 <= y0 && e.y1 >= y1) across.push_back(&e);
+    }
+    std::sort(across.begin(), across.end(), [&](const Edge* p, const Edge* q) { return p->x(ym) < q->x(ym); });
+    for (int kind = 0; kind < 2; ++kind) next[static_cast<std::size_t>(kind)].clear();
+    for (std::size_t j = 0; j + 1 < across.size(); j += 2) {
+      const Edge& l = *across[j];
+      const Edge& r = *across[j + 1];
+      const double w0 = r.x(y0) - l.x(y0), w1 = r.x(y1) - l.x(y1);
+      if ((w0 >= g) == (w1 >= g)) {
+        add(w0 >= g ? 0 : 1, l, r, y0, y1);
+      } else {
+        const double ys_ = y0 + (w0 - g) / (w0 - w1) * (y1 - y0);
+        add(w0 >= g ? 0 : 1, l, r, y0, ys_);
+        add(w0 >= g ? 1 : 0, l, r, ys_, y1);
+      }
+    }
+    for (int kind = 0; kind < 2; ++kind) {
+      for (const Stack& st : open[static_cast<std::size_t>(kind)]) emit(kind, st);  // not continued
+      std::swap(open[static_cast<std::size_t>(kind)], next[static_cast<std::size_t>(kind)]);
+    }
+  }
+  for (int kind = 0; kind < 2; ++kind) {
+    for (const Stack& st : open[static_cast<std::size_t>(kind)]) emit(kind, st);
+  }
+}
+
 // |a - b| as an angle in [0, pi], rad.
 double angle_between(double a, double b) { return std::abs(std::remainder(a - b, 2.0 * M_PI)); }
 
@@ -291,6 +448,49 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
     constant = constant && s.yaw_h == first_meeting->yaw_h && s.yaw_l == first_meeting->yaw_l;
   }
   if (!first_meeting) return;
+  // Constant yaws and no circles: the sum of the bodies M = R F_A (+) (-R F_L) is the same at
+  // every sample; it is formed once (an exact union of the piece sums, simplified outwards
+  // within tol / 8) and swept along runs of samples that stay within the budget of a line
+  // (add_swept_outline: exact for the sample gaps).
+  if (constant && fa.radius == 0.0 && fl.radius == 0.0) {
+    internal::Rings rings;
+    double used = 0.0;
+    if (fa.pieces.size() * fl.pieces.size() == 1) {
+      rings = {convex_sum(rotated(fa.pieces.front(), first_meeting->yaw_h, 1.0),
+                          rotated(fl.pieces.front(), first_meeting->yaw_l, -1.0))};
+    } else {
+      std::vector<ExactPolygon> pair_sums;
+      for (const Ring& p : fa.pieces) {
+        for (const Ring& q : fl.pieces) {
+          const Ring m = convex_sum(rotated(p, first_meeting->yaw_h, 1.0), rotated(q, first_meeting->yaw_l, -1.0));
+          if (m.size() >= 3) pair_sums.push_back(to_exact(m));
+        }
+      }
+      ExactSet m_set;
+      m_set.join(pair_sums.begin(), pair_sums.end());
+      internal::Rings exact;
+      for (AreaPolygon& a : to_polygons(m_set)) {
+        exact.push_back(std::move(a.outer));
+        for (Ring& h : a.holes) exact.push_back(std::move(h));
+      }
+      rings = internal::simplify_outward(exact, 0.125 * tol, &used);
+    }
+    const double budget = tol - fa.error - fl.error - used;
+    for (std::size_t a = 0; a < samples.size();) {
+      if (!samples[a].meets) {
+        ++a;
+        continue;
+      }
+      std::size_t b = a;
+      while (b + 1 < samples.size() && b + 1 - a < 1024 && samples[b + 1].meets &&
+             2.0 * chain_deviation(samples, a, b + 1) <= budget) {
+        ++b;
+      }
+      add_swept_outline(rings, samples, a, b, sums);
+      a = b + 1;
+    }
+    return;
+  }
   if (merge_pieces && constant && fa.pieces.size() * fl.pieces.size() > 1) {
     std::vector<ExactPolygon> pair_sums;
     for (const Ring& p : fa.pieces) {

@@ -480,6 +480,62 @@ TEST(CollisionAreaTest, NonConvexFootprintFromTheMeshProjection) {
   EXPECT_GT(in_notch, 10);  // free points that the convex hull model wrongly calls colliding
 }
 
+// Counts of compare_with_overlap_queries.
+struct OracleCounts {
+  int checked = 0;     // deltas farther than the tolerance from A's boundary
+  int collide = 0;     // of them, colliding at a sample
+  int other_only = 0;  // free ones that the other area (if given) calls colliding, beyond tol
+};
+
+// Oracle for A of robots 0 and 1 without obstacles: FCL overlap of the bodies at every servo
+// sample (bounding circles skip the samples where they are far apart), for `count` random deltas
+// (seed) in A's (or the other area's) bounding box grown by 5 cm; asserts agreement with
+// area.contains outside the tolerance band around A's boundary.
+OracleCounts compare_with_overlap_queries(const Built& b, const CollisionArea& area,
+                                          const CollisionArea* other, double tol, int count,
+                                          unsigned seed) {
+  shapes::ProximityQuery query(b.robots[0].body, b.robots[1].body);
+  const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
+  std::vector<shapes::Placement> high, low;
+  for (std::size_t k = 0; k < b.grid.size(); ++k) {
+    const paths::Pose ph = th.pose(b.grid.time(k)), pl = tl.pose(b.grid.time(k));
+    high.push_back(shapes::placement(ph.position, ph.yaw));
+    low.push_back(shapes::placement(pl.position, pl.yaw));
+  }
+  const double reach = b.robots[0].body.radius_about_z() + b.robots[1].body.radius_about_z();
+  auto collides_at_a_sample = [&](const Vec2& delta) {
+    for (std::size_t k = 0; k < low.size(); ++k) {
+      shapes::Placement pl = low[k];
+      pl.translation() += Vec3(delta.x(), delta.y(), 0.0);
+      if ((pl.translation() - high[k].translation()).head<2>().norm() > reach) continue;
+      if (query.overlaps(high[k], pl)) return true;
+    }
+    return false;
+  };
+  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
+  for (const AreaPolygon& poly : (other ? other : &area)->collision) {
+    for (const Vec2& v : poly.outer) {
+      lo = lo.cwiseMin(v);
+      hi = hi.cwiseMax(v);
+    }
+  }
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> ux(lo.x() - 0.05, hi.x() + 0.05);
+  std::uniform_real_distribution<double> uy(lo.y() - 0.05, hi.y() + 0.05);
+  OracleCounts n;
+  for (int i = 0; i < count; ++i) {
+    const Vec2 p(ux(rng), uy(rng));
+    if (boundary_distance(area, p) <= tol) continue;
+    const bool c = collides_at_a_sample(p);
+    EXPECT_EQ(area.contains(p), c) << p.transpose();
+    if (area.contains(p) != c) return n;
+    ++n.checked;
+    n.collide += c;
+    n.other_only += other && !c && other->contains(p) && boundary_distance(*other, p) > tol;
+  }
+  return n;
+}
+
 // The Crazyflie's mesh (an X of four arms, scaled 5x to 0.5 m and raised to z >= 0) drives along x
 // as a ground robot; a tall post (a box taller than it, so that the two meet exactly where their
 // outlines overlap) drives beside it and stops earlier. (The RB-KAIROS frame and the Jackal would
@@ -515,50 +571,11 @@ TEST(CollisionAreaTest, NonConvexMeshFootprintMatchesDirectOverlapQueries) {
   // The X's outline is not convex: its hull model calls more translations colliding.
   EXPECT_GT(hull.collision_size(), area.collision_size() + 0.01)
       << hull.collision_size() << " vs " << area.collision_size();
-  // Oracle: FCL overlap of the mesh and the post at every servo sample (bounding circles
-  // skip the samples where they are far apart).
-  shapes::ProximityQuery query(b.robots[0].body, b.robots[1].body);
-  const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
-  std::vector<shapes::Placement> high, low;
-  for (std::size_t k = 0; k < b.grid.size(); ++k) {
-    const paths::Pose ph = th.pose(b.grid.time(k)), pl = tl.pose(b.grid.time(k));
-    high.push_back(shapes::placement(ph.position, ph.yaw));
-    low.push_back(shapes::placement(pl.position, pl.yaw));
-  }
-  const double reach = b.robots[0].body.radius_about_z() + b.robots[1].body.radius_about_z();
-  auto collides_at_a_sample = [&](const Vec2& delta) {
-    for (std::size_t k = 0; k < low.size(); ++k) {
-      shapes::Placement pl = low[k];
-      pl.translation() += Vec3(delta.x(), delta.y(), 0.0);
-      if ((pl.translation() - high[k].translation()).head<2>().norm() > reach) continue;
-      if (query.overlaps(high[k], pl)) return true;
-    }
-    return false;
-  };
-  // Deltas around A: its hull model's bounding box grown by 5 cm.
-  Vec2 lo = Vec2::Constant(std::numeric_limits<double>::infinity()), hi = -lo;
-  for (const AreaPolygon& poly : hull.collision) {
-    for (const Vec2& v : poly.outer) {
-      lo = lo.cwiseMin(v);
-      hi = hi.cwiseMax(v);
-    }
-  }
-  std::mt19937 rng(20240615);
-  std::uniform_real_distribution<double> ux(lo.x() - 0.05, hi.x() + 0.05);
-  std::uniform_real_distribution<double> uy(lo.y() - 0.05, hi.y() + 0.05);
-  int checked = 0, collide = 0, hull_only = 0;
-  for (int i = 0; i < 10000; ++i) {
-    const Vec2 p(ux(rng), uy(rng));
-    if (boundary_distance(area, p) <= tol) continue;
-    const bool c = collides_at_a_sample(p);
-    ASSERT_EQ(area.contains(p), c) << p.transpose();
-    ++checked;
-    collide += c;
-    hull_only += !c && hull.contains(p) && boundary_distance(hull, p) > tol;
-  }
+  const OracleCounts n = compare_with_overlap_queries(b, area, &hull, tol, 10000, 20240615);
+  const int checked = n.checked, collide = n.collide, hull_only = n.other_only;
   EXPECT_GT(checked, 9700);
   EXPECT_GT(collide, 3000);
-  EXPECT_GT(hull_only, 200);  // free translations that the hull model wrongly calls colliding  // free translations that the hull model wrongly calls colliding
+  EXPECT_GT(hull_only, 200);  // free translations that the hull model wrongly calls colliding
 }
 
 // The projection model cuts the meshes' outlines into convex pieces by a greedy merge of a
@@ -583,6 +600,71 @@ TEST(CollisionAreaTest, ProjectionAreaIsTheSameOnEveryRun) {
       EXPECT_EQ(again.collision[i].outer, first.collision[i].outer) << "run " << run << ", polygon " << i;
       EXPECT_EQ(again.collision[i].holes, first.collision[i].holes) << "run " << run << ", polygon " << i;
     }
+  }
+}
+
+// Coarse samples (5 cm of relative motion between them) notch A deeply between the copies of
+// the bodies' sum, far beyond the tolerance: the swept parts and the copies of the thin ones
+// must keep those notches. Two boxes on slanted lines, one accelerating faster (the offset
+// curve bends), and an L-shaped prism (non-convex).
+TEST(CollisionAreaTest, NotchesBetweenCoarseSamplesMatchDirectOverlapQueries) {
+  test_support::TempFolder dir("collision_area_notches");
+  {
+    std::ofstream obj(dir.path() / "l_shape.obj");
+    obj << "v 0 0 0\nv 0.4 0 0\nv 0.4 0.15 0\nv 0.15 0.15 0\nv 0.15 0.5 0\nv 0 0.5 0\n"
+           "v 0 0 0.5\nv 0.4 0 0.5\nv 0.4 0.15 0.5\nv 0.15 0.15 0.5\nv 0.15 0.5 0.5\nv 0 0.5 0.5\n"
+           "f 1 3 2\nf 1 4 3\nf 1 6 4\nf 4 6 5\nf 7 8 9\nf 7 9 10\nf 7 10 12\nf 10 11 12\n"
+           "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\nf 4 5 11\nf 4 11 10\n"
+           "f 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n";
+  }
+  for (const char* low_shape : {"{type: box, size: [0.3, 0.5, 0.5]}", "{type: mesh, file: l_shape.obj}"}) {
+    std::ofstream(dir.path() / "s.yaml") << R"(collmap: 1
+servo_period: 0.05
+robots:
+  - name: high
+    shape: {type: box, size: [0.6, 0.4, 0.5]}
+    path: {type: line, points: [[0, 0], [3, 1.7]]}
+    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}
+    heading: {mode: tangent}
+  - name: low
+    shape: )" << low_shape << R"(
+    path: {type: line, points: [[2.2, -1.5], [1.0, 2.0]]}
+    profile: {type: trapezoidal, vmax: 0.8, accel: 1.5}
+    heading: {mode: tangent}
+)";
+    const Built b = build(read_scenario((dir.path() / "s.yaml").string()));
+    const double tol = 1e-3;
+    AreaOptions options;
+    options.area_tolerance = tol;
+    options.footprint = FootprintModel::MeshProjection;
+    options.free_areas = false;
+    const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
+    ASSERT_EQ(area.status, AreaStatus::Computed);
+    expect_rings_oriented(area);
+    const OracleCounts n = compare_with_overlap_queries(b, area, nullptr, tol, 10000, 7);
+    EXPECT_GT(n.checked, 9500) << low_shape;
+    EXPECT_GT(n.collide, 1000) << low_shape;
+    // The notches are there: the hull of each pair of neighbouring copies would cover free
+    // deltas. Dense deltas along the band's side find free ones inside the swept hull.
+    int notched = 0;
+    const paths::Trajectory th = b.robots[0].trajectory(), tl = b.robots[1].trajectory();
+    for (std::size_t k = 0; k + 1 < b.grid.size(); ++k) {
+      const Vec3 c0 = th.position(b.grid.time(k)) - tl.position(b.grid.time(k));
+      const Vec3 c1 = th.position(b.grid.time(k + 1)) - tl.position(b.grid.time(k + 1));
+      const Vec2 mid = 0.5 * (c0 + c1).head<2>();
+      const Vec2 along = (c1 - c0).head<2>();
+      if (along.norm() < 0.04) continue;
+      const Vec2 side = Vec2(-along.y(), along.x()).normalized();
+      // Walk outwards from the middle of the two copies to A's edge; count a notch where the
+      // edge there lies deeper than at the copies' own offsets.
+      auto edge = [&](const Vec2& from) {
+        double d = 0.0;
+        while (d < 2.0 && area.contains(from + d * side)) d += 1e-3;
+        return d;
+      };
+      if (edge(mid) + 5e-3 < std::min(edge(c0.head<2>()), edge(c1.head<2>()))) ++notched;
+    }
+    EXPECT_GT(notched, 5) << low_shape;
   }
 }
 
