@@ -283,9 +283,11 @@ double chain_deviation(const std::vector<Sample>& s, std::size_t a, std::size_t 
 // projection falls into the chord's reach (an interval >= g long that meets the projections'
 // range, whose gaps are <= g), up to the chain's deviation from its line. Those parts are swept
 // as one convex sum each; the thin rest (chords < g, where U is notched between the copies) is
-// kept at every c_k.
+// kept at every c_k, unless its notches stay within slack (m): a thin piece T swept as
+// T (+) conv(c_a..c_b) reaches at most notch_T(g) = factor(g) g / 2 beyond the union of its
+// copies (see NotchFactor) plus the 2 w already counted.
 void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& samples,
-                       std::size_t a, std::size_t b, std::vector<ExactPolygon>* sums) {
+                       std::size_t a, std::size_t b, double slack, std::vector<ExactPolygon>* sums) {
   const Vec2 axis = samples[b].c - samples[a].c;
   const Vec2 u = axis.norm() < 1e-12 ? Vec2(1.0, 0.0) : Vec2(axis.normalized());
   const Vec2 n(-u.y(), u.x());
@@ -353,10 +355,11 @@ void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& 
   auto emit = [&](int kind, const Stack& st) {
     std::vector<Vec2> pts;
     for (const Vec2& c : st.corners) pts.push_back(world(c.x(), c.y()));
-    if (kind == 0) {
-      sweep(convex_hull(pts));
+    const Ring hull = convex_hull(pts);
+    if (kind == 0 || (hull.size() >= 3 && NotchFactor(hull)(g) * 0.5 * g <= slack)) {
+      sweep(hull);
     } else {
-      copies(convex_hull(pts));
+      copies(hull);
     }
   };
   auto add = [&](int kind, const Edge& l, const Edge& r, double ya, double yb) {
@@ -448,45 +451,104 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
     constant = constant && s.yaw_h == first_meeting->yaw_h && s.yaw_l == first_meeting->yaw_l;
   }
   if (!first_meeting) return;
-  // Constant yaws and no circles: the sum of the bodies M = R F_A (+) (-R F_L) is the same at
-  // every sample; it is formed once (an exact union of the piece sums, simplified outwards
-  // within tol / 8) and swept along runs of samples that stay within the budget of a line
-  // (add_swept_outline: exact for the sample gaps).
-  if (constant && fa.radius == 0.0 && fl.radius == 0.0) {
-    internal::Rings rings;
-    double used = 0.0;
-    if (fa.pieces.size() * fl.pieces.size() == 1) {
-      rings = {convex_sum(rotated(fa.pieces.front(), first_meeting->yaw_h, 1.0),
-                          rotated(fl.pieces.front(), first_meeting->yaw_l, -1.0))};
-    } else {
+  // No circles: the sum of the bodies M(t_k) = R F_A (+) (-R F_L) is formed once per run of
+  // samples (an exact union of the piece sums, simplified outwards within tol / 8) and swept
+  // along the run (add_swept_outline: exact for the sample gaps, 2 w for the run's deviation w
+  // from a line). While the headings turn by up to delta = rho_A |dyaw_H| + rho_L |dyaw_L| (rho
+  // the pieces' largest vertex distances from their frames' origins) over the run, every M(t_k)
+  // lies within delta of M(t_a), so M(t_a) (+) [-delta, delta]^2 contains them all and lies
+  // within (1 + sqrt 2) delta of each: the run grows while (1 + sqrt 2) delta + 2 w stays
+  // within the budget.
+  if (fa.radius == 0.0 && fl.radius == 0.0) {
+    double rho_a = 0.0, rho_l = 0.0;
+    for (const Ring& p : fa.pieces) rho_a = std::max(rho_a, max_norm(p));
+    for (const Ring& q : fl.pieces) rho_l = std::max(rho_l, max_norm(q));
+    const bool several = fa.pieces.size() * fl.pieces.size() > 1;
+    const double simplify = several ? 0.125 * tol : 0.0;
+    const double budget = tol - fa.error - fl.error - simplify;
+    auto body_sum = [&](double yaw_h, double yaw_l, double delta) {
+      const Ring grown{Vec2(-delta, -delta), Vec2(delta, -delta), Vec2(delta, delta), Vec2(-delta, delta)};
+      auto pair_sum = [&](const Ring& p, const Ring& q) {
+        const Ring m = convex_sum(rotated(p, yaw_h, 1.0), rotated(q, yaw_l, -1.0));
+        return delta > 0.0 ? convex_sum(m, grown) : m;
+      };
+      if (!several) return internal::Rings{pair_sum(fa.pieces.front(), fl.pieces.front())};
       std::vector<ExactPolygon> pair_sums;
       for (const Ring& p : fa.pieces) {
         for (const Ring& q : fl.pieces) {
-          const Ring m = convex_sum(rotated(p, first_meeting->yaw_h, 1.0), rotated(q, first_meeting->yaw_l, -1.0));
+          const Ring m = pair_sum(p, q);
           if (m.size() >= 3) pair_sums.push_back(to_exact(m));
         }
       }
       ExactSet m_set;
       m_set.join(pair_sums.begin(), pair_sums.end());
       internal::Rings exact;
-      for (AreaPolygon& a : to_polygons(m_set)) {
-        exact.push_back(std::move(a.outer));
-        for (Ring& h : a.holes) exact.push_back(std::move(h));
+      for (AreaPolygon& area : to_polygons(m_set)) {
+        exact.push_back(std::move(area.outer));
+        for (Ring& h : area.holes) exact.push_back(std::move(h));
       }
-      rings = internal::simplify_outward(exact, 0.125 * tol, &used);
-    }
-    const double budget = tol - fa.error - fl.error - used;
+      double used = 0.0;
+      return internal::simplify_outward(exact, simplify, &used);
+    };
+    internal::Rings rings;
+    bool formed = false;
+    double formed_h = 0.0, formed_l = 0.0, formed_delta = 0.0;
     for (std::size_t a = 0; a < samples.size();) {
       if (!samples[a].meets) {
         ++a;
         continue;
       }
+      const Sample& first = samples[a];
       std::size_t b = a;
-      while (b + 1 < samples.size() && b + 1 - a < 1024 && samples[b + 1].meets &&
-             2.0 * chain_deviation(samples, a, b + 1) <= budget) {
+      double delta = 0.0;
+      // One convex pair: first the hull of a chain of copies while its notches (NotchFactor,
+      // small for smooth outlines and short gaps) and turning stay within the budget, as one
+      // polygon; the hull of the copies' vertices contains every copy and lies within
+      // chain_error + 2 delta of their union.
+      if (!several) {
+        const Ring shape = convex_sum(rotated(fa.pieces.front(), first.yaw_h, 1.0),
+                                      rotated(fl.pieces.front(), first.yaw_l, -1.0));
+        const NotchFactor factor(shape);
+        while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets) {
+          const Sample& next = samples[b + 1];
+          const double d = std::max(delta, rho_a * angle_between(next.yaw_h, first.yaw_h) +
+                                               rho_l * angle_between(next.yaw_l, first.yaw_l));
+          if (chain_error(samples, a, b + 1, factor, 0.0) + 2.0 * d > budget) break;
+          delta = d;
+          ++b;
+        }
+        if (b > a) {
+          std::vector<Vec2> points;
+          for (std::size_t i = a; i <= b; ++i) {
+            const Ring at = convex_sum(rotated(fa.pieces.front(), samples[i].yaw_h, 1.0),
+                                       rotated(fl.pieces.front(), samples[i].yaw_l, -1.0));
+            for (const Vec2& v : at) points.push_back(v + samples[i].c);
+          }
+          const Ring hull = convex_hull(points);
+          if (hull.size() >= 3) sums->push_back(to_exact(hull));
+          a = b + 1;
+          continue;
+        }
+        delta = 0.0;
+      }
+      // Otherwise a run swept by add_swept_outline.
+      while (b + 1 < samples.size() && b + 1 - a < 1024 && samples[b + 1].meets) {
+        const Sample& next = samples[b + 1];
+        const double d = std::max(delta, rho_a * angle_between(next.yaw_h, first.yaw_h) +
+                                             rho_l * angle_between(next.yaw_l, first.yaw_l));
+        if ((1.0 + M_SQRT2) * d + 2.0 * chain_deviation(samples, a, b + 1) > budget) break;
+        delta = d;
         ++b;
       }
-      add_swept_outline(rings, samples, a, b, sums);
+      if (!formed || first.yaw_h != formed_h || first.yaw_l != formed_l || delta != formed_delta) {
+        rings = body_sum(first.yaw_h, first.yaw_l, delta);
+        formed = true;
+        formed_h = first.yaw_h;
+        formed_l = first.yaw_l;
+        formed_delta = delta;
+      }
+      const double slack = budget - (1.0 + M_SQRT2) * delta - 2.0 * chain_deviation(samples, a, b);
+      add_swept_outline(rings, samples, a, b, slack, sums);
       a = b + 1;
     }
     return;

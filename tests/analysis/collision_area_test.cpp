@@ -606,7 +606,7 @@ TEST(CollisionAreaTest, ProjectionAreaIsTheSameOnEveryRun) {
 // Coarse samples (5 cm of relative motion between them) notch A deeply between the copies of
 // the bodies' sum, far beyond the tolerance: the swept parts and the copies of the thin ones
 // must keep those notches. Two boxes on slanted lines, one accelerating faster (the offset
-// curve bends), and an L-shaped prism (non-convex).
+// curve bends), and an L-shaped prism (non-convex); on a line and on a spline (turning).
 TEST(CollisionAreaTest, NotchesBetweenCoarseSamplesMatchDirectOverlapQueries) {
   test_support::TempFolder dir("collision_area_notches");
   {
@@ -617,7 +617,14 @@ TEST(CollisionAreaTest, NotchesBetweenCoarseSamplesMatchDirectOverlapQueries) {
            "f 1 2 8\nf 1 8 7\nf 2 3 9\nf 2 9 8\nf 3 4 10\nf 3 10 9\nf 4 5 11\nf 4 11 10\n"
            "f 5 6 12\nf 5 12 11\nf 6 1 7\nf 6 7 12\n";
   }
-  for (const char* low_shape : {"{type: box, size: [0.3, 0.5, 0.5]}", "{type: mesh, file: l_shape.obj}"}) {
+  const std::vector<std::pair<std::string, std::string>> lows = {
+      {"{type: box, size: [0.3, 0.5, 0.5]}", "{type: line, points: [[2.2, -1.5], [1.0, 2.0]]}"},
+      {"{type: mesh, file: l_shape.obj}", "{type: line, points: [[2.2, -1.5], [1.0, 2.0]]}"},
+      // Turning under tangent heading: the sums rotate from sample to sample.
+      {"{type: box, size: [0.3, 0.5, 0.5]}", "{type: spline, points: [[2.2, -1.5], [1.4, 0.0], [1.6, 1.0], [1.0, 2.0]]}"},
+      {"{type: mesh, file: l_shape.obj}", "{type: spline, points: [[2.2, -1.5], [1.4, 0.0], [1.6, 1.0], [1.0, 2.0]]}"},
+  };
+  for (const auto& [low_shape, low_path] : lows) {
     std::ofstream(dir.path() / "s.yaml") << R"(collmap: 1
 servo_period: 0.05
 robots:
@@ -628,7 +635,7 @@ robots:
     heading: {mode: tangent}
   - name: low
     shape: )" << low_shape << R"(
-    path: {type: line, points: [[2.2, -1.5], [1.0, 2.0]]}
+    path: )" << low_path << R"(
     profile: {type: trapezoidal, vmax: 0.8, accel: 1.5}
     heading: {mode: tangent}
 )";
@@ -642,8 +649,8 @@ robots:
     ASSERT_EQ(area.status, AreaStatus::Computed);
     expect_rings_oriented(area);
     const OracleCounts n = compare_with_overlap_queries(b, area, nullptr, tol, 10000, 7);
-    EXPECT_GT(n.checked, 9500) << low_shape;
-    EXPECT_GT(n.collide, 1000) << low_shape;
+    EXPECT_GT(n.checked, 9500) << low_shape << " on " << low_path;
+    EXPECT_GT(n.collide, 1000) << low_shape << " on " << low_path;
     // The notches are there: the hull of each pair of neighbouring copies would cover free
     // deltas. Dense deltas along the band's side find free ones inside the swept hull.
     int notched = 0;
@@ -664,7 +671,7 @@ robots:
       };
       if (edge(mid) + 5e-3 < std::min(edge(c0.head<2>()), edge(c1.head<2>()))) ++notched;
     }
-    EXPECT_GT(notched, 5) << low_shape;
+    EXPECT_GT(notched, 5) << low_shape << " on " << low_path;
   }
 }
 
