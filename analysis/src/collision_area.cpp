@@ -350,19 +350,38 @@ void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& 
     std::vector<Vec2> corners;
     double top_y, top_l, top_r;  // its top edge
     Vec2 below_l, below_r;        // the corners below the top edge's ends
+    double bottom_y, bottom_l, bottom_r;  // its bottom edge
+    bool cut_below, cut_above;  // its bottom (top) edge is where a swept part ends
   };
   std::array<std::vector<Stack>, 2> open, next;
   auto emit = [&](int kind, const Stack& st) {
     std::vector<Vec2> pts;
     for (const Vec2& c : st.corners) pts.push_back(world(c.x(), c.y()));
     const Ring hull = convex_hull(pts);
-    if (kind == 0 || (hull.size() >= 3 && NotchFactor(hull)(g) * 0.5 * g <= slack)) {
+    if (kind == 0) {
+      sweep(hull);
+      return;
+    }
+    if (hull.size() < 3) return;
+    // A thin stack swept over the run reaches beyond its copies by at most its notch bound,
+    // and a cap on a swept part, whose corners lie above (below) the edge it shares with it,
+    // by at most its height: straight down (up) lies that part's swept edge.
+    double bound = NotchFactor(hull)(g) * 0.5 * g;
+    auto within = [&](double lo, double hi) {
+      return std::all_of(st.corners.begin(), st.corners.end(),
+                         [&](const Vec2& c) { return c.x() >= lo - 1e-12 && c.x() <= hi + 1e-12; });
+    };
+    if (st.cut_below != st.cut_above &&
+        (st.cut_below ? within(st.bottom_l, st.bottom_r) : within(st.top_l, st.top_r))) {
+      bound = std::min(bound, st.top_y - st.bottom_y);
+    }
+    if (bound <= slack) {
       sweep(hull);
     } else {
       copies(hull);
     }
   };
-  auto add = [&](int kind, const Edge& l, const Edge& r, double ya, double yb) {
+  auto add = [&](int kind, const Edge& l, const Edge& r, double ya, double yb, bool cut_a, bool cut_b) {
     const Vec2 bl(l.x(ya), ya), br(r.x(ya), ya), tr(r.x(yb), yb), tl(l.x(yb), yb);
     std::vector<Stack>& from = open[static_cast<std::size_t>(kind)];
     std::vector<Stack>& to = next[static_cast<std::size_t>(kind)];
@@ -383,11 +402,12 @@ void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& 
       st.top_r = tr.x();
       st.below_l = bl;
       st.below_r = br;
+      st.cut_above = cut_b;
       to.push_back(std::move(st));
       from.erase(from.begin() + static_cast<std::ptrdiff_t>(m));
       return;
     }
-    to.push_back(Stack{{bl, br, tr, tl}, yb, tl.x(), tr.x(), bl, br});
+    to.push_back(Stack{{bl, br, tr, tl}, yb, tl.x(), tr.x(), bl, br, ya, bl.x(), br.x(), cut_a, cut_b});
   };
   std::vector<const Edge*> across;
   for (std::size_t i = 0; i + 1 < ys.size(); ++i) {
@@ -403,11 +423,11 @@ void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& 
       const Edge& r = *across[j + 1];
       const double w0 = r.x(y0) - l.x(y0), w1 = r.x(y1) - l.x(y1);
       if ((w0 >= g) == (w1 >= g)) {
-        add(w0 >= g ? 0 : 1, l, r, y0, y1);
+        add(w0 >= g ? 0 : 1, l, r, y0, y1, false, false);
       } else {
         const double ys_ = y0 + (w0 - g) / (w0 - w1) * (y1 - y0);
-        add(w0 >= g ? 0 : 1, l, r, y0, ys_);
-        add(w0 >= g ? 1 : 0, l, r, ys_, y1);
+        add(w0 >= g ? 0 : 1, l, r, y0, ys_, false, w0 < g);
+        add(w0 >= g ? 1 : 0, l, r, ys_, y1, w0 >= g, false);
       }
     }
     for (int kind = 0; kind < 2; ++kind) {
