@@ -204,21 +204,20 @@ BENCHMARK_CAPTURE(region_outline, turtlebot_under_rbkairos/10ms, std::string("tu
     ->Name("region_outline/turtlebot_under_rbkairos/10ms")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_CAPTURE(areas, paper_table1, std::string("paper_table1"), 0.01,
-                  analysis::FootprintModel::ConvexHull)
+                  analysis::FootprintModel::MeshProjection)
     ->Name("areas/paper_table1")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(areas, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.01,
-                  analysis::FootprintModel::ConvexHull)
+                  analysis::FootprintModel::MeshProjection)
     ->Name("areas/mir100_vs_jackal")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(areas, mir100_vs_jackal_projection, std::string("mir100_vs_jackal"), 0.01,
-                  analysis::FootprintModel::MeshProjection)
-    ->Name("areas/mir100_vs_jackal/projection")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"), 0.01,
+BENCHMARK_CAPTURE(areas, mir100_vs_jackal_hull, std::string("mir100_vs_jackal"), 0.01,
                   analysis::FootprintModel::ConvexHull)
-    ->Name("areas/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos_projection,
-                  std::string("turtlebot_under_rbkairos"), 0.01,
+    ->Name("areas/mir100_vs_jackal/hull")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"), 0.01,
                   analysis::FootprintModel::MeshProjection)
-    ->Name("areas/turtlebot_under_rbkairos/projection")->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Name("areas/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)->Iterations(1);
+BENCHMARK_CAPTURE(areas, turtlebot_under_rbkairos_hull, std::string("turtlebot_under_rbkairos"), 0.01,
+                  analysis::FootprintModel::ConvexHull)
+    ->Name("areas/turtlebot_under_rbkairos/hull")->Unit(benchmark::kMillisecond);
 
 // The optimal translation alone (analysis::optimal_translation, with its certificates) on the
 // generated crossings of `collmap compare --generate N --seed 1 --family crossing`: disc pairs

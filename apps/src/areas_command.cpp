@@ -28,7 +28,7 @@ struct AreasOptions {
   std::string scenario;
   std::string window;
   double tolerance = 1e-3;
-  std::string footprint = "hull";
+  std::string footprint = "projection";
   std::string out = "collmap-out";
 };
 
@@ -151,8 +151,9 @@ void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> 
                     "Distance (m) within which the polygons approximate the collision area")
       ->capture_default_str();
   areas->add_option("--footprint", options->footprint,
-                    "Footprint of mesh bodies: hull (their convex hull; conservative, fast) or "
-                    "projection (the union of the projected triangles, within --tolerance)")
+                    "Footprint of mesh bodies: projection (the union of the projected triangles; "
+                    "within --tolerance) or hull (their convex hull; conservative for non-convex "
+                    "outlines, faster)")
       ->capture_default_str();
   areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
   areas->callback([options, select, &out] {

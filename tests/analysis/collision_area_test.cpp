@@ -681,10 +681,10 @@ TEST(CollisionAreaTest, MeshPairAgreesWithTheRegionSearches) {
   ASSERT_EQ(area.status, AreaStatus::Computed);
   const PairAnalysis pa = analyze_pair(b.robots, {}, 0, 1, b.grid);
   ASSERT_TRUE(pa.collides);
-  // The convex hulls of the footprints contain the meshes' projections: exits are never
-  // shorter than the direct searches' (step 5 mm, refined to 1e-4 m). The footprint model is
-  // conservative for these meshes (their 3-D shapes meet less than their hulled outlines):
-  // within 12 cm.
+  // The footprints (the meshes' projections, the default model) contain the meshes' outlines:
+  // exits are never shorter than the direct searches' (step 5 mm, refined to 1e-4 m). The
+  // footprint model is conservative for these meshes (their 3-D shapes meet less than their
+  // outlines): within 12 cm.
   for (const TranslationAvoidance& t : pa.translations) {
     const auto d = area.ray_exit(t.direction, 10.0);
     ASSERT_TRUE(d && t.exact_distance) << case_number(t.which);

@@ -511,7 +511,7 @@ double printed_collision_size(const std::string& out) {
 
 TEST(CliAreasTest, ProjectionFootprintIsSmallerThanTheHullForANonConvexMesh) {
   // The Crazyflie's X-shaped mesh (scaled to 0.5 m) beside a tall post: its outline is far from
-  // convex, so --footprint projection finds a smaller area than the default hull.
+  // convex, so the default --footprint projection finds a smaller area than --footprint hull.
   const TempFolder dir("apps_areas_footprint");
   const std::string scenario = dir.file("quad.yaml");
   std::ofstream(scenario) << "collmap: 1\nservo_period: 0.01\nrobots:\n"
@@ -523,10 +523,10 @@ TEST(CliAreasTest, ProjectionFootprintIsSmallerThanTheHullForANonConvexMesh) {
                              "  - name: post\n    shape: {type: box, size: [0.04, 0.04, 1.0]}\n"
                              "    path: {type: line, points: [[0.3, 0.1], [1.5, 0.1]]}\n"
                              "    profile: {type: trapezoidal, vmax: 1.0, accel: 0.5}\n";
-  const CliRun hull = run_collmap({"areas", scenario, "--out", dir.file("hull")});
+  const CliRun hull = run_collmap({"areas", scenario, "--footprint", "hull", "--out", dir.file("hull")});
   ASSERT_EQ(hull.code, kExitDone) << hull.err;
   const CliRun projection =
-      run_collmap({"areas", scenario, "--footprint", "projection", "--out", dir.file("projection")});
+      run_collmap({"areas", scenario, "--out", dir.file("projection")});
   ASSERT_EQ(projection.code, kExitDone) << projection.err;
   const double h = printed_collision_size(hull.out), p = printed_collision_size(projection.out);
   EXPECT_GT(p, 0.3) << projection.out;

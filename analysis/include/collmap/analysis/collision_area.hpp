@@ -47,11 +47,11 @@ struct FreeArea {
 /// How the footprints of non-round bodies are modelled.
 enum class FootprintModel {
   /// Body::footprint_hull(): contains the body's projection; A is conservative (not within the
-  /// tolerance) for a mesh whose outline is not convex. Fast.
+  /// tolerance) for a mesh whose outline is not convex. Faster (one convex piece per body).
   ConvexHull,
   /// The union of the mesh's projected triangles (holes no partner fits into filled), simplified
   /// outwards within area_tolerance / 16 and cut into convex pieces: A within the tolerance also
-  /// for non-convex outlines. Seconds or more on real robot meshes.
+  /// for non-convex outlines (the default).
   MeshProjection,
 };
 
@@ -59,7 +59,7 @@ enum class FootprintModel {
 struct AreaOptions {
   /// m, > 0: the polygons contain A and every point of them is within this of A.
   double area_tolerance = 1e-3;
-  FootprintModel footprint = FootprintModel::ConvexHull;  //!< model of non-round footprints
+  FootprintModel footprint = FootprintModel::MeshProjection;  //!< model of non-round footprints
   /// [xmin, ymin, xmax, ymax] (m) of the non-collision areas; default A's bounding box grown by
   /// 1 m on every side.
   std::optional<std::array<double, 4>> window;
@@ -109,11 +109,15 @@ struct CollisionArea {
 /// A = { delta : the low robot translated by delta overlaps the high robot or an obstacle at some
 /// sample } for planar footprints. Round bodies (discs, cylinders, spheres, capsules) are
 /// circles, replaced by circumscribed regular polygons at most area_tolerance / 2 from them;
-/// other bodies use options.footprint. Runs of consecutive samples are replaced by the hull of
-/// their sums while a bound of its excess over their union (the sample gaps, the boundary's
-/// turning within a gap, the rotation of turning footprints) stays within what the circles and
-/// mesh simplifications leave of area_tolerance. The footprint model is planar: the result is
-/// exact for upright prisms and contains A for other bodies.
+/// other bodies use options.footprint. Without circles, the sum of the two bodies M is formed
+/// once per run of samples (grown by the reach of the headings' turning over the run) and swept
+/// along it: the parts of M whose chords along the run are at least one sample step long as one
+/// convex sum each, the thin rest (where A is notched between the samples) at every sample,
+/// unless a bound of its notches stays within the tolerance left. With circles, runs of samples
+/// are replaced by the hull of their sums while a bound of its excess over their union (the
+/// sample gaps, the boundary's turning within a gap, the rotation of turning footprints) stays
+/// within what the circles and mesh simplifications leave of area_tolerance. The footprint model
+/// is planar: the result is exact for upright prisms and contains A for other bodies.
 /// The non-collision areas are the components of window minus A, cut along the two rays that
 /// extend the curve c(t) = p_H(t) - p_L(t) beyond its ends (so that the areas on either side of
 /// A's band stay apart). Label rule: from a delta inside the component, take the nearest segment
