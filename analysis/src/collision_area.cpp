@@ -449,6 +449,33 @@ double max_norm(const Ring& r) {
   return m;
 }
 
+// The rings (outer and holes) of the union over the pieces p of F_A and q of F_L of
+// R(yaw_h) p (+) (-R(yaw_l) q) (+) [-grow, grow]^2 (exact; one ring, no CGAL, for one pair).
+internal::Rings union_of_pair_sums(const Footprint& fa, const Footprint& fl, double yaw_h, double yaw_l,
+                                   double grow) {
+  const Ring square{Vec2(-grow, -grow), Vec2(grow, -grow), Vec2(grow, grow), Vec2(-grow, grow)};
+  auto pair_sum = [&](const Ring& p, const Ring& q) {
+    const Ring m = convex_sum(rotated(p, yaw_h, 1.0), rotated(q, yaw_l, -1.0));
+    return grow > 0.0 ? convex_sum(m, square) : m;
+  };
+  if (fa.pieces.size() * fl.pieces.size() == 1) return {pair_sum(fa.pieces.front(), fl.pieces.front())};
+  std::vector<ExactPolygon> pair_sums;
+  for (const Ring& p : fa.pieces) {
+    for (const Ring& q : fl.pieces) {
+      const Ring m = pair_sum(p, q);
+      if (m.size() >= 3) pair_sums.push_back(to_exact(m));
+    }
+  }
+  ExactSet set;
+  set.join(pair_sums.begin(), pair_sums.end());
+  internal::Rings rings;
+  for (AreaPolygon& a : to_polygons(set)) {
+    rings.push_back(std::move(a.outer));
+    for (Ring& h : a.holes) rings.push_back(std::move(h));
+  }
+  return rings;
+}
+
 // Appends to sums convex polygons whose union contains the union over the meeting samples of
 //   S_k + c_k,  S_k = R(yaw_h,k) F_A (+) (-R(yaw_l,k) F_L) (+) the circle of both radii,
 // F_A the other body's footprint (the high robot's or a static obstacle's), c its position minus
@@ -487,28 +514,9 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
     const double simplify = several ? 0.125 * tol : 0.0;
     const double budget = tol - fa.error - fl.error - simplify;
     auto body_sum = [&](double yaw_h, double yaw_l, double delta) {
-      const Ring grown{Vec2(-delta, -delta), Vec2(delta, -delta), Vec2(delta, delta), Vec2(-delta, delta)};
-      auto pair_sum = [&](const Ring& p, const Ring& q) {
-        const Ring m = convex_sum(rotated(p, yaw_h, 1.0), rotated(q, yaw_l, -1.0));
-        return delta > 0.0 ? convex_sum(m, grown) : m;
-      };
-      if (!several) return internal::Rings{pair_sum(fa.pieces.front(), fl.pieces.front())};
-      std::vector<ExactPolygon> pair_sums;
-      for (const Ring& p : fa.pieces) {
-        for (const Ring& q : fl.pieces) {
-          const Ring m = pair_sum(p, q);
-          if (m.size() >= 3) pair_sums.push_back(to_exact(m));
-        }
-      }
-      ExactSet m_set;
-      m_set.join(pair_sums.begin(), pair_sums.end());
-      internal::Rings exact;
-      for (AreaPolygon& area : to_polygons(m_set)) {
-        exact.push_back(std::move(area.outer));
-        for (Ring& h : area.holes) exact.push_back(std::move(h));
-      }
+      if (!several) return union_of_pair_sums(fa, fl, yaw_h, yaw_l, delta);
       double used = 0.0;
-      return internal::simplify_outward(exact, simplify, &used);
+      return internal::simplify_outward(union_of_pair_sums(fa, fl, yaw_h, yaw_l, delta), simplify, &used);
     };
     internal::Rings rings;
     bool formed = false;
@@ -574,20 +582,7 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
     return;
   }
   if (merge_pieces && constant && fa.pieces.size() * fl.pieces.size() > 1) {
-    std::vector<ExactPolygon> pair_sums;
-    for (const Ring& p : fa.pieces) {
-      for (const Ring& q : fl.pieces) {
-        const Ring m = convex_sum(rotated(p, first_meeting->yaw_h, 1.0), rotated(q, first_meeting->yaw_l, -1.0));
-        if (m.size() >= 3) pair_sums.push_back(to_exact(m));
-      }
-    }
-    ExactSet m_set;
-    m_set.join(pair_sums.begin(), pair_sums.end());
-    internal::Rings rings;
-    for (AreaPolygon& a : to_polygons(m_set)) {
-      rings.push_back(std::move(a.outer));
-      for (Ring& h : a.holes) rings.push_back(std::move(h));
-    }
+    const internal::Rings rings = union_of_pair_sums(fa, fl, first_meeting->yaw_h, first_meeting->yaw_l, 0.0);
     Footprint m;
     double used = 0.0;
     for (Ring& piece : internal::convex_pieces(internal::simplify_outward(rings, 0.125 * tol, &used))) {
