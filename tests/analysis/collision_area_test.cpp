@@ -480,6 +480,14 @@ TEST(CollisionAreaTest, NonConvexFootprintFromTheMeshProjection) {
   EXPECT_GT(in_notch, 10);  // free points that the convex hull model wrongly calls colliding
 }
 
+// Under AddressSanitizer (./build.sh sanitize) the heaviest oracles check fewer cases: there the
+// point is memory errors, and the Release suite checks them all.
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+
 // Counts of compare_with_overlap_queries.
 struct OracleCounts {
   int checked = 0;     // deltas farther than the tolerance from A's boundary
@@ -591,7 +599,7 @@ TEST(CollisionAreaTest, ProjectionAreaIsTheSameOnEveryRun) {
   const CollisionArea first = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
   ASSERT_FALSE(first.collision.empty());
   std::vector<std::vector<double>> clutter;  // moves the later runs' allocations elsewhere
-  for (int run = 0; run < 6; ++run) {
+  for (int run = 0; run < (kSanitized ? 1 : 6); ++run) {
     clutter.emplace_back(static_cast<std::size_t>(1000 * (run + 1) * (run + 3)), 1.0);
     const CollisionArea again = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
     EXPECT_EQ(again.sums, first.sums) << "run " << run;
@@ -648,9 +656,10 @@ robots:
     const CollisionArea area = compute_collision_area(b.robots[0], b.robots[1], b.grid, options);
     ASSERT_EQ(area.status, AreaStatus::Computed);
     expect_rings_oriented(area);
-    const OracleCounts n = compare_with_overlap_queries(b, area, nullptr, tol, 10000, 7);
-    EXPECT_GT(n.checked, 9500) << low_shape << " on " << low_path;
-    EXPECT_GT(n.collide, 1000) << low_shape << " on " << low_path;
+    const int count = kSanitized ? 1000 : 10000;
+    const OracleCounts n = compare_with_overlap_queries(b, area, nullptr, tol, count, 7);
+    EXPECT_GT(n.checked, 0.95 * count) << low_shape << " on " << low_path;
+    EXPECT_GT(n.collide, 0.1 * count) << low_shape << " on " << low_path;
     // The notches are there: the hull of each pair of neighbouring copies would cover free
     // deltas. Dense deltas along the band's side find free ones inside the swept hull.
     int notched = 0;
@@ -664,10 +673,15 @@ robots:
       const Vec2 side = Vec2(-along.y(), along.x()).normalized();
       // Walk outwards from the middle of the two copies to A's edge; count a notch where the
       // edge there lies deeper than at the copies' own offsets.
-      auto edge = [&](const Vec2& from) {
+      auto edge = [&](const Vec2& from) {  // 1 cm steps, then bisected to 2.4 um
         double d = 0.0;
-        while (d < 2.0 && area.contains(from + d * side)) d += 1e-3;
-        return d;
+        while (d < 2.0 && area.contains(from + d * side)) d += 1e-2;
+        double in = std::max(0.0, d - 1e-2), out = d;
+        for (int i = 0; i < 12; ++i) {
+          const double m = 0.5 * (in + out);
+          (area.contains(from + m * side) ? in : out) = m;
+        }
+        return out;
       };
       if (edge(mid) + 5e-3 < std::min(edge(c0.head<2>()), edge(c1.head<2>()))) ++notched;
     }
