@@ -227,39 +227,6 @@ class NotchFactor {
   std::vector<double> turn_, edge_;
 };
 
-// A bound on how far S (+) conv(c[a..b]) reaches beyond the union of the S + c_i: with w the
-// largest distance of a c_i from the line c_a c_b and g the largest gap between their sorted
-// projections on it, the hull lies within w of the projected centers' segment, those within w of
-// the c_i, and the sweep along the line within notch(g) of the copies: notch(g) + 2 w, where
-// notch(g) = factor(g) g / 2 for polygons and sqrt(R^2 + g^2 / 4) - R for a circle of radius R
-// (radius > 0: S is that circle's circumscribed polygon, already within the circle's budget).
-double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b,
-                   const NotchFactor& factor, double radius) {
-  const Vec2 base = s[a].c;
-  const Vec2 axis = s[b].c - base;
-  const double len = axis.norm();
-  if (len < 1e-15) {
-    double w = 0.0;
-    for (std::size_t i = a; i <= b; ++i) w = std::max(w, (s[i].c - base).norm());
-    return 2.0 * w;
-  }
-  const Vec2 u = axis / len;
-  double w = 0.0;
-  std::vector<double> t;
-  t.reserve(b - a + 1);
-  for (std::size_t i = a; i <= b; ++i) {
-    const Vec2 d = s[i].c - base;
-    w = std::max(w, std::abs(cross(u, d)));
-    t.push_back(d.dot(u));
-  }
-  std::sort(t.begin(), t.end());
-  double gap = 0.0;
-  for (std::size_t i = 1; i < t.size(); ++i) gap = std::max(gap, t[i] - t[i - 1]);
-  double notch = factor(gap) * 0.5 * gap;
-  if (radius > 0.0) notch = std::min(notch, std::sqrt(radius * radius + 0.25 * gap * gap) - radius);
-  return notch + 2.0 * w;
-}
-
 // The largest distance of the offsets c[a..b] from the line c_a c_b, m (from c_a when c_b
 // coincides with it).
 double chain_deviation(const std::vector<Sample>& s, std::size_t a, std::size_t b) {
@@ -271,6 +238,35 @@ double chain_deviation(const std::vector<Sample>& s, std::size_t a, std::size_t 
     w = std::max(w, len < 1e-15 ? d.norm() : std::abs(cross(axis, d)) / len);
   }
   return w;
+}
+
+// The largest gap between the sorted projections of the offsets c[a..b] on the unit vector u, m.
+double projection_gap(const std::vector<Sample>& s, std::size_t a, std::size_t b, const Vec2& u) {
+  std::vector<double> t;
+  t.reserve(b - a + 1);
+  for (std::size_t i = a; i <= b; ++i) t.push_back((s[i].c - s[a].c).dot(u));
+  std::sort(t.begin(), t.end());
+  double gap = 0.0;
+  for (std::size_t i = 1; i < t.size(); ++i) gap = std::max(gap, t[i] - t[i - 1]);
+  return gap;
+}
+
+// A bound on how far S (+) conv(c[a..b]) reaches beyond the union of the S + c_i: with w the
+// largest distance of a c_i from the line c_a c_b and g the largest gap between their sorted
+// projections on it, the hull lies within w of the projected centers' segment, those within w of
+// the c_i, and the sweep along the line within notch(g) of the copies: notch(g) + 2 w, where
+// notch(g) = factor(g) g / 2 for polygons and sqrt(R^2 + g^2 / 4) - R for a circle of radius R
+// (radius > 0: S is that circle's circumscribed polygon, already within the circle's budget).
+double chain_error(const std::vector<Sample>& s, std::size_t a, std::size_t b,
+                   const NotchFactor& factor, double radius) {
+  const double w = chain_deviation(s, a, b);
+  const Vec2 axis = s[b].c - s[a].c;
+  const double len = axis.norm();
+  if (len < 1e-15) return 2.0 * w;
+  const double gap = projection_gap(s, a, b, axis / len);
+  double notch = factor(gap) * 0.5 * gap;
+  if (radius > 0.0) notch = std::min(notch, std::sqrt(radius * radius + 0.25 * gap * gap) - radius);
+  return notch + 2.0 * w;
 }
 
 // Appends convex polygons whose union U' contains U = union over k in [a, b] of M + c_k and
@@ -291,11 +287,7 @@ void add_swept_outline(const internal::Rings& rings, const std::vector<Sample>& 
   const Vec2 axis = samples[b].c - samples[a].c;
   const Vec2 u = axis.norm() < 1e-12 ? Vec2(1.0, 0.0) : Vec2(axis.normalized());
   const Vec2 n(-u.y(), u.x());
-  std::vector<double> proj;
-  for (std::size_t i = a; i <= b; ++i) proj.push_back(u.dot(samples[i].c));
-  std::sort(proj.begin(), proj.end());
-  double g = 0.0;
-  for (std::size_t i = 1; i < proj.size(); ++i) g = std::max(g, proj[i] - proj[i - 1]);
+  const double g = projection_gap(samples, a, b, u);
 
   struct Edge {
     double x0, y0, x1, y1;  // y0 < y1, frame coordinates
@@ -449,6 +441,50 @@ double max_norm(const Ring& r) {
   return m;
 }
 
+// A chain of consecutive meeting samples from a as one polygon: the hull of the copies
+// S_k + c_k, S_k = R(yaw_h,k) p (+) (-R(yaw_l,k) q) (+) circle, grown while chain_error of the
+// first shape (curve_radius: that of a pure circle, else 0) plus 2 delta stays within budget,
+// delta = rho_p |dyaw_h| + rho_q |dyaw_l| the reach of the headings' turning (rho the pieces'
+// largest vertex distances from their frames' origins). Every S_k lies within delta of S_a and
+// S_a of S_k, so the hull contains every copy and lies within that budget of their union.
+// Returns the chain's last sample; *hull receives the polygon.
+std::size_t hull_chain(const Ring& p, const Ring& q, const Ring& circle, double curve_radius,
+                       const std::vector<Sample>& samples, std::size_t a, double budget, Ring* hull) {
+  auto body_sum = [&](double yaw_h, double yaw_l) {
+    return convex_sum(rotated(p, yaw_h, 1.0), rotated(q, yaw_l, -1.0));
+  };
+  const Sample& first = samples[a];
+  Ring shape = body_sum(first.yaw_h, first.yaw_l);
+  if (!circle.empty()) shape = convex_sum(shape, circle);
+  const NotchFactor factor(shape);
+  const double rho_p = max_norm(p), rho_q = max_norm(q);
+  std::size_t b = a;
+  double delta = 0.0;
+  while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets) {
+    const Sample& next = samples[b + 1];
+    const double d = std::max(delta, rho_p * angle_between(next.yaw_h, first.yaw_h) +
+                                         rho_q * angle_between(next.yaw_l, first.yaw_l));
+    if (chain_error(samples, a, b + 1, factor, curve_radius) + 2.0 * d > budget) break;
+    delta = d;
+    ++b;
+  }
+  if (delta == 0.0) {
+    std::vector<Vec2> offsets;
+    for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
+    const Ring path = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
+    *hull = convex_sum(shape, path.empty() ? Ring{offsets.front()} : path);
+  } else {
+    std::vector<Vec2> points;
+    for (std::size_t i = a; i <= b; ++i) {
+      const Ring at = body_sum(samples[i].yaw_h, samples[i].yaw_l);
+      for (const Vec2& v : at) points.push_back(v + samples[i].c);
+    }
+    *hull = convex_hull(points);
+    if (!circle.empty()) *hull = convex_sum(*hull, circle);
+  }
+  return b;
+}
+
 // The rings (outer and holes) of the union over the pieces p of F_A and q of F_L of
 // R(yaw_h) p (+) (-R(yaw_l) q) (+) [-grow, grow]^2 (exact; one ring, no CGAL, for one pair).
 internal::Rings union_of_pair_sums(const Footprint& fa, const Footprint& fl, double yaw_h, double yaw_l,
@@ -529,43 +565,27 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
       const Sample& first = samples[a];
       std::size_t b = a;
       double delta = 0.0;
-      // One convex pair: first the hull of a chain of copies while its notches (NotchFactor,
-      // small for smooth outlines and short gaps) and turning stay within the budget, as one
-      // polygon; the hull of the copies' vertices contains every copy and lies within
-      // chain_error + 2 delta of their union.
+      // One convex pair: first the hull of a chain of copies (hull_chain), one polygon for many
+      // samples where the outline is smooth and the steps short.
       if (!several) {
-        const Ring shape = convex_sum(rotated(fa.pieces.front(), first.yaw_h, 1.0),
-                                      rotated(fl.pieces.front(), first.yaw_l, -1.0));
-        const NotchFactor factor(shape);
-        while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets) {
-          const Sample& next = samples[b + 1];
-          const double d = std::max(delta, rho_a * angle_between(next.yaw_h, first.yaw_h) +
-                                               rho_l * angle_between(next.yaw_l, first.yaw_l));
-          if (chain_error(samples, a, b + 1, factor, 0.0) + 2.0 * d > budget) break;
-          delta = d;
-          ++b;
-        }
-        if (b > a) {
-          std::vector<Vec2> points;
-          for (std::size_t i = a; i <= b; ++i) {
-            const Ring at = convex_sum(rotated(fa.pieces.front(), samples[i].yaw_h, 1.0),
-                                       rotated(fl.pieces.front(), samples[i].yaw_l, -1.0));
-            for (const Vec2& v : at) points.push_back(v + samples[i].c);
-          }
-          const Ring hull = convex_hull(points);
+        Ring hull;
+        const std::size_t last = hull_chain(fa.pieces.front(), fl.pieces.front(), Ring{}, 0.0, samples, a, budget, &hull);
+        if (last > a) {
           if (hull.size() >= 3) sums->push_back(to_exact(hull));
-          a = b + 1;
+          a = last + 1;
           continue;
         }
-        delta = 0.0;
       }
       // Otherwise a run swept by add_swept_outline.
+      double w = 0.0;
       while (b + 1 < samples.size() && b + 1 - a < 1024 && samples[b + 1].meets) {
         const Sample& next = samples[b + 1];
         const double d = std::max(delta, rho_a * angle_between(next.yaw_h, first.yaw_h) +
                                              rho_l * angle_between(next.yaw_l, first.yaw_l));
-        if ((1.0 + M_SQRT2) * d + 2.0 * chain_deviation(samples, a, b + 1) > budget) break;
+        const double next_w = chain_deviation(samples, a, b + 1);
+        if ((1.0 + M_SQRT2) * d + 2.0 * next_w > budget) break;
         delta = d;
+        w = next_w;
         ++b;
       }
       if (!formed || first.yaw_h != formed_h || first.yaw_l != formed_l || delta != formed_delta) {
@@ -575,7 +595,7 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
         formed_l = first.yaw_l;
         formed_delta = delta;
       }
-      const double slack = budget - (1.0 + M_SQRT2) * delta - 2.0 * chain_deviation(samples, a, b);
+      const double slack = budget - (1.0 + M_SQRT2) * delta - 2.0 * w;
       add_swept_outline(rings, samples, a, b, slack, sums);
       a = b + 1;
     }
@@ -606,49 +626,16 @@ void add_swept_sums(const Footprint& fa, const Footprint& fl, const std::vector<
   const Ring circle = radius > 0.0 ? circumscribed_polygon(radius, 0.5 * tol, &circle_error) : Ring{};
   const double chain_budget = tol - circle_error - fa.error - fl.error;
   const bool pure_circle = fa.radius > 0.0 && fl.radius > 0.0;
-  auto body_sum = [&](const Ring& p, const Ring& q, double yaw_h, double yaw_l) {
-    return convex_sum(rotated(p, yaw_h, 1.0), rotated(q, yaw_l, -1.0));
-  };
   for (const Ring& p : fa.pieces) {
-    const double rho_p = max_norm(p);
     for (const Ring& q : fl.pieces) {
-      const double rho_q = max_norm(q);
       for (std::size_t a = 0; a < samples.size();) {
         if (!samples[a].meets) {
           ++a;
           continue;
         }
-        const Sample& first = samples[a];
-        Ring shape = body_sum(p, q, first.yaw_h, first.yaw_l);
-        if (!circle.empty()) shape = convex_sum(shape, circle);
-        const NotchFactor factor(shape);
-        std::size_t b = a;
-        double delta = 0.0;
-        while (b + 1 < samples.size() && b + 1 - a < 256 && samples[b + 1].meets) {
-          const Sample& next = samples[b + 1];
-          const double d = std::max(delta, rho_p * angle_between(next.yaw_h, first.yaw_h) +
-                                               rho_q * angle_between(next.yaw_l, first.yaw_l));
-          if (chain_error(samples, a, b + 1, factor, pure_circle ? radius : 0.0) + 2.0 * d > chain_budget) break;
-          delta = d;
-          ++b;
-        }
-        Ring s;
-        if (delta == 0.0) {
-          std::vector<Vec2> offsets;
-          for (std::size_t i = a; i <= b; ++i) offsets.push_back(samples[i].c);
-          const Ring hull = offsets.size() >= 3 ? convex_hull(offsets) : Ring(offsets);
-          s = convex_sum(shape, hull.empty() ? Ring{offsets.front()} : hull);
-        } else {
-          std::vector<Vec2> points;
-          for (std::size_t i = a; i <= b; ++i) {
-            const Ring at = body_sum(p, q, samples[i].yaw_h, samples[i].yaw_l);
-            for (const Vec2& v : at) points.push_back(v + samples[i].c);
-          }
-          s = convex_hull(points);
-          if (!circle.empty()) s = convex_sum(s, circle);
-        }
-        if (s.size() >= 3) sums->push_back(to_exact(s));
-        a = b + 1;
+        Ring hull;
+        a = hull_chain(p, q, circle, pure_circle ? radius : 0.0, samples, a, chain_budget, &hull) + 1;
+        if (hull.size() >= 3) sums->push_back(to_exact(hull));
       }
     }
   }
