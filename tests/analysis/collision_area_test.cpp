@@ -534,9 +534,9 @@ OracleCounts compare_with_overlap_queries(const Built& b, const CollisionArea& a
   for (int i = 0; i < count; ++i) {
     const Vec2 p(ux(rng), uy(rng));
     if (boundary_distance(area, p) <= tol) continue;
-    const bool c = collides_at_a_sample(p);
-    EXPECT_EQ(area.contains(p), c) << p.transpose();
-    if (area.contains(p) != c) return n;
+    const bool c = collides_at_a_sample(p), inside = area.contains(p);
+    EXPECT_EQ(inside, c) << p.transpose();
+    if (inside != c) return n;
     ++n.checked;
     n.collide += c;
     n.other_only += other && !c && other->contains(p) && boundary_distance(*other, p) > tol;
@@ -580,10 +580,9 @@ TEST(CollisionAreaTest, NonConvexMeshFootprintMatchesDirectOverlapQueries) {
   EXPECT_GT(hull.collision_size(), area.collision_size() + 0.01)
       << hull.collision_size() << " vs " << area.collision_size();
   const OracleCounts n = compare_with_overlap_queries(b, area, &hull, tol, 10000, 20240615);
-  const int checked = n.checked, collide = n.collide, hull_only = n.other_only;
-  EXPECT_GT(checked, 9700);
-  EXPECT_GT(collide, 3000);
-  EXPECT_GT(hull_only, 200);  // free translations that the hull model wrongly calls colliding
+  EXPECT_GT(n.checked, 9700);
+  EXPECT_GT(n.collide, 3000);
+  EXPECT_GT(n.other_only, 200);  // free translations that the hull model wrongly calls colliding
 }
 
 // The projection model cuts the meshes' outlines into convex pieces by a greedy merge of a
