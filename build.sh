@@ -78,6 +78,9 @@ fuzz() {
     echo "build.sh: fuzzing $h: ${runs[$h]} inputs from seed 1" >&2
     # A fixed number of inputs from a fixed seed: the same run every time (a time limit alone
     # would stop at load-dependent points); the time limit only bounds a slow machine.
+    # LeakSanitizer reads the suppressions of the sanitize stage: leaks inside assimp and OMPL
+    # themselves (see the file) are theirs; every other leak is a finding.
+    LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" \
     "build-fuzz/tests/fuzz/collmap_${h}_fuzzer" -seed=1 -runs="${runs[$h]}" \
       -max_total_time="${FUZZ_SECONDS:-120}" \
       -timeout=10 -rss_limit_mb=2048 -malloc_limit_mb=1024 -print_final_stats=1 \

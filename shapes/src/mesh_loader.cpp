@@ -15,7 +15,9 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <iterator>
+#include <sstream>
 #include <string>
 #include <system_error>
 #include <vector>
@@ -137,6 +139,54 @@ std::string ply_header_problem(const std::string& file) {
   return "the PLY header has no end_header within 1000 lines";
 }
 
+/// Why assimp must not read this COLLADA file, or "" when its index lists are plain: every <p>,
+/// <h> and <vcount> element may hold only digits and white space. Found by the mesh fuzzer
+/// (tests/fuzz/regressions/mesh/dae_*.dae.bin): any other character there (';', '.', a control
+/// byte) sends assimp 5.2's COLLADA reader into a loop that allocates until memory runs out
+/// (12 GB in 84 s here).
+std::string collada_index_problem(const std::string& file) {
+  std::ifstream in(file, std::ios::binary);
+  const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const auto name_char = [](char c) {
+    return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == ':' || c == '_' || c == '-' ||
+           c == '.';
+  };
+  int line = 1;
+  std::size_t counted = 0;  // text[0, counted) has been searched for line breaks
+  for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1)) {
+    std::size_t j = i + 1;
+    while (j < text.size() && name_char(text[j])) ++j;
+    std::string name = text.substr(i + 1, j - i - 1);
+    if (const std::size_t colon = name.rfind(':'); colon != std::string::npos) {
+      name = name.substr(colon + 1);  // a namespace prefix
+    }
+    if (name != "p" && name != "h" && name != "vcount") continue;
+    const std::size_t close = text.find('>', j);
+    if (close == std::string::npos) return "";  // unterminated: assimp's XML parser refuses it
+    if (text[close - 1] == '/') continue;     // an empty element
+    const std::size_t end = text.find('<', close + 1);
+    for (std::size_t k = close + 1; k < (end == std::string::npos ? text.size() : end); ++k) {
+      const char c = text[k];
+      if ((c >= '0' && c <= '9') || c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
+      line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(counted),
+                                          text.begin() + static_cast<std::ptrdiff_t>(k), '\n'));
+      counted = k;
+      std::ostringstream why;
+      why << "COLLADA line " << line << ": a <" << name << "> element holds ";
+      if (std::isprint(static_cast<unsigned char>(c)) != 0) {
+        why << "'" << c << "'";
+      } else {
+        why << "the byte 0x" << std::hex << std::setw(2) << std::setfill('0')
+            << static_cast<int>(static_cast<unsigned char>(c));
+      }
+      why << "; index lists hold only non-negative integers";
+      return why.str();
+    }
+    i = end == std::string::npos ? text.size() - 1 : end - 1;
+  }
+  return "";
+}
+
 /// Calls fail(reason) for a face that post-processing cannot take: no indices, or an index
 /// beyond its mesh's vertices.
 template <typename Fail>
@@ -222,6 +272,10 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   // tests/fuzz/regressions/mesh/).
   if (extension == ".ply") {
     const std::string problem = ply_header_problem(spec.file);
+    if (!problem.empty()) cannot_read(problem);
+  }
+  if (extension == ".dae") {
+    const std::string problem = collada_index_problem(spec.file);
     if (!problem.empty()) cannot_read(problem);
   }
   const aiScene* scene = importer.ReadFile(spec.file, 0);

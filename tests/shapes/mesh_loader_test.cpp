@@ -309,6 +309,64 @@ TEST(MeshLoaderTest, RefusesAMalformedPlyHeaderInsteadOfHanging) {
                 "line");
 }
 
+TEST(MeshLoaderTest, RefusesAnObjWithAFaceIndexOutOfRange) {
+  // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/obj_group_line_leak.obj.bin, first
+  // byte 1 = .obj): the '~' coordinate ends the vertex list early, so a face names a vertex that
+  // does not exist; assimp 5.2's OBJ reader throws and leaks the aiMesh of the current group
+  // (upstream #4131; suppressed in tests/lsan_suppressions.txt). collmap refuses the file.
+  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/obj_group_line_leak.obj.bin",
+                   std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const test_support::TempFolder dir("mesh_obj_group");
+  const std::string file = dir.write("group.obj", bytes.substr(1));
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' cannot be read: OBJ: vertex index out of range");
+}
+
+TEST(MeshLoaderTest, RefusesColladaIndexListsThatAssimpWouldReadForever) {
+  // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/dae_*.dae.bin, first byte 3 = .dae):
+  // a character other than a digit or white space in a <p> list sent assimp 5.2's COLLADA reader
+  // into a loop allocating until memory ran out (12 GB in 84 s in the Release build).
+  const test_support::TempFolder dir("mesh_dae_index");
+  auto finding = [&](const char* name) {
+    std::ifstream in(std::string(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/") + name,
+                     std::ios::binary);
+    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_GT(bytes.size(), 1u) << name;
+    return dir.write(std::string(name) + ".dae", bytes.size() > 1 ? bytes.substr(1) : "");
+  };
+  const std::string semicolon = finding("dae_p_list_semicolon.dae.bin");
+  EXPECT_EQ(invalid_message(mesh_spec(semicolon)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + semicolon +
+                "' cannot be read: COLLADA line 8: a <p> element holds ';'; index lists hold only "
+                "non-negative integers");
+  const std::string control = finding("dae_p_control_byte.dae.bin");
+  EXPECT_EQ(invalid_message(mesh_spec(control)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + control +
+                "' cannot be read: COLLADA line 8: a <p> element holds the byte 0x1a; index lists "
+                "hold only non-negative integers");
+  // The same file with a plain list is read; a fraction or a sign in a <vcount> is refused.
+  std::ifstream in(control, std::ios::binary);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::size_t p = text.find("<p>");
+  ASSERT_NE(p, std::string::npos);
+  const std::size_t end = text.find("</p>", p);
+  const std::string plain = text.substr(0, p) + "<p>0 2 1 0 1 3 0 3 2 1 2 3" + text.substr(end);
+  EXPECT_EQ(Body::from_spec(mesh_spec(dir.write("plain.dae", plain))).triangle_count(), 4U);
+  std::string polylist = plain;
+  const std::string triangles = "<triangles count=\"4\">";
+  polylist.replace(polylist.find(triangles), triangles.size(), "<polylist count=\"4\">");
+  polylist.replace(polylist.find("</triangles>"), 12, "</polylist>");
+  polylist.insert(polylist.find("<p>"), "<vcount>3 3\n3 -3</vcount>");
+  const std::string signed_count = dir.write("vcount.dae", polylist);
+  EXPECT_EQ(invalid_message(mesh_spec(signed_count)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + signed_count +
+                "' cannot be read: COLLADA line 9: a <vcount> element holds '-'; index lists hold "
+                "only non-negative integers");
+}
+
 TEST(MeshLoaderTest, RefusesMoreTrianglesOrBytesThanTheLimits) {
   const test_support::TempFolder dir("mesh_limits");
   const std::string box = dir.write("box.ply", test::ply_box());  // 6 quads: 12 triangles
