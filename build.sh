@@ -76,8 +76,9 @@ fuzz() {
     rm -rf "build-fuzz/corpus/$h"
     mkdir -p "build-fuzz/corpus/$h" build-fuzz/findings
     echo "build.sh: fuzzing $h: ${runs[$h]} inputs from seed 1" >&2
-    # A fixed number of inputs from a fixed seed: the same run every time (a time limit alone
-    # would stop at load-dependent points); the time limit only bounds a slow machine.
+    # A fixed number of inputs from a fixed seed (a time limit alone would stop at load-dependent
+    # points; it only bounds a slow machine). That is nearly, not exactly, the same run on every
+    # clone: CI's run met an assimp leak at input 170 that the same command here had not.
     # LeakSanitizer reads the suppressions of the sanitize stage: leaks inside assimp and OMPL
     # themselves (see the file) are theirs; every other leak is a finding.
     LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" \
