@@ -754,11 +754,96 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
     return finish(os.str());
   }
 
+  // A solution made executable: shortcut, turned into a collmap path, re-timed along it with the
+  // collision map (acceleration limits included) and certified.
+  struct Retimed {
+    bool found = false;
+    std::string reason;
+    std::vector<SpaceTimePoint> simplified;
+    paths::PathPtr path;
+    std::shared_ptr<const Timing> timing;
+    double arrival = 0.0;
+    Certificate certificate;
+  };
+  double relative_speed = profile.vmax();
+  double high_speed = 0.0;
+  for (const Robot* h : around.higher) {
+    high_speed = std::max(high_speed, h->motion_timing()->max_speed() *
+                                          point_speed_per_length(*h->path, h->heading, h->body));
+  }
+  relative_speed += high_speed;
+  auto retime = [&](const std::vector<SpaceTimePoint>& waypoints) {
+    Retimed rt;
+    rt.simplified = options.simplify ? shortcut(waypoints, checker) : waypoints;
+    // A collmap path through the waypoints' positions.
+    std::vector<Vec3> vertices;
+    for (const SpaceTimePoint& p : rt.simplified) {
+      const Vec3 v(p.x, p.y, start3.z());
+      if (vertices.empty() || (v - vertices.back()).norm() > 1e-9) vertices.push_back(v);
+    }
+    if (vertices.size() < 2) {
+      rt.reason = "the solution does not move in the plane";
+      return rt;
+    }
+    paths::PathPtr path = options.spline
+                              ? paths::PathPtr(std::make_shared<paths::SplinePath>(vertices))
+                              : paths::PathPtr(std::make_shared<paths::PolylinePath>(vertices));
+    if (around.workspace) {
+      if (auto why = workspace_violation(low, *path, *around.workspace)) {
+        rt.reason = "the new path leaves the workspace: " + *why;
+        return rt;
+      }
+    }
+    // Re-timed with the collision map along the new path.
+    const VelocityProfile moved(path->length(), profile.vmax(), profile.accel(), profile.start_time());
+    const TimeGrid grid(options.period, std::max(checker.horizon(), options.period));
+    const CollisionRegion region = region_among(low, *path, around, grid, options.analysis);
+    const MinimalDelay md = minimal_delay(region, moved, options.analysis.max_delay);
+    std::shared_ptr<const VelocityProfile> delayed;
+    if (md.delay) delayed = std::make_shared<VelocityProfile>(moved.delayed(*md.delay));
+    // The speed reduction avoids the region at the servo samples; between them the robots move.
+    // When the certificate finds contact there, the timing is made again keeping a margin in s
+    // from the region of half, one, two, four periods of the largest relative speed.
+    SpeedReduction sr;
+    for (int attempt = 0; attempt < 5; ++attempt) {
+      SpeedReductionOptions sro;
+      if (attempt > 0) sro.margin = relative_speed * options.period * 0.5 * std::ldexp(1.0, attempt - 1);
+      const SpeedReduction next =
+          reduce_speed(region, moved, attempt == 0 ? delayed.get() : nullptr, sro);
+      if (!next.found) {
+        if (attempt == 0) {
+          rt.reason = "no timing along the new path avoids the region: " + next.reason;
+          return rt;
+        }
+        break;
+      }
+      sr = next;
+      rt.certificate = certify_among(low, paths::Trajectory(path, sr.timing, low.heading), around,
+                                     options.period, options.analysis);
+      if (rt.certificate.certified) break;
+    }
+    rt.found = true;
+    rt.path = std::move(path);
+    rt.timing = sr.timing;
+    rt.arrival = sr.arrival_time;
+    return rt;
+  };
+  // Certified before uncertified, then the earlier arrival.
+  auto better = [](const Retimed& a, const Retimed& b) {
+    if (!b.found) return a.found;
+    if (!a.found) return false;
+    if (a.certificate.certified != b.certificate.certified) return a.certificate.certified;
+    return a.arrival < b.arrival;
+  };
+  const bool match_retimed = options.match_retimed && options.retime;
+
   // Planning rounds.
   const Clock::time_point t_plan = Clock::now();
   const double target_hi =
       options.target_arrival ? *options.target_arrival * (1.0 + options.match_tolerance) : -kInf;
   std::vector<SpaceTimePoint> best;
+  Retimed best_retimed;
+  bool retimed_best_raw = false;  // best_retimed includes the re-timing of `best`
   const double slice = options.restart_after > 0.0 ? options.restart_after : options.time_limit / 5.0;
   for (std::uint32_t round = 0;; ++round) {
     const double remaining = options.time_limit - seconds_since(t_plan);
@@ -773,14 +858,26 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
       return finish(std::string("OMPL failed: ") + e.what());
     }
     if (!sol) continue;  // restart with the same bound (the loop ends when time is up)
-    const double found_after = seconds_since(t_plan);
     const double arrival = sol->back().t;
-    out.solutions.push_back({found_after, arrival});
-    if (!out.time_to_first_solution) out.time_to_first_solution = found_after;
-    if (best.empty() || arrival < best.back().t) best = std::move(*sol);
-    if (options.target_arrival && arrival <= target_hi && !out.time_to_match) {
-      out.time_to_match = found_after;
+    bool matched = options.target_arrival && arrival <= target_hi;
+    SpaceTimeSolution found{0.0, arrival, std::nullopt};
+    if (best.empty() || arrival < best.back().t) {
+      best = std::move(*sol);
+      if (match_retimed) {
+        Retimed rt = retime(best);
+        if (rt.found && rt.certificate.certified) found.retimed_arrival = rt.arrival;
+        if (better(rt, best_retimed) || !best_retimed.found) best_retimed = std::move(rt);
+        retimed_best_raw = true;
+        matched = options.target_arrival && best_retimed.found &&
+                  best_retimed.certificate.certified && best_retimed.arrival <= target_hi;
+      }
+    } else if (match_retimed) {
+      matched = false;  // not re-timed: only an improvement of the raw arrival is
     }
+    found.found_after = seconds_since(t_plan);
+    out.solutions.push_back(found);
+    if (!out.time_to_first_solution) out.time_to_first_solution = found.found_after;
+    if (matched && !out.time_to_match) out.time_to_match = found.found_after;
     if (!options.anytime || out.time_to_match) break;
     double next = arrival - std::max(options.period, 0.2 * (arrival - pb.goal_from));
     if (options.target_arrival) next = std::max(next, std::min(target_hi, arrival - options.period));
@@ -798,57 +895,13 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
   out.raw_waypoints = best;
   out.raw_arrival_time = best.back().t;
   if (!options.retime) return finish("not re-timed (retime is off)");
-  out.simplified_waypoints = options.simplify ? shortcut(best, checker) : best;
-
-  // A collmap path through the waypoints' positions.
-  std::vector<Vec3> vertices;
-  for (const SpaceTimePoint& p : out.simplified_waypoints) {
-    const Vec3 v(p.x, p.y, start3.z());
-    if (vertices.empty() || (v - vertices.back()).norm() > 1e-9) vertices.push_back(v);
-  }
-  if (vertices.size() < 2) return finish("the solution does not move in the plane");
-  paths::PathPtr path = options.spline ? paths::PathPtr(std::make_shared<paths::SplinePath>(vertices))
-                                       : paths::PathPtr(std::make_shared<paths::PolylinePath>(vertices));
-  if (around.workspace) {
-    if (auto why = workspace_violation(low, *path, *around.workspace)) {
-      return finish("the new path leaves the workspace: " + *why);
-    }
-  }
-
-  // Re-timed with the collision map along the new path.
-  const VelocityProfile moved(path->length(), profile.vmax(), profile.accel(), profile.start_time());
-  const TimeGrid grid(options.period, std::max(checker.horizon(), options.period));
-  const CollisionRegion region = region_among(low, *path, around, grid, options.analysis);
-  const MinimalDelay md = minimal_delay(region, moved, options.analysis.max_delay);
-  std::shared_ptr<const VelocityProfile> delayed;
-  if (md.delay) delayed = std::make_shared<VelocityProfile>(moved.delayed(*md.delay));
-  // The speed reduction avoids the region at the servo samples; between them the robots move.
-  // When the certificate finds contact there, the timing is made again keeping a margin in s
-  // from the region of half, one, two, four periods of the largest relative speed.
-  double relative_speed = profile.vmax();
-  double high_speed = 0.0;
-  for (const Robot* h : around.higher) {
-    high_speed = std::max(high_speed, h->motion_timing()->max_speed() *
-                                          point_speed_per_length(*h->path, h->heading, h->body));
-  }
-  relative_speed += high_speed;
-  SpeedReduction sr;
-  for (int attempt = 0; attempt < 5; ++attempt) {
-    SpeedReductionOptions sro;
-    if (attempt > 0) sro.margin = relative_speed * options.period * 0.5 * std::ldexp(1.0, attempt - 1);
-    const SpeedReduction next = reduce_speed(region, moved, attempt == 0 ? delayed.get() : nullptr, sro);
-    if (!next.found) {
-      if (attempt == 0) return finish("no timing along the new path avoids the region: " + next.reason);
-      break;
-    }
-    sr = next;
-    out.certificate = certify_among(low, paths::Trajectory(path, sr.timing, low.heading), around,
-                                    options.period, options.analysis);
-    if (out.certificate.certified) break;
-  }
-  out.path = path;
-  out.timing = sr.timing;
-  out.arrival_time = sr.arrival_time;
+  Retimed rt = retimed_best_raw ? std::move(best_retimed) : retime(best);
+  out.simplified_waypoints = std::move(rt.simplified);
+  if (!rt.found) return finish(rt.reason);
+  out.certificate = rt.certificate;
+  out.path = rt.path;
+  out.timing = rt.timing;
+  out.arrival_time = rt.arrival;
   out.found = true;
   out.compute_time = seconds_since(t_begin);
   return out;

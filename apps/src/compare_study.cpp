@@ -242,26 +242,29 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
     po.target_arrival = best;
     po.match_tolerance = options.match_tolerance;
     po.period = period;
-    po.retime = false;
+    // Like with like: an OMPL answer counts once the robot can execute it, i.e. shortcut,
+    // re-timed along its path with the robot's own acceleration limits and certified, as the
+    // collmap rows are; the re-timing counts against the planner's time.
+    po.retime = true;
+    po.match_retimed = true;
     po.analysis = aopt;
     const analysis::SpaceTimePlan plan = analysis::plan_space_time(low, around, po);
     MethodResult r;
     r.scenario = st.name;
     r.method = planner;
     r.family = "ompl";
-    r.compute_time = plan.planning_time;
+    r.compute_time = plan.compute_time;
     r.rounds = plan.rounds;
     r.time_to_first_solution = plan.time_to_first_solution;
     r.time_to_match = plan.time_to_match ? *plan.time_to_match : options.time_limit;
-    r.success = plan.raw_found;
-    if (plan.raw_found) {
-      const paths::Trajectory raw =
-          analysis::space_time_trajectory(plan.raw_waypoints, low.heading, low.path->start().z());
-      r.certified = certify(raw).certified;
-      r.arrival_time = plan.raw_arrival_time;
-      r.path_length = raw.path()->length();
+    if (plan.raw_found) r.raw_arrival_time = plan.raw_arrival_time;
+    r.success = plan.found;
+    if (plan.found) {
+      r.certified = plan.certificate.certified;
+      r.arrival_time = plan.arrival_time;
+      r.path_length = plan.path->length();
       std::vector<Vec2> pts;
-      for (const analysis::SpaceTimePoint& p : plan.raw_waypoints) pts.emplace_back(p.x, p.y);
+      for (const analysis::SpaceTimePoint& p : plan.simplified_waypoints) pts.emplace_back(p.x, p.y);
       r.max_deviation = max_deviation(pts, original);
     }
     rows.push_back(r);
@@ -383,15 +386,16 @@ std::string benchmark_log(const std::vector<MethodResult>& rows, const CompareOp
     }
     os << log_name(*runs.front()) << "\n";
     os << "1 common properties\nfamily = " << runs.front()->family << "\n";
-    os << "10 properties for each run\n"
-          "arrival_time REAL\ncertified BOOLEAN\nmax_deviation REAL\nrounds INTEGER\n"
-          "solution_length REAL\nsolved BOOLEAN\nstatus ENUM\ntime REAL\n"
+    os << "11 properties for each run\n"
+          "arrival_time REAL\ncertified BOOLEAN\nmax_deviation REAL\nraw_arrival_time REAL\n"
+          "rounds INTEGER\nsolution_length REAL\nsolved BOOLEAN\nstatus ENUM\ntime REAL\n"
           "time_to_first_solution REAL\ntime_to_match REAL\n";
     os << runs.size() << " runs\n";
     for (const MethodResult* r : runs) {
       // status: 6 = exact solution, 4 = timeout (OMPL's PlannerStatus order).
       os << number(r->arrival_time) << "; " << (r->certified ? 1 : 0) << "; "
-         << number(r->max_deviation) << "; " << r->rounds << "; " << number(r->path_length) << "; "
+         << number(r->max_deviation) << "; " << number(r->raw_arrival_time) << "; " << r->rounds
+         << "; " << number(r->path_length) << "; "
          << (r->success ? 1 : 0) << "; " << (r->success ? 6 : 4) << "; " << number(r->compute_time)
          << "; " << number(r->time_to_first_solution) << "; " << number(r->time_to_match)
          << "; \n";

@@ -37,6 +37,9 @@ struct MethodResult {
   std::optional<double> time_to_match;
   std::optional<double> time_to_first_solution;  //!< s, OMPL only: until its first solution
   int rounds = 0;                //!< OMPL only: planner runs (restarts and anytime rounds)
+  /// s, OMPL only: arrival of its best raw solution (piecewise-linear timing at most at vmax,
+  /// no acceleration limit), before the re-timing that arrival_time reports
+  std::optional<double> raw_arrival_time;
 };
 
 /// Runs every method on one scenario (robot 0 high, robot 1 low):
@@ -46,11 +49,14 @@ struct MethodResult {
 ///   steps (the region, then the minimal delay, then the speed reduction), the translation rows
 ///   the time of the whole pair analysis (their searches cannot be timed apart). Paper delay and
 ///   paper translations are checked by collmap (samples and certificate).
-/// - one row per planner: plan_space_time in anytime mode with collmap's best arrival as its
-///   target (no target when no collmap method succeeded), seed = mix of options.seed and index;
-///   success = an exact solution, certified = certify_among of its raw trajectory (the OMPL
-///   polyline with its piecewise-linear timing), arrival = the raw solution's, compute_time =
-///   its planning time.
+/// - one row per planner: plan_space_time in anytime mode with collmap's best certified arrival
+///   as its target (no target when no collmap method succeeded), seed = mix of options.seed and
+///   index, match_retimed: every improving solution is shortcut, re-timed along its path with
+///   the robot's acceleration limits (as the collmap rows' timings are) and certified, and only
+///   a certified re-timed arrival matches. success = a re-timed trajectory, certified = its
+///   certificate, arrival = its arrival (raw_arrival_time keeps OMPL's own), compute_time = the
+///   whole plan_space_time call, time_to_first_solution = until the first solution was
+///   re-timed.
 /// Collmap rows depend only on the scenario; OMPL rows also on wall-clock time.
 std::vector<MethodResult> compare_scenario(const StudyScenario& scenario, std::size_t index,
                                            const CompareOptions& options);
@@ -72,7 +78,7 @@ std::string results_csv(const std::vector<MethodResult>& rows, bool header);
 /// The study in OMPL's benchmark log format (as ompl::tools::Benchmark writes it): one
 /// experiment, one "planner" per method (collmap methods prefixed "collmap_"), one run per
 /// scenario with the properties time, solved, certified, arrival_time, path_length,
-/// max_deviation, time_to_match, time_to_first_solution, rounds. ompl_benchmark_statistics turns
+/// max_deviation, time_to_match, time_to_first_solution, rounds, raw_arrival_time. ompl_benchmark_statistics turns
 /// it into a Planner Arena database.
 std::string benchmark_log(const std::vector<MethodResult>& rows, const CompareOptions& options,
                           const std::string& experiment, double total_seconds);

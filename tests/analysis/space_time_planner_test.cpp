@@ -291,12 +291,18 @@ TEST(SpaceTimePlannerTest, EveryPlannerSolvesTheRoom) {
   }
 }
 
-TEST(SpaceTimePlannerTest, AnytimeLowersTheArrivalUntilItMatchesTheTarget) {
-  const Room r = make_room(true);
+// RRT with seed 1 in the room: the two anytime tests start from its first solution.
+SpaceTimePlanOptions rrt_room_options() {
   SpaceTimePlanOptions options = room_options();
   options.planner = "RRT";
   options.seed = 1;
-  options.time_limit = 10.0;
+  options.time_limit = 10.0;  // a bound: the first run ends at its first solution
+  return options;
+}
+
+TEST(SpaceTimePlannerTest, AnytimeLowersTheArrivalUntilItMatchesTheTarget) {
+  const Room r = make_room(true);
+  SpaceTimePlanOptions options = rrt_room_options();
   const SpaceTimePlan first = plan_space_time(r.robots[1], r.around, options);
   ASSERT_TRUE(first.raw_found);
   options.anytime = true;
@@ -313,6 +319,66 @@ TEST(SpaceTimePlannerTest, AnytimeLowersTheArrivalUntilItMatchesTheTarget) {
   }
   EXPECT_DOUBLE_EQ(*any.time_to_match, any.solutions.back().found_after);
   EXPECT_DOUBLE_EQ(*any.time_to_first_solution, any.solutions.front().found_after);
+}
+
+TEST(SpaceTimePlannerTest, MatchRetimedJudgesTheExecutableArrivalNotTheRawOne) {
+  // A raw OMPL arrival and the robot's re-timed one differ both ways: the raw solution may wait
+  // where the shortcut path need not, and it has no acceleration limit. With match_retimed the
+  // match is judged on the re-timed, certified trajectory.
+  const Room r = make_room(true);
+  SpaceTimePlanOptions options = rrt_room_options();
+  const SpaceTimePlan first = plan_space_time(r.robots[1], r.around, options);
+  ASSERT_TRUE(first.found) << first.reason;
+  ASSERT_TRUE(first.certificate.certified);
+  // Starting and stopping at 1 m/s^2 costs the re-timed trajectory at least vmax / accel = 1 s
+  // over the path at vmax (closed form of the trapezoid, the path being longer than 1 m).
+  const double length = first.path->length();
+  ASSERT_GT(length, 1.0);
+  EXPECT_GE(first.arrival_time, length / 1.0 + 1.0 - 1e-9);
+  // The premise: this first raw solution waits, its re-timed path does not need to.
+  ASSERT_GT(first.raw_arrival_time, first.arrival_time * 1.02);
+
+  options.anytime = true;
+  options.target_arrival = first.arrival_time;  // what the first solution gives when re-timed
+  options.match_retimed = true;
+  const SpaceTimePlan exe = plan_space_time(r.robots[1], r.around, options);
+  ASSERT_TRUE(exe.found) << exe.reason;
+  ASSERT_EQ(exe.solutions.size(), 1u);  // matched at once
+  EXPECT_DOUBLE_EQ(exe.solutions.front().arrival_time, first.raw_arrival_time);  // same seed
+  ASSERT_TRUE(exe.solutions.front().retimed_arrival.has_value());
+  EXPECT_DOUBLE_EQ(*exe.solutions.front().retimed_arrival, first.arrival_time);
+  ASSERT_TRUE(exe.time_to_match.has_value());
+  EXPECT_DOUBLE_EQ(*exe.time_to_match, exe.solutions.front().found_after);
+  EXPECT_TRUE(exe.certificate.certified);
+  EXPECT_DOUBLE_EQ(exe.arrival_time, first.arrival_time);
+  EXPECT_TRUE(dense_collision_free(r, paths::Trajectory(exe.path, exe.timing, r.robots[1].heading),
+                                   r.scenario.servo_period));
+
+  // The raw rule does not count that first solution: it plans on, lowering the raw arrival.
+  SpaceTimePlanOptions raw_rule = options;
+  raw_rule.match_retimed = false;
+  raw_rule.time_limit = 2.0;
+  const SpaceTimePlan raw = plan_space_time(r.robots[1], r.around, raw_rule);
+  ASSERT_TRUE(raw.raw_found);
+  EXPECT_GE(raw.solutions.size(), 2u);
+  for (const SpaceTimeSolution& sol : raw.solutions) EXPECT_FALSE(sol.retimed_arrival.has_value());
+  if (raw.time_to_match) {
+    EXPECT_LE(raw.solutions.back().arrival_time, *options.target_arrival * 1.02);
+  }
+  // A target below what any solution reaches when re-timed is never matched, and the result is
+  // the earliest certified re-timed solution.
+  // Any path from (0, 0) to (10, 0) is at least 10 m long: no trajectory arrives before 11 s.
+  options.target_arrival = 10.5;
+  options.time_limit = 1.0;
+  const SpaceTimePlan never = plan_space_time(r.robots[1], r.around, options);
+  ASSERT_TRUE(never.found) << never.reason;
+  EXPECT_FALSE(never.time_to_match.has_value());
+  double earliest = std::numeric_limits<double>::infinity();
+  for (const SpaceTimeSolution& sol : never.solutions) {
+    if (sol.retimed_arrival) earliest = std::min(earliest, *sol.retimed_arrival);
+  }
+  EXPECT_TRUE(never.certificate.certified);
+  EXPECT_DOUBLE_EQ(never.arrival_time, earliest);
 }
 
 TEST(SpaceTimeTrajectoryTest, PolylineAndPiecewiseLinearTimingByHand) {

@@ -172,11 +172,15 @@ TEST(CompareCliTest, WritesCsvLogFiguresAndScenarioFiles) {
       "print(','.join(r[0] for r in c.execute('SELECT name FROM plannerConfigs ORDER BY id'))); "
       "print(c.execute('SELECT COUNT(*) FROM runs').fetchone()[0]); "
       "print(c.execute('SELECT COUNT(*) FROM runs WHERE time IS NOT NULL AND solved IS NOT "
-      "NULL').fetchone()[0])\" " +
+      "NULL').fetchone()[0]); "
+      "q='SELECT COUNT(*) FROM runs r JOIN plannerConfigs p ON r.plannerid = p.id WHERE "
+      "r.raw_arrival_time IS NOT NULL AND p.name '; "
+      "print(c.execute(q + 'LIKE \\'collmap_%\\'').fetchone()[0], "
+      "c.execute(q + 'NOT LIKE \\'collmap_%\\'').fetchone()[0] > 0)\" " +
       db + " > " + dir.file("query.txt");
   ASSERT_EQ(std::system(query.c_str()), 0);
   const std::vector<std::string> q = lines_of(read_text_file(dir.file("query.txt")));
-  ASSERT_EQ(q.size(), 3u);
+  ASSERT_EQ(q.size(), 4u);
   EXPECT_EQ(q[0],
             "collmap_paper_delay,collmap_minimal_delay,collmap_speed_reduction,"
             "collmap_translation_1_paper,collmap_translation_1_exact,collmap_translation_2_paper,"
@@ -185,6 +189,8 @@ TEST(CompareCliTest, WritesCsvLogFiguresAndScenarioFiles) {
             "collmap_optimal_translation_certified,RRTConnect,RRT");
   EXPECT_EQ(q[1], "30");
   EXPECT_EQ(q[2], "30");
+  // OMPL's own raw arrival is kept next to the re-timed one; collmap rows have none.
+  EXPECT_EQ(q[3], "0 True");
 }
 
 TEST(CompareCliTest, ShardsConcatenateJobsAndSeedDoNotChangeCollmapRows) {

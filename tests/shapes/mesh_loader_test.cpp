@@ -271,17 +271,28 @@ TEST(MeshLoaderTest, RefusesConvexHullOfAFlatMesh) {
                 "' is flat: its convex hull has no volume (collision: convex_hull needs a solid)");
 }
 
+/// The message for a mesh file (robots[1].shape.file at s.yaml line 7) that cannot be read.
+std::string unreadable(const std::string& file, const std::string& reason) {
+  return "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' cannot be read: " + reason;
+}
+
+/// A mesh fuzzer finding (tests/fuzz/regressions/mesh/<finding>) as a mesh file `name` in dir:
+/// the finding without its first byte, which picked the format in the fuzzer.
+std::string fuzz_finding(const test_support::TempFolder& dir, const std::string& finding,
+                         const std::string& name) {
+  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/" + finding, std::ios::binary);
+  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_GT(bytes.size(), 1u) << finding;
+  return dir.write(name, bytes.size() > 1 ? bytes.substr(1) : std::string());
+}
+
 TEST(MeshLoaderTest, RefusesOffFilesBeforeAssimpReadsThem) {
   // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/off_face_without_indices.off.bin, whose
   // first byte selects .off): assimp's OFF importer leaves a face without indices (its
   // triangulation then aborted), and in the clang/ASan build ReadFile itself crashed on it. OFF
   // is not a documented format: it is refused by its extension, assimp never sees it.
-  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/off_face_without_indices.off.bin",
-                   std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 1u);
   const test_support::TempFolder dir("mesh_invalid");
-  const std::string file = dir.write("face.off", bytes.substr(1));
+  const std::string file = fuzz_finding(dir, "off_face_without_indices.off.bin", "face.off");
   EXPECT_EQ(invalid_message(mesh_spec(file)),
             "s.yaml:7: robots[1].shape.file: mesh file '" + file +
                 "' has an unsupported format '.off'; collmap reads STL, OBJ, PLY, COLLADA (.dae) "
@@ -291,22 +302,16 @@ TEST(MeshLoaderTest, RefusesOffFilesBeforeAssimpReadsThem) {
 TEST(MeshLoaderTest, RefusesAMalformedPlyHeaderInsteadOfHanging) {
   // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/ply_unknown_property_type.ply.bin,
   // first byte 2 = .ply): assimp's PLY reader did not return on this header.
-  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/ply_unknown_property_type.ply.bin",
-                   std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 1u);
   const test_support::TempFolder dir("mesh_ply_header");
-  const std::string file = dir.write("hang.ply", bytes.substr(1));
+  const std::string file = fuzz_finding(dir, "ply_unknown_property_type.ply.bin", "hang.ply");
   EXPECT_EQ(invalid_message(mesh_spec(file)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
-                "' cannot be read: PLY header line 5 is not a valid format, element or property "
-                "line");
+            unreadable(file, "PLY header line 5 is not a valid format, element or property line"));
   const std::string unknown_type = dir.write(
       "type.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty l x\nend_header\n0\n");
   EXPECT_EQ(invalid_message(mesh_spec(unknown_type)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + unknown_type +
-                "' cannot be read: PLY header line 4 is not a valid format, element or property "
-                "line");
+            unreadable(unknown_type,
+                       "PLY header line 4 is not a valid format, element or property "
+                       "line"));
 }
 
 TEST(MeshLoaderTest, RefusesAnObjWithAFaceIndexOutOfRange) {
@@ -314,15 +319,10 @@ TEST(MeshLoaderTest, RefusesAnObjWithAFaceIndexOutOfRange) {
   // byte 1 = .obj): the '~' coordinate ends the vertex list early, so a face names a vertex that
   // does not exist; assimp 5.2's OBJ reader throws and leaks the aiMesh of the current group
   // (upstream #4131; suppressed in tests/lsan_suppressions.txt). collmap refuses the file.
-  std::ifstream in(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/obj_group_line_leak.obj.bin",
-                   std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  ASSERT_GT(bytes.size(), 1u);
   const test_support::TempFolder dir("mesh_obj_group");
-  const std::string file = dir.write("group.obj", bytes.substr(1));
+  const std::string file = fuzz_finding(dir, "obj_group_line_leak.obj.bin", "group.obj");
   EXPECT_EQ(invalid_message(mesh_spec(file)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
-                "' cannot be read: OBJ: vertex index out of range");
+            unreadable(file, "OBJ: vertex index out of range"));
 }
 
 TEST(MeshLoaderTest, RefusesColladaIndexListsThatAssimpWouldReadForever) {
@@ -330,23 +330,16 @@ TEST(MeshLoaderTest, RefusesColladaIndexListsThatAssimpWouldReadForever) {
   // a character other than a digit or white space in a <p> list sent assimp 5.2's COLLADA reader
   // into a loop allocating until memory ran out (12 GB in 84 s in the Release build).
   const test_support::TempFolder dir("mesh_dae_index");
-  auto finding = [&](const char* name) {
-    std::ifstream in(std::string(COLLMAP_SOURCE_DIR "/tests/fuzz/regressions/mesh/") + name,
-                     std::ios::binary);
-    const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-    EXPECT_GT(bytes.size(), 1u) << name;
-    return dir.write(std::string(name) + ".dae", bytes.size() > 1 ? bytes.substr(1) : "");
-  };
-  const std::string semicolon = finding("dae_p_list_semicolon.dae.bin");
+  const std::string semicolon = fuzz_finding(dir, "dae_p_list_semicolon.dae.bin", "semicolon.dae");
   EXPECT_EQ(invalid_message(mesh_spec(semicolon)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + semicolon +
-                "' cannot be read: COLLADA line 8: a <p> element holds ';'; index lists hold only "
-                "non-negative integers");
-  const std::string control = finding("dae_p_control_byte.dae.bin");
+            unreadable(semicolon,
+                       "COLLADA line 8: a <p> element holds ';'; index lists hold only "
+                       "non-negative integers"));
+  const std::string control = fuzz_finding(dir, "dae_p_control_byte.dae.bin", "control.dae");
   EXPECT_EQ(invalid_message(mesh_spec(control)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + control +
-                "' cannot be read: COLLADA line 8: a <p> element holds the byte 0x1a; index lists "
-                "hold only non-negative integers");
+            unreadable(control,
+                       "COLLADA line 8: a <p> element holds the byte 0x1a; index lists "
+                       "hold only non-negative integers"));
   // The same file with a plain list is read; a fraction or a sign in a <vcount> is refused.
   std::ifstream in(control, std::ios::binary);
   std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
@@ -362,9 +355,9 @@ TEST(MeshLoaderTest, RefusesColladaIndexListsThatAssimpWouldReadForever) {
   polylist.insert(polylist.find("<p>"), "<vcount>3 3\n3 -3</vcount>");
   const std::string signed_count = dir.write("vcount.dae", polylist);
   EXPECT_EQ(invalid_message(mesh_spec(signed_count)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + signed_count +
-                "' cannot be read: COLLADA line 9: a <vcount> element holds '-'; index lists hold "
-                "only non-negative integers");
+            unreadable(signed_count,
+                       "COLLADA line 9: a <vcount> element holds '-'; index lists "
+                       "hold only non-negative integers"));
 }
 
 TEST(MeshLoaderTest, RefusesMoreTrianglesOrBytesThanTheLimits) {

@@ -128,6 +128,12 @@ struct SpaceTimePlanOptions {
   /// (found then stays false, raw_found says whether OMPL solved it).
   bool retime = true;
   bool spline = false;            //!< a Catmull-Rom spline through the waypoints, not a polyline
+  /// With retime and anytime: judge each solution by what the robot can execute. Every solution
+  /// that improves the best raw arrival is shortcut, re-timed (acceleration limits included) and
+  /// certified inside the planning loop, a match (time_to_match) needs a certified re-timed
+  /// arrival within match_tolerance of target_arrival, and the result is the best re-timed
+  /// solution (certified first, then earliest). The re-timing counts against time_limit.
+  bool match_retimed = false;
   std::optional<Vec2> bounds_min;  //!< m: lower xy corner of the planning space (else automatic)
   std::optional<Vec2> bounds_max;  //!< m: upper xy corner of the planning space (else automatic)
   SpaceTimeCheckOptions check;     //!< validity checks
@@ -138,6 +144,8 @@ struct SpaceTimePlanOptions {
 struct SpaceTimeSolution {
   double found_after = 0.0;  //!< s of wall-clock time since planning started
   double arrival_time = 0.0;  //!< s: the time of its last waypoint
+  /// s: its certified re-timed arrival, when match_retimed re-timed it and the certificate held
+  std::optional<double> retimed_arrival;
 };
 
 /// The outcome of plan_space_time. "No solution" is a value: found false with a reason.
@@ -150,9 +158,11 @@ struct SpaceTimePlan {
   double arrival_time = 0.0;  //!< s: arrival of `timing`
   Certificate certificate;    //!< certify_among of path + timing
   double compute_time = 0.0;  //!< s of wall-clock time: planning, smoothing, re-timing, certificate
-  double planning_time = 0.0;  //!< s of wall-clock time spent in OMPL
+  /// s of wall-clock time of the planning rounds (with match_retimed, their re-timing included)
+  double planning_time = 0.0;
   std::optional<double> time_to_first_solution;  //!< s: wall-clock time until OMPL's first solution
-  /// s: wall-clock time until a raw arrival within match_tolerance of target_arrival
+  /// s: wall-clock time until an arrival within match_tolerance of target_arrival: the raw
+  /// arrival, or with match_retimed the certified re-timed one
   std::optional<double> time_to_match;
   bool raw_found = false;     //!< OMPL found an exact solution
   double raw_arrival_time = 0.0;  //!< s: arrival of the best raw solution
