@@ -860,11 +860,12 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
     if (!sol) continue;  // restart with the same bound (the loop ends when time is up)
     const double arrival = sol->back().t;
     bool matched = options.target_arrival && arrival <= target_hi;
-    SpaceTimeSolution found{0.0, arrival, std::nullopt};
+    SpaceTimeSolution found{seconds_since(t_plan), arrival, std::nullopt, std::nullopt};
     if (best.empty() || arrival < best.back().t) {
       best = std::move(*sol);
       if (match_retimed) {
         Retimed rt = retime(best);
+        found.retimed_after = seconds_since(t_plan);
         if (rt.found && rt.certificate.certified) found.retimed_arrival = rt.arrival;
         if (better(rt, best_retimed) || !best_retimed.found) best_retimed = std::move(rt);
         retimed_best_raw = true;
@@ -874,10 +875,11 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
     } else if (match_retimed) {
       matched = false;  // not re-timed: only an improvement of the raw arrival is
     }
-    found.found_after = seconds_since(t_plan);
     out.solutions.push_back(found);
     if (!out.time_to_first_solution) out.time_to_first_solution = found.found_after;
-    if (matched && !out.time_to_match) out.time_to_match = found.found_after;
+    if (matched && !out.time_to_match) {
+      out.time_to_match = match_retimed ? *found.retimed_after : found.found_after;
+    }
     if (!options.anytime || out.time_to_match) break;
     double next = arrival - std::max(options.period, 0.2 * (arrival - pb.goal_from));
     if (options.target_arrival) next = std::max(next, std::min(target_hi, arrival - options.period));

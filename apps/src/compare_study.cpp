@@ -256,7 +256,17 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
     r.compute_time = plan.compute_time;
     r.rounds = plan.rounds;
     r.time_to_first_solution = plan.time_to_first_solution;
-    r.time_to_match = plan.time_to_match ? *plan.time_to_match : options.time_limit;
+    for (const analysis::SpaceTimeSolution& sol : plan.solutions) {
+      if (sol.retimed_arrival) {
+        r.time_to_first_certified = sol.retimed_after;
+        break;
+      }
+    }
+    // Never matched: the time limit, or the time the rounds really took when re-timing the last
+    // solution ran past it (mesh regions can take seconds).
+    r.matched = plan.time_to_match.has_value();
+    r.time_to_match = r.matched ? *plan.time_to_match
+                                : std::max(options.time_limit, plan.planning_time);
     if (plan.raw_found) r.raw_arrival_time = plan.raw_arrival_time;
     r.success = plan.found;
     if (plan.found) {
@@ -386,10 +396,10 @@ std::string benchmark_log(const std::vector<MethodResult>& rows, const CompareOp
     }
     os << log_name(*runs.front()) << "\n";
     os << "1 common properties\nfamily = " << runs.front()->family << "\n";
-    os << "11 properties for each run\n"
+    os << "12 properties for each run\n"
           "arrival_time REAL\ncertified BOOLEAN\nmax_deviation REAL\nraw_arrival_time REAL\n"
           "rounds INTEGER\nsolution_length REAL\nsolved BOOLEAN\nstatus ENUM\ntime REAL\n"
-          "time_to_first_solution REAL\ntime_to_match REAL\n";
+          "time_to_first_certified REAL\ntime_to_first_solution REAL\ntime_to_match REAL\n";
     os << runs.size() << " runs\n";
     for (const MethodResult* r : runs) {
       // status: 6 = exact solution, 4 = timeout (OMPL's PlannerStatus order).
@@ -397,7 +407,8 @@ std::string benchmark_log(const std::vector<MethodResult>& rows, const CompareOp
          << number(r->max_deviation) << "; " << number(r->raw_arrival_time) << "; " << r->rounds
          << "; " << number(r->path_length) << "; "
          << (r->success ? 1 : 0) << "; " << (r->success ? 6 : 4) << "; " << number(r->compute_time)
-         << "; " << number(r->time_to_first_solution) << "; " << number(r->time_to_match)
+         << "; " << number(r->time_to_first_certified) << "; "
+         << number(r->time_to_first_solution) << "; " << number(r->time_to_match)
          << "; \n";
     }
     os << ".\n";
@@ -473,12 +484,16 @@ std::string compare_summary(const std::vector<MethodResult>& rows) {
   os << "collmap: median compute time of its best certified method = " << median(collmap_times) << " s\n";
   std::vector<double> all_ratios;
   for (const std::string& m : method_order(rows)) {
-    std::vector<double> ratios, firsts;
+    std::vector<double> ratios, firsts, certified_firsts;
     bool ompl = false;
+    int runs = 0, matched = 0;
     for (const MethodResult& r : rows) {
       if (r.method != m || r.family != "ompl") continue;
       ompl = true;
+      ++runs;
+      matched += r.matched;
       if (r.time_to_first_solution) firsts.push_back(*r.time_to_first_solution);
+      if (r.time_to_first_certified) certified_firsts.push_back(*r.time_to_first_certified);
       const auto it = best.find(r.scenario);
       if (it == best.end() || !it->second.collmap_time || !r.time_to_match) continue;
       const double ratio = *r.time_to_match / std::max(*it->second.collmap_time, 1e-9);
@@ -486,9 +501,11 @@ std::string compare_summary(const std::vector<MethodResult>& rows) {
       all_ratios.push_back(ratio);
     }
     if (!ompl) continue;
-    os << m << ": median time to match / collmap compute time = " << median(ratios)
+    os << m << ": median time to match / collmap compute time = " << median(ratios) << " ("
+       << matched << " of " << runs << " runs matched)"
        << ", median time to first solution = " << median(firsts) << " s (" << firsts.size()
-       << " solved)\n";
+       << " solved), to the first certified re-timed one = " << median(certified_firsts) << " s ("
+       << certified_firsts.size() << ")\n";
   }
   os << "all planners: median time to match / collmap compute time = " << median(all_ratios) << "\n";
   return os.str();

@@ -32,10 +32,14 @@ struct MethodResult {
   std::optional<double> arrival_time;   //!< s, when successful
   std::optional<double> path_length;    //!< m, of the path followed, when successful
   std::optional<double> max_deviation;  //!< m, largest distance from the original path
-  /// s, OMPL only: wall-clock time until its arrival came within match_tolerance of collmap's
-  /// best arrival, or the time limit when it never did.
+  /// s, OMPL only: wall-clock time until its certified re-timed arrival came within
+  /// match_tolerance of collmap's best arrival; when it never did, the time limit (or the
+  /// planning time, when re-timing the last solution ran past the limit).
   std::optional<double> time_to_match;
-  std::optional<double> time_to_first_solution;  //!< s, OMPL only: until its first solution
+  bool matched = false;  //!< OMPL only: time_to_match is a real match, not the limit
+  std::optional<double> time_to_first_solution;  //!< s, OMPL only: until its first raw solution
+  /// s, OMPL only: until the first solution whose re-timed trajectory was certified
+  std::optional<double> time_to_first_certified;
   int rounds = 0;                //!< OMPL only: planner runs (restarts and anytime rounds)
   /// s, OMPL only: arrival of its best raw solution (piecewise-linear timing at most at vmax,
   /// no acceleration limit), before the re-timing that arrival_time reports
@@ -55,8 +59,8 @@ struct MethodResult {
 ///   the robot's acceleration limits (as the collmap rows' timings are) and certified, and only
 ///   a certified re-timed arrival matches. success = a re-timed trajectory, certified = its
 ///   certificate, arrival = its arrival (raw_arrival_time keeps OMPL's own), compute_time = the
-///   whole plan_space_time call, time_to_first_solution = until the first solution was
-///   re-timed.
+///   whole plan_space_time call, time_to_first_solution = until OMPL's first raw solution,
+///   time_to_first_certified = until the first one whose re-timing was certified.
 /// Collmap rows depend only on the scenario; OMPL rows also on wall-clock time.
 std::vector<MethodResult> compare_scenario(const StudyScenario& scenario, std::size_t index,
                                            const CompareOptions& options);
@@ -78,7 +82,8 @@ std::string results_csv(const std::vector<MethodResult>& rows, bool header);
 /// The study in OMPL's benchmark log format (as ompl::tools::Benchmark writes it): one
 /// experiment, one "planner" per method (collmap methods prefixed "collmap_"), one run per
 /// scenario with the properties time, solved, certified, arrival_time, path_length,
-/// max_deviation, time_to_match, time_to_first_solution, rounds, raw_arrival_time. ompl_benchmark_statistics turns
+/// max_deviation, time_to_match, time_to_first_solution, time_to_first_certified, rounds,
+/// raw_arrival_time. ompl_benchmark_statistics turns
 /// it into a Planner Arena database.
 std::string benchmark_log(const std::vector<MethodResult>& rows, const CompareOptions& options,
                           const std::string& experiment, double total_seconds);

@@ -348,7 +348,9 @@ TEST(SpaceTimePlannerTest, MatchRetimedJudgesTheExecutableArrivalNotTheRawOne) {
   ASSERT_TRUE(exe.solutions.front().retimed_arrival.has_value());
   EXPECT_DOUBLE_EQ(*exe.solutions.front().retimed_arrival, first.arrival_time);
   ASSERT_TRUE(exe.time_to_match.has_value());
-  EXPECT_DOUBLE_EQ(*exe.time_to_match, exe.solutions.front().found_after);
+  ASSERT_TRUE(exe.solutions.front().retimed_after.has_value());
+  EXPECT_DOUBLE_EQ(*exe.time_to_match, *exe.solutions.front().retimed_after);
+  EXPECT_GT(*exe.solutions.front().retimed_after, exe.solutions.front().found_after);
   EXPECT_TRUE(exe.certificate.certified);
   EXPECT_DOUBLE_EQ(exe.arrival_time, first.arrival_time);
   EXPECT_TRUE(dense_collision_free(r, paths::Trajectory(exe.path, exe.timing, r.robots[1].heading),
@@ -361,7 +363,10 @@ TEST(SpaceTimePlannerTest, MatchRetimedJudgesTheExecutableArrivalNotTheRawOne) {
   const SpaceTimePlan raw = plan_space_time(r.robots[1], r.around, raw_rule);
   ASSERT_TRUE(raw.raw_found);
   EXPECT_GE(raw.solutions.size(), 2u);
-  for (const SpaceTimeSolution& sol : raw.solutions) EXPECT_FALSE(sol.retimed_arrival.has_value());
+  for (const SpaceTimeSolution& sol : raw.solutions) {
+    EXPECT_FALSE(sol.retimed_arrival.has_value());
+    EXPECT_FALSE(sol.retimed_after.has_value());
+  }
   if (raw.time_to_match) {
     EXPECT_LE(raw.solutions.back().arrival_time, *options.target_arrival * 1.02);
   }

@@ -103,10 +103,19 @@ TEST(CompareStudyTest, EveryOmplSuccessIsCertifiedAndRowsAreComplete) {
   for (const MethodResult& r : rows) {
     if (r.family == "ompl") {
       ASSERT_TRUE(r.time_to_match.has_value());
-      EXPECT_LE(*r.time_to_match, options.time_limit + 0.05);
+      // A match within the run, else the limit (or the run, when re-timing overran it).
+      if (r.matched) {
+        EXPECT_LE(*r.time_to_match, r.compute_time);
+      } else {
+        EXPECT_GE(*r.time_to_match, options.time_limit);
+      }
       if (r.success) {
         ++ompl_successes;
         EXPECT_TRUE(r.certified) << r.scenario << " " << r.method;
+        // OMPL's raw solution first, then its certified re-timing.
+        ASSERT_TRUE(r.time_to_first_solution && r.time_to_first_certified);
+        EXPECT_GT(*r.time_to_first_certified, *r.time_to_first_solution);
+        ASSERT_TRUE(r.raw_arrival_time.has_value());
         EXPECT_TRUE(r.arrival_time && r.path_length && r.max_deviation);
       }
     } else {

@@ -146,6 +146,8 @@ struct SpaceTimeSolution {
   double arrival_time = 0.0;  //!< s: the time of its last waypoint
   /// s: its certified re-timed arrival, when match_retimed re-timed it and the certificate held
   std::optional<double> retimed_arrival;
+  /// s of wall-clock time since planning started when its re-timing ended (match_retimed)
+  std::optional<double> retimed_after;
 };
 
 /// The outcome of plan_space_time. "No solution" is a value: found false with a reason.
@@ -160,9 +162,10 @@ struct SpaceTimePlan {
   double compute_time = 0.0;  //!< s of wall-clock time: planning, smoothing, re-timing, certificate
   /// s of wall-clock time of the planning rounds (with match_retimed, their re-timing included)
   double planning_time = 0.0;
-  std::optional<double> time_to_first_solution;  //!< s: wall-clock time until OMPL's first solution
+  /// s: wall-clock time until OMPL's first (raw) solution, before any re-timing
+  std::optional<double> time_to_first_solution;
   /// s: wall-clock time until an arrival within match_tolerance of target_arrival: the raw
-  /// arrival, or with match_retimed the certified re-timed one
+  /// arrival, or with match_retimed the certified re-timed one (its re-timing included)
   std::optional<double> time_to_match;
   bool raw_found = false;     //!< OMPL found an exact solution
   double raw_arrival_time = 0.0;  //!< s: arrival of the best raw solution
