@@ -246,6 +246,23 @@ void optimal_translation_crossing(benchmark::State& state) {
 BENCHMARK(optimal_translation_crossing)->Name("optimal_translation/crossing20")
     ->Unit(benchmark::kMillisecond);
 
+// The optimal translation of a mesh pair (ray scans with FCL queries at the samples, then the
+// certificates), as `collmap compare` times its optimal_translation rows.
+void optimal_translation_mesh(benchmark::State& state, const std::string& name) {
+  const Scenario s = load(name, 0.01);
+  const auto robots = analysis::make_robots(s);
+  const auto obstacles = analysis::make_obstacles(s);
+  const TimeGrid grid = analysis::scenario_grid(s, robots);
+  bool certified = false;
+  for (auto _ : state) {
+    const auto o = analysis::optimal_translation(robots, obstacles, 0, 1, grid);
+    certified = o.certified_vector.has_value();
+  }
+  state.counters["certified"] = certified ? 1.0 : 0.0;
+}
+BENCHMARK_CAPTURE(optimal_translation_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"))
+    ->Name("optimal_translation/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(3);
+
 // Prioritized planning of a generated warehouse (collmap generate warehouse --robots N --seed 1,
 // policy delay): resolution of every robot and the final pairwise certificate, no files.
 void plan_warehouse(benchmark::State& state) {
