@@ -3,6 +3,7 @@
 
 #include "footprint_projection_internal.hpp"
 #include "polygon_union_internal.hpp"
+#include "ring_internal.hpp"
 
 #include <collmap/core/error.hpp>
 #include <collmap/paths/trajectory.hpp>
@@ -709,30 +710,6 @@ ExactPolygon strip(const Vec2& p, const Vec2& u, double len, double h) {
   return to_exact({p - h * n, p + len * u - h * n, p + len * u + h * n, p + h * n});
 }
 
-bool ring_contains(const Ring& r, const Vec2& p, bool* on_boundary) {
-  bool inside = false;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-    const Vec2& a = r[i];
-    const Vec2& b = r[j];
-    // On the edge (within rounding of the coordinates)?
-    const Vec2 ab = b - a;
-    const double l2 = ab.squaredNorm();
-    const double t = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    if ((p - (a + t * ab)).norm() <= 1e-12) *on_boundary = true;
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
-double ring_area(const Ring& r) {
-  double a = 0.0;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) a += cross(r[j], r[i]);
-  return 0.5 * a;
-}
-
 template <class F>
 void for_each_edge(const std::vector<AreaPolygon>& polygons, F&& f) {
   for (const AreaPolygon& p : polygons) {
@@ -774,22 +751,9 @@ const char* to_string(PassOrder order) {
   return "undecided";
 }
 
-double AreaPolygon::size() const {
-  double a = ring_area(outer);
-  for (const Ring& h : holes) a += ring_area(h);  // clockwise: negative
-  return a;
-}
+double AreaPolygon::size() const { return internal::holed_area(outer, holes); }
 
-bool AreaPolygon::contains(const Vec2& p) const {
-  bool boundary = false;
-  if (!ring_contains(outer, p, &boundary)) return boundary;
-  for (const Ring& h : holes) {
-    bool hole_boundary = false;
-    if (ring_contains(h, p, &hole_boundary) && !hole_boundary) return false;
-    if (hole_boundary) return true;
-  }
-  return true;
-}
+bool AreaPolygon::contains(const Vec2& p) const { return internal::holed_contains(outer, holes, p); }
 
 bool CollisionArea::contains(const Vec2& delta) const {
   return std::any_of(collision.begin(), collision.end(),

@@ -1,5 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include "footprint_projection_internal.hpp"
+#include "ring_internal.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -45,25 +46,6 @@ int orientation(const Vec2& a, const Vec2& b, const Vec2& c) {
   const CGAL::Orientation o = CGAL::orientation(Epick::Point_2(a.x(), a.y()), Epick::Point_2(b.x(), b.y()),
                                                 Epick::Point_2(c.x(), c.y()));
   return o == CGAL::LEFT_TURN ? 1 : o == CGAL::RIGHT_TURN ? -1 : 0;
-}
-
-double ring_area(const Ring& r) {
-  double a = 0.0;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) a += cross(r[j], r[i]);
-  return 0.5 * a;
-}
-
-bool ring_contains(const Ring& r, const Vec2& p) {
-  bool inside = false;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-    const Vec2& a = r[i];
-    const Vec2& b = r[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
 }
 
 double line_distance(const Vec2& p, const Vec2& a, const Vec2& b) {

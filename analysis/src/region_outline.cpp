@@ -2,6 +2,7 @@
 #include <collmap/analysis/region_outline.hpp>
 
 #include "polygon_union_internal.hpp"
+#include "ring_internal.hpp"
 
 #include <algorithm>
 #include <cstddef>
@@ -41,53 +42,12 @@ void close(Ring& r) {
   if (r.size() > 1 && r.back() == r.front()) r.pop_back();
 }
 
-// Distance from p to segment [a, b] is at most 1e-12, or p crosses the ring's edges an odd
-// number of times on its way to t = +inf.
-bool ring_contains(const Ring& r, const Vec2& p, bool* on_boundary) {
-  bool inside = false;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-    const Vec2& a = r[i];
-    const Vec2& b = r[j];
-    const Vec2 ab = b - a;
-    const double l2 = ab.squaredNorm();
-    const double u = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-    if ((p - (a + u * ab)).norm() <= 1e-12) *on_boundary = true;
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      inside = !inside;
-    }
-  }
-  return inside;
-}
-
-double ring_area(const Ring& r) {
-  double a = 0.0;
-  for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
-    a += r[j].x() * r[i].y() - r[j].y() * r[i].x();
-  }
-  return 0.5 * a;
-}
-
 }  // namespace
 
-double RegionPolygon::size() const {
-  if (outer.size() < 3) return 0.0;
-  double a = ring_area(outer);
-  for (const Ring& h : holes) a += ring_area(h);  // clockwise: negative
-  return a;
-}
+double RegionPolygon::size() const { return internal::holed_area(outer, holes); }
 
 bool RegionPolygon::contains(double t, double s) const {
-  if (outer.empty()) return false;
-  const Vec2 p(t, s);
-  bool boundary = false;
-  if (!ring_contains(outer, p, &boundary)) return boundary;
-  for (const Ring& h : holes) {
-    bool hole_boundary = false;
-    if (ring_contains(h, p, &hole_boundary) && !hole_boundary) return false;
-    if (hole_boundary) return true;
-  }
-  return true;
+  return internal::holed_contains(outer, holes, Vec2(t, s));
 }
 
 bool RegionOutline::contains(double t, double s) const {
