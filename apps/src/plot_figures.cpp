@@ -274,6 +274,23 @@ void draw_title(SvgWriter& svg, double x, double y, const std::string& title,
   }
 }
 
+// A figure's plot frame (w x h pixels at left 78, top 70, ranges xr, yr) and its SVG, sized for
+// the plot, the legend to its right and the title line, with the title drawn.
+struct Figure {
+  Frame f;
+  SvgWriter svg;
+};
+Figure start_figure(double w, double h, const Range& xr, const Range& yr,
+                    const std::vector<LegendEntry>& legend, const std::string& title,
+                    const std::string& subtitle) {
+  const double left = 78, top = 70;
+  const auto [width, height] =
+      figure_size(left, top, w, h, legend_width(legend), legend, title, subtitle);
+  Figure out{Frame{left, top, w, h, xr, yr}, SvgWriter(width, height, title)};
+  draw_title(out.svg, left, 28, title, subtitle);
+  return out;
+}
+
 // Places labels so that they overlap neither each other nor the boxes blocked.
 class LabelPlacer {
  public:
@@ -723,18 +740,14 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
   }
 
   // Layout.
-  const double left = 78, top = 70;
-  const double lw = legend_width(legend);
   const std::string title = "Paths of " + high.name + " (high) and " + low.name + " (low)";
   const std::string subtitle =
       pair.collides ? low.name + "\u2019s path translated so that it does not collide: cases 1\u20134 "
                                   "at their exact distances, and the optimal translation"
                     : "the original paths do not collide";
-  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
-  Frame f{left, top, w, h, xr, yr};
-
-  SvgWriter svg(width, height, title);
-  draw_title(svg, left, 28, title, subtitle);
+  Figure fig = start_figure(w, h, xr, yr, legend, title, subtitle);
+  const Frame& f = fig.f;
+  SvgWriter& svg = fig.svg;
   draw_metric_axes(svg, f);
 
   LabelPlacer labels({f.left, f.top, f.right(), f.bottom()});
@@ -944,18 +957,14 @@ std::string map_figure(const Report& report, std::size_t pair_index) {
     legend.push_back(e);
   }
 
-  const double left = 78, top = 70;
   const std::string title = "Collision map of " + low.name + " (low) against " + high.name + " (high)";
   const std::string subtitle =
       pair.collides ? "the TLVSTC meets the collision region: the robots collide"
       : pair.region.empty() ? "empty collision region: the paths never come close"
                             : "the TLVSTC misses the collision region: no collision";
-  const double lw = legend_width(legend);
-  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
-  Frame f{left, top, w, h, xr, yr};
-
-  SvgWriter svg(width, height, title);
-  draw_title(svg, left, 28, title, subtitle);
+  Figure fig = start_figure(w, h, xr, yr, legend, title, subtitle);
+  const Frame& f = fig.f;
+  SvgWriter& svg = fig.svg;
   draw_axes(svg, f, "servo time t (s)", "traveled length s (m)", 10, 6);
   svg.open("g", {{"class", "map"}});
 
@@ -1069,17 +1078,13 @@ std::string study_figure(const Study& study) {
     legend.push_back(e);
   }
 
-  const double left = 78, top = 70;
   const std::string title = "Velocity study: " + study.high + " (high) at speed \u00d7 f";
   const std::string subtitle = "translation distances of " + study.low +
                                " (low), four cases; the paper predicts: faster " + study.high +
                                " \u2192 cases 2/4 need less, slower \u2192 cases 1/3";
-  const double lw = legend_width(legend);
-  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
-  Frame f{left, top, w, h, xr, yr};
-
-  SvgWriter svg(width, height, title);
-  draw_title(svg, left, 28, title, subtitle);
+  Figure fig = start_figure(w, h, xr, yr, legend, title, subtitle);
+  const Frame& f = fig.f;
+  SvgWriter& svg = fig.svg;
   // Bands for the factors without a collision, under the grid lines' ink.
   std::vector<StudyRow> rows = study.rows;
   std::stable_sort(rows.begin(), rows.end(),
@@ -1423,17 +1428,13 @@ std::string areas_figure(const Report& report, std::size_t pair_index) {
   }
 
   // Layout.
-  const double left = 78, top = 70;
   const std::string title = "Collision and non-collision areas of " + low.name + "\u2019s start point";
   const std::string subtitle =
       low.name + "\u2019s path translated to start in A collides with " + high.name +
       "; started in B or C it does not (timing unchanged)";
-  const double lw = legend_width(legend);
-  const auto [width, height] = figure_size(left, top, w, h, lw, legend, title, subtitle);
-  Frame f{left, top, w, h, xr, yr};
-
-  SvgWriter svg(width, height, title);
-  draw_title(svg, left, 28, title, subtitle);
+  Figure fig = start_figure(w, h, xr, yr, legend, title, subtitle);
+  const Frame& f = fig.f;
+  SvgWriter& svg = fig.svg;
   draw_metric_axes(svg, f);
   LabelPlacer labels({f.left, f.top, f.right(), f.bottom()});
 
