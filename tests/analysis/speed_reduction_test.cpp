@@ -104,8 +104,7 @@ struct Case {
 
 Case make_case(const Scenario& sc, double max_delay = 60.0) {
   test_support::PairFixture f = test_support::make_pair_fixture(sc);
-  CollisionRegion region =
-      build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
+  CollisionRegion region = f.disc_region();
   const auto brute =
       test_support::brute_force_delay(f.high_positions, f.high_disc(), f.low_positions,
                                       f.low_disc(), static_cast<long>(max_delay / f.dt()));

@@ -95,8 +95,7 @@ TEST(TimeDelayTest, MinimalDelayMatchesBruteForceOnRandomCollidingScenarios) {
                                        f.low_disc())) {
       continue;
     }
-    const CollisionRegion region =
-        build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
+    const CollisionRegion region = f.disc_region();
     const double max_delay = 40.0;
     const test_support::BruteDelay brute =
         brute_force_delay(f, static_cast<long>(max_delay / f.dt()));
@@ -123,20 +122,25 @@ TEST(TimeDelayTest, MinimalDelayMatchesBruteForceOnRandomCollidingScenarios) {
   EXPECT_GE(unsolved, 1);  // starts that already overlap, robots parked on the other's path
 }
 
+// The pair collides, and neither minimal_delay (for this reason) nor the brute-force search over
+// 1000 delays finds a delay that avoids it.
+void expect_no_delay(const Scenario& sc, const std::string& reason) {
+  const test_support::PairFixture f = test_support::make_pair_fixture(sc);
+  const CollisionRegion region = f.disc_region();
+  ASSERT_TRUE(collides(region, *f.robots[1].profile));
+  const MinimalDelay md = minimal_delay(region, *f.robots[1].profile, 3600.0);
+  EXPECT_FALSE(md.delay.has_value());
+  EXPECT_EQ(md.reason, reason);
+  EXPECT_FALSE(brute_force_delay(f, 1000).m.has_value());
+}
+
 TEST(TimeDelayTest, NoDelayWhenTheHighRobotParksOnTheLowRobotsGoal) {
   // The high robot ends at (4, 0), the low robot's goal: every delay collides once the low robot
   // rests there.
   const Scenario sc = make_scenario({line_robot("h", 0.3, {4.0, -3.0}, {4.0, 0.0}, 1.0, 0.5),
                                      line_robot("l", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5)},
                                     0.02);
-  const test_support::PairFixture f = test_support::make_pair_fixture(sc);
-  const CollisionRegion region =
-      build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
-  ASSERT_TRUE(collides(region, *f.robots[1].profile));
-  const MinimalDelay md = minimal_delay(region, *f.robots[1].profile, 3600.0);
-  EXPECT_FALSE(md.delay.has_value());
-  EXPECT_EQ(md.reason, "the low robot's goal lies inside the high robot's final position");
-  EXPECT_FALSE(brute_force_delay(f, 1000).m.has_value());
+  expect_no_delay(sc, "the low robot's goal lies inside the high robot's final position");
 }
 
 TEST(TimeDelayTest, NoDelayWhenTheHighRobotParksAcrossTheLowPath) {
@@ -145,14 +149,7 @@ TEST(TimeDelayTest, NoDelayWhenTheHighRobotParksAcrossTheLowPath) {
   const Scenario sc = make_scenario({line_robot("h", 0.3, {2.0, -1.0}, {2.0, 0.0}, 1.0, 1.0),
                                      line_robot("l", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5)},
                                     0.02);
-  const test_support::PairFixture f = test_support::make_pair_fixture(sc);
-  const CollisionRegion region =
-      build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
-  ASSERT_TRUE(collides(region, *f.robots[1].profile));
-  const MinimalDelay md = minimal_delay(region, *f.robots[1].profile, 3600.0);
-  EXPECT_FALSE(md.delay.has_value());
-  EXPECT_EQ(md.reason, "the high robot rests on the low robot's path after its arrival");
-  EXPECT_FALSE(brute_force_delay(f, 1000).m.has_value());
+  expect_no_delay(sc, "the high robot rests on the low robot's path after its arrival");
 }
 
 TEST(TimeDelayTest, NoDelayUpToTheLimitSaysSo) {
@@ -161,8 +158,7 @@ TEST(TimeDelayTest, NoDelayUpToTheLimitSaysSo) {
                                      line_robot("l", 0.3, {0.0, 0.0}, {4.0, 0.0}, 1.0, 0.5)},
                                     0.02);
   const test_support::PairFixture f = test_support::make_pair_fixture(sc);
-  const CollisionRegion region =
-      build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
+  const CollisionRegion region = f.disc_region();
   const test_support::BruteDelay brute = brute_force_delay(f, 5000);
   ASSERT_TRUE(brute.m.has_value());
   ASSERT_GT(static_cast<double>(*brute.m) * f.dt(), 0.25);

@@ -84,8 +84,7 @@ TEST(TlvstcTest, CollidesAgreesWithADirectDistanceCheckOnRandomScenarios) {
   while (checked < 250) {
     const Scenario sc = test_support::random_crossing_pair(rng, options);
     const test_support::PairFixture f = test_support::make_pair_fixture(sc);
-    const CollisionRegion region =
-        build_disc_region(f.high, f.high_disc(), *f.robots[1].path, f.low_disc(), f.grid);
+    const CollisionRegion region = f.disc_region();
     const test_support::DirectCheck direct = test_support::direct_collision(
         f.high_positions, f.high_disc(), {&f.low_positions, 0, Vec2::Zero()}, f.low_disc(), false);
     if (direct.min_tie < 1e-9) {

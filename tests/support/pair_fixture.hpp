@@ -5,6 +5,7 @@
 // the grid (until both rest), for the direct oracles of disc_oracle.hpp.
 
 #include <algorithm>
+#include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/robot.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/core/time_grid.hpp>
@@ -32,6 +33,10 @@ struct PairFixture {
   const shapes::Disc& high_disc() const { return disc_of(robots[0].disc); }
   const shapes::Disc& low_disc() const { return disc_of(robots[1].disc); }
   double dt() const { return grid.period(); }
+  /// The closed-form region of robot 1's path against robot 0 on the grid.
+  analysis::CollisionRegion disc_region() const {
+    return analysis::build_disc_region(high, high_disc(), *robots[1].path, low_disc(), grid);
+  }
 };
 
 inline PairFixture make_pair_fixture(const Scenario& scenario) {
