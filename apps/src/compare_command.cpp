@@ -175,7 +175,9 @@ void add_compare_command(CLI::App& app, std::function<void(std::function<int()>)
                   "OMPL planners, comma separated (RRTConnect, RRT, RRTstar, KPIECE1, SST, EST), "
                   "or none")
       ->capture_default_str();
-  cmd->add_option("--time-limit", args->time_limit, "Seconds per planner and scenario")
+  cmd->add_option("--time-limit", args->time_limit,
+                  "Seconds per planner and scenario, re-timing its solutions included (the "
+                  "robot's own acceleration limits; only certified re-timed arrivals count)")
       ->capture_default_str();
   cmd->add_option("--jobs", args->jobs, "Scenarios run in parallel")->capture_default_str();
   cmd->add_option("--shard", args->shard,
