@@ -427,6 +427,7 @@ double median(std::vector<double> v) {
 
 struct ScenarioBest {
   std::optional<double> collmap_arrival, collmap_time, ompl_arrival;
+  std::optional<double> collmap_first;  // s: the fastest certified collmap method, any arrival
 };
 
 std::map<std::string, ScenarioBest> bests(const std::vector<MethodResult>& rows) {
@@ -436,6 +437,7 @@ std::map<std::string, ScenarioBest> bests(const std::vector<MethodResult>& rows)
     if (!r.success || !r.certified || !r.arrival_time) continue;
     ScenarioBest& b = out[r.scenario];
     if (r.family == "collmap") {
+      if (!b.collmap_first || r.compute_time < *b.collmap_first) b.collmap_first = r.compute_time;
       // Earliest arrival; among equal arrivals the fastest method.
       if (!b.collmap_arrival || *r.arrival_time < *b.collmap_arrival - 1e-12 ||
           (std::abs(*r.arrival_time - *b.collmap_arrival) <= 1e-12 && r.compute_time < *b.collmap_time)) {
@@ -474,14 +476,17 @@ std::string compare_summary(const std::vector<MethodResult>& rows) {
        << std::left << std::setw(3) << n << " " << std::setw(9) << cert << std::setw(17)
        << median(times) << median(arrivals) << "\n";
   }
-  std::vector<double> quality, collmap_times;
+  std::vector<double> quality, collmap_times, collmap_firsts;
   for (const auto& [name, b] : best) {
     if (b.collmap_arrival && b.ompl_arrival) quality.push_back(*b.ompl_arrival / *b.collmap_arrival);
     if (b.collmap_time) collmap_times.push_back(*b.collmap_time);
+    if (b.collmap_first) collmap_firsts.push_back(*b.collmap_first);
   }
   os << "quality: median of OMPL's best certified arrival / collmap's best certified arrival = " << median(quality)
      << " (" << quality.size() << " scenarios where both succeed)\n";
-  os << "collmap: median compute time of its best certified method = " << median(collmap_times) << " s\n";
+  os << "collmap: median compute time of its best certified method = " << median(collmap_times)
+     << " s, of its fastest certified method (a first solution, any arrival) = "
+     << median(collmap_firsts) << " s\n";
   std::vector<double> all_ratios;
   for (const std::string& m : method_order(rows)) {
     std::vector<double> ratios, firsts, certified_firsts;

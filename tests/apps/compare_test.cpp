@@ -8,13 +8,13 @@
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/core/scenario.hpp>
 
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cstdlib>
 #include <filesystem>
 #include <map>
 #include <sstream>
-#include <map>
 #include <string>
 #include <vector>
 
@@ -23,6 +23,7 @@ namespace {
 
 using test_support::read_text_file;
 using test_support::TempFolder;
+using ::testing::HasSubstr;
 
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> out;
@@ -90,6 +91,48 @@ TEST(CompareScenariosTest, MostGeneratedCrossingsCollide) {
     colliding += pa.collides;
   }
   EXPECT_GE(colliding, 7);
+}
+
+TEST(CompareStudyTest, SummaryRatiosByHand) {
+  // One scenario: collmap's delay (certified, arrives at 10 s, 1 ms) and translation (certified,
+  // 9 s, 10 ms), an uncertified method that would arrive first, and two planners.
+  auto row = [](const std::string& method, const std::string& family, bool certified,
+                double arrival, double time) {
+    MethodResult r;
+    r.scenario = "s";
+    r.method = method;
+    r.family = family;
+    r.success = true;
+    r.certified = certified;
+    r.arrival_time = arrival;
+    r.compute_time = time;
+    return r;
+  };
+  std::vector<MethodResult> rows{row("minimal_delay", "collmap", true, 10.0, 0.001),
+                                 row("optimal_translation", "collmap", true, 9.0, 0.01),
+                                 row("translation_1_exact", "collmap", false, 8.0, 0.0001)};
+  MethodResult a = row("RRT", "ompl", true, 9.1, 2.0);
+  a.matched = true;
+  a.time_to_match = 1.5;
+  a.time_to_first_solution = 0.002;
+  a.time_to_first_certified = 0.05;
+  MethodResult b = row("SST", "ompl", true, 9.9, 4.0);
+  b.time_to_match = 3.0;  // the limit: never matched
+  b.time_to_first_solution = 0.004;
+  b.time_to_first_certified = 0.07;
+  rows.push_back(a);
+  rows.push_back(b);
+  const std::string text = compare_summary(rows);
+  // Best certified: 9 s by the translation (10 ms); the fastest certified method took 1 ms;
+  // OMPL's best certified arrival 9.1 s: quality 9.1 / 9 = 1.011.
+  EXPECT_THAT(text, HasSubstr("collmap's best certified arrival = 1.011 (1 scenarios"));
+  EXPECT_THAT(text, HasSubstr("best certified method = 0.01 s, of its fastest certified method "
+                              "(a first solution, any arrival) = 0.001 s"));
+  EXPECT_THAT(text, HasSubstr("RRT: median time to match / collmap compute time = 150 (1 of 1 "
+                              "runs matched), median time to first solution = 0.002 s (1 solved), "
+                              "to the first certified re-timed one = 0.05 s (1)"));
+  EXPECT_THAT(text, HasSubstr("SST: median time to match / collmap compute time = 300 (0 of 1"));
+  EXPECT_THAT(text, HasSubstr("all planners: median time to match / collmap compute time = 225"));
 }
 
 TEST(CompareStudyTest, EveryOmplSuccessIsCertifiedAndRowsAreComplete) {
