@@ -170,7 +170,9 @@ struct SpaceTimePlan {
   bool raw_found = false;     //!< OMPL found an exact solution
   double raw_arrival_time = 0.0;  //!< s: arrival of the best raw solution
   std::vector<SpaceTimePoint> raw_waypoints;  //!< the best raw OMPL solution, (x, y, t)
-  std::vector<SpaceTimePoint> simplified_waypoints;  //!< after shortcutting (= raw without)
+  /// The waypoints of `path`, after shortcutting (= raw without). With match_retimed they come
+  /// from the best re-timed solution, which may be an earlier raw solution than raw_waypoints.
+  std::vector<SpaceTimePoint> simplified_waypoints;
   std::vector<SpaceTimeSolution> solutions;  //!< every solution, in the order found
   int rounds = 0;                 //!< planner runs (restarts and anytime rounds)
   double earliest_arrival = 0.0;  //!< s: lower bound of any arrival (straight line at vmax, goal free)
