@@ -556,9 +556,15 @@ std::string range_figure(const std::vector<MethodResult>& rows, const std::strin
     a = std::pow(10.0, std::floor(std::log10(vmin)));
     b = std::pow(10.0, std::ceil(std::log10(vmax)));
     if (b <= a) b = a * 10.0;
-  } else {
+  }
+  // Linear: ticks at a round step (1, 2 or 5 times a power of ten), about six of them.
+  double step = 0.0;
+  if (!log_scale) {
     a = 0.0;
-    b = vmax > 0 ? vmax * 1.05 : 1.0;
+    const double raw = (vmax > 0 ? vmax : 1.0) / 6.0;
+    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
+    step = decade * (raw <= decade ? 1.0 : raw <= 2.0 * decade ? 2.0 : raw <= 5.0 * decade ? 5.0 : 10.0);
+    b = std::ceil((vmax > 0 ? vmax * 1.02 : 1.0) / step) * step;
   }
   const double left = 190, right = 30, top = 40, row_h = 22, width = 760;
   const double height = top + row_h * static_cast<double>(methods.size()) + 50;
@@ -570,13 +576,22 @@ std::string range_figure(const std::vector<MethodResult>& rows, const std::strin
   };
   SvgWriter svg(width, height, title);
   svg.text(width / 2, 22, title, 15, "middle", {{"font-weight", "bold"}});
+  // Key: the two families' colours.
+  const char* const kCollmapColour = "#1f5fa8";
+  const char* const kOmplColour = "#c0392b";
+  svg.element("circle", {{"cx", svg_number(width - 150)}, {"cy", "18"}, {"r", "5"},
+                         {"fill", kCollmapColour}});
+  svg.text(width - 141, 22, "collmap", 12, "start");
+  svg.element("circle", {{"cx", svg_number(width - 80)}, {"cy", "18"}, {"r", "5"},
+                         {"fill", kOmplColour}});
+  svg.text(width - 71, 22, "OMPL", 12, "start");
   const double axis_y = top + row_h * static_cast<double>(methods.size()) + 5;
-  // Ticks: decades (log) or ten steps (linear).
+  // Ticks: decades (log) or the round step (linear).
   std::vector<double> ticks;
   if (log_scale) {
     for (double t = a; t <= b * 1.0001; t *= 10.0) ticks.push_back(t);
   } else {
-    for (int i = 0; i <= 10; ++i) ticks.push_back(a + (b - a) * i / 10.0);
+    for (int i = 0; a + step * i <= b * (1.0 + 1e-9); ++i) ticks.push_back(a + step * i);
   }
   for (double t : ticks) {
     const double x = x_of(t);
@@ -598,7 +613,7 @@ std::string range_figure(const std::vector<MethodResult>& rows, const std::strin
       svg.text(left + 4, y + 4, "no successful run", 11, "start", {{"fill", "#888888"}});
       continue;
     }
-    const std::string colour = ompl ? "#c0392b" : "#1f5fa8";
+    const std::string colour = ompl ? kOmplColour : kCollmapColour;
     svg.element("line", {{"x1", svg_number(x_of(stats[i].lo))}, {"y1", svg_number(y)},
                          {"x2", svg_number(x_of(stats[i].hi))}, {"y2", svg_number(y)},
                          {"stroke", colour}, {"stroke-width", "3"}});
