@@ -828,9 +828,10 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
     rt.arrival = sr.arrival_time;
     return rt;
   };
-  // Certified before uncertified, then the earlier arrival.
+  // Anything replaces a failed re-timing (the latest reason is kept); then certified before
+  // uncertified, then the earlier arrival.
   auto better = [](const Retimed& a, const Retimed& b) {
-    if (!b.found) return a.found;
+    if (!b.found) return true;
     if (!a.found) return false;
     if (a.certificate.certified != b.certificate.certified) return a.certificate.certified;
     return a.arrival < b.arrival;
@@ -842,8 +843,7 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
   const double target_hi =
       options.target_arrival ? *options.target_arrival * (1.0 + options.match_tolerance) : -kInf;
   std::vector<SpaceTimePoint> best;
-  Retimed best_retimed;
-  bool retimed_best_raw = false;  // best_retimed includes the re-timing of `best`
+  Retimed best_retimed;  // with match_retimed: the best re-timing of the solutions so far
   const double slice = options.restart_after > 0.0 ? options.restart_after : options.time_limit / 5.0;
   for (std::uint32_t round = 0;; ++round) {
     const double remaining = options.time_limit - seconds_since(t_plan);
@@ -867,8 +867,7 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
         Retimed rt = retime(best);
         found.retimed_after = seconds_since(t_plan);
         if (rt.found && rt.certificate.certified) found.retimed_arrival = rt.arrival;
-        if (better(rt, best_retimed) || !best_retimed.found) best_retimed = std::move(rt);
-        retimed_best_raw = true;
+        if (better(rt, best_retimed)) best_retimed = std::move(rt);
         matched = options.target_arrival && best_retimed.found &&
                   best_retimed.certificate.certified && best_retimed.arrival <= target_hi;
       }
@@ -897,7 +896,8 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
   out.raw_waypoints = best;
   out.raw_arrival_time = best.back().t;
   if (!options.retime) return finish("not re-timed (retime is off)");
-  Retimed rt = retimed_best_raw ? std::move(best_retimed) : retime(best);
+  // With match_retimed every improvement of `best` was re-timed in the loop already.
+  Retimed rt = match_retimed ? std::move(best_retimed) : retime(best);
   out.simplified_waypoints = std::move(rt.simplified);
   if (!rt.found) return finish(rt.reason);
   out.certificate = rt.certificate;

@@ -151,8 +151,6 @@ std::string collada_index_problem(const std::string& file) {
     return std::isalnum(static_cast<unsigned char>(c)) != 0 || c == ':' || c == '_' || c == '-' ||
            c == '.';
   };
-  int line = 1;
-  std::size_t counted = 0;  // text[0, counted) has been searched for line breaks
   for (std::size_t i = text.find('<'); i != std::string::npos; i = text.find('<', i + 1)) {
     std::size_t j = i + 1;
     while (j < text.size() && name_char(text[j])) ++j;
@@ -168,9 +166,8 @@ std::string collada_index_problem(const std::string& file) {
     for (std::size_t k = close + 1; k < (end == std::string::npos ? text.size() : end); ++k) {
       const char c = text[k];
       if ((c >= '0' && c <= '9') || c == ' ' || c == '\t' || c == '\r' || c == '\n') continue;
-      line += static_cast<int>(std::count(text.begin() + static_cast<std::ptrdiff_t>(counted),
-                                          text.begin() + static_cast<std::ptrdiff_t>(k), '\n'));
-      counted = k;
+      const auto line =
+          1 + std::count(text.begin(), text.begin() + static_cast<std::ptrdiff_t>(k), '\n');
       std::ostringstream why;
       why << "COLLADA line " << line << ": a <" << name << "> element holds ";
       if (std::isprint(static_cast<unsigned char>(c)) != 0) {
