@@ -262,6 +262,12 @@ void optimal_translation_mesh(benchmark::State& state, const std::string& name) 
 }
 BENCHMARK_CAPTURE(optimal_translation_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"))
     ->Name("optimal_translation/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(3);
+// A pair that does not collide: the answer is the certificate of the original trajectories, where
+// the TurtleBot drives under the RB-KAIROS deck (the hulls overlap there).
+BENCHMARK_CAPTURE(optimal_translation_mesh, turtlebot_under_rbkairos,
+                  std::string("turtlebot_under_rbkairos"))
+    ->Name("optimal_translation/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
 
 // Prioritized planning of a generated warehouse (collmap generate warehouse --robots N --seed 1,
 // policy delay): resolution of every robot and the final pairwise certificate, no files.

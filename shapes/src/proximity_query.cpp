@@ -3,10 +3,15 @@
 
 #include "body_internal.hpp"
 
+#include <fcl/geometry/bvh/BVH_model.h>
+#include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <array>
+#include <cstdint>
 #include <mutex>
 #include <utility>
 
@@ -64,12 +69,35 @@ struct ProximityQuery::State {
     const fcl::CollisionGeometryd& ga = *body_a.impl().geometry;
     const fcl::CollisionGeometryd& gb = *body_b.impl().geometry;
     overlap_before_distance = (is_mesh(ga) && is_sphere(gb)) || (is_sphere(ga) && is_mesh(gb));
+    mesh_a = dynamic_cast<const Mesh*>(&ga);
+    mesh_b = dynamic_cast<const Mesh*>(&gb);
   }
 
   bool collide() {
     collision_result.clear();
     fcl::collide(object_a.get(), object_b.get(), collision_request, collision_result);
-    return collision_result.isCollision();
+    const bool hit = collision_result.isCollision();
+    if (hit && mesh_a != nullptr && mesh_b != nullptr) {
+      const fcl::Contactd& c = collision_result.getContact(0);
+      if (c.o1 == mesh_a && c.o2 == mesh_b) witness = {c.b1, c.b2};
+    }
+    return hit;
+  }
+
+  // True when the two triangles of the last overlap FCL found between the meshes still intersect
+  // at these placements, by FCL's own triangle test in the frame of a as its traversal does it.
+  bool witness_holds(const Placement& a, const Placement& b) const {
+    if (witness[0] < 0) return false;
+    const Placement tf1 = a * body_a.impl().geometry_in_body;
+    const Placement tf2 = b * body_b.impl().geometry_in_body;
+    const fcl::Matrix3d r = tf1.linear().transpose() * tf2.linear();
+    const fcl::Vector3d t = tf1.linear().transpose() * (tf2.translation() - tf1.translation());
+    const fcl::Triangle& p = mesh_a->tri_indices[witness[0]];
+    const fcl::Triangle& q = mesh_b->tri_indices[witness[1]];
+    const fcl::Vector3d* va = mesh_a->vertices;
+    const fcl::Vector3d* vb = mesh_b->vertices;
+    return fcl::detail::Intersect<double>::intersect_Triangle(va[p[0]], va[p[1]], va[p[2]],
+                                                              vb[q[0]], vb[q[1]], vb[q[2]], r, t);
   }
 
   void place(const Placement& a, const Placement& b) {
@@ -92,6 +120,13 @@ struct ProximityQuery::State {
   fcl::CollisionRequestd collision_request;
   fcl::CollisionResultd collision_result;
   bool overlap_before_distance = false;
+  // Mesh-mesh pairs: both triangle models, and the pair of triangles (indices into each) that
+  // overlapped last; a pair that still intersects proves an overlap without a traversal (in a
+  // ray scan or a march through a collision interval, the same triangles keep crossing).
+  using Mesh = fcl::BVHModel<fcl::OBBRSSd>;
+  const Mesh* mesh_a = nullptr;
+  const Mesh* mesh_b = nullptr;
+  std::array<std::intptr_t, 2> witness{-1, -1};
 };
 
 ProximityQuery::ProximityQuery(Body a, Body b)
@@ -155,6 +190,10 @@ double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   ++collision_queries_;
   State& s = *state_;
+  if (s.witness_holds(a, b)) {
+    ++witness_overlaps_;
+    return true;
+  }
   s.place(a, b);
   return s.collide();
 }

@@ -302,6 +302,57 @@ TEST(ProximityQueryTest, MeshMeshClearanceIsBetweenBoxGapAndVertexDistance) {
   EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.1, 0, 0)));
 }
 
+/// overlaps() between two meshes first re-tests the triangles of its last overlap. Along ray scans
+/// out of an overlap (5 mm steps, as MotionOracle makes them), every answer must equal that of a
+/// new query object, which has no triangles to re-test and asks FCL alone.
+TEST(ProximityQueryTest, MeshOverlapsByTheLastTrianglesAgreeWithFcl) {
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  ShapeSpec js = mesh_spec(data_mesh("jackal_base.stl"));
+  js.rpy_deg = Vec3(90, 0, 90);
+  js.offset = Vec3(0, 0, -0.0655);
+  const Body jackal = Body::from_spec(js);
+  ProximityQuery q(mir, jackal);
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int overlapping = 0, free = 0;
+  for (int ray = 0; ray < 12; ++ray) {
+    const double heading = kPi * u(rng);
+    const double yaw_a = kPi * u(rng), yaw_b = kPi * u(rng);
+    const Vec2 start(0.2 * u(rng), 0.2 * u(rng));
+    for (int step = 0; step <= 200; ++step) {
+      const Vec2 p = start + 0.005 * step * Vec2(std::cos(heading), std::sin(heading));
+      const Placement pa = at(0, 0, 0, yaw_a);
+      const Placement pb = at(p.x(), p.y(), 0.0, yaw_b);
+      const bool hit = q.overlaps(pa, pb);
+      ProximityQuery fresh(mir, jackal);
+      ASSERT_EQ(hit, fresh.overlaps(pa, pb)) << "ray " << ray << " step " << step;
+      EXPECT_EQ(fresh.witness_overlaps(), 0);
+      (hit ? overlapping : free) += 1;
+    }
+  }
+  // The rays start inside and end 1 m away: both answers occur, and most overlaps came from
+  // the re-tested triangles.
+  EXPECT_GT(free, 100);
+  EXPECT_GT(overlapping, 100);
+  EXPECT_GT(q.witness_overlaps(), overlapping / 2);
+  EXPECT_LT(q.witness_overlaps(), overlapping);
+  EXPECT_EQ(q.collision_queries(), overlapping + free);
+}
+
+/// Primitives and a mesh against a primitive never take the triangle shortcut.
+TEST(ProximityQueryTest, OnlyMeshPairsReTestTriangles) {
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  ProximityQuery with_box(mir, box(Vec3(0.3, 0.3, 2.0)));  // through the deck
+  ProximityQuery boxes(box(Vec3(1, 1, 1)), box(Vec3(0.3, 0.3, 0.3)));
+  for (int i = 0; i < 50; ++i) {
+    const Placement pb = at(0.3 + 0.001 * i, 0.0, 0.0);
+    EXPECT_TRUE(with_box.overlaps(at(0, 0, 0), pb)) << i;
+    EXPECT_TRUE(boxes.overlaps(at(0, 0, 0), pb)) << i;
+  }
+  EXPECT_EQ(with_box.witness_overlaps(), 0);
+  EXPECT_EQ(boxes.witness_overlaps(), 0);
+}
+
 TEST(ProximityQueryTest, QueriesOnSharedBodiesFromTwoThreadsAgree) {
   const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
   const Body ball = round(ShapeSpec::Type::Sphere, 0.2);

@@ -42,7 +42,11 @@ class ProximityQuery {
   /// The distance between the bodies' convex hulls (meshes) or the bodies (primitives), m: a
   /// lower bound of clearance(); 0 when the hulls touch. Counts one distance query.
   double hull_clearance(const Placement& a, const Placement& b);
-  /// True when the bodies touch or overlap. Counts one collision query.
+  /// True when the bodies touch or overlap. Counts one collision query. Between two surface
+  /// meshes, the pair of triangles of the last overlap FCL found is tested first, with FCL's own
+  /// triangle test: while it still intersects, it proves the overlap without a BVH traversal
+  /// (queries a few millimetres apart, as in ray scans and marches through a collision interval,
+  /// keep meeting the same triangles); otherwise FCL decides, as for every other pair.
   bool overlaps(const Placement& a, const Placement& b);
 
   /// Distance queries made so far (exact and hull ones).
@@ -51,6 +55,8 @@ class ProximityQuery {
   long hull_queries() const { return hull_queries_; }
   /// Collision queries made so far.
   long collision_queries() const { return collision_queries_; }
+  /// Of those, the overlaps proven by the triangle pair of the last overlap (see overlaps()).
+  long witness_overlaps() const { return witness_overlaps_; }
 
  private:
   struct State;
@@ -58,6 +64,7 @@ class ProximityQuery {
   long distance_queries_ = 0;
   long hull_queries_ = 0;
   long collision_queries_ = 0;
+  long witness_overlaps_ = 0;
 };
 
 }  // namespace collmap::shapes
