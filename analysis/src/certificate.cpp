@@ -3,15 +3,52 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <optional>
 #include <vector>
 
 namespace collmap::analysis {
+namespace {
+
+// clearance(t), counted in out and kept when it is the smallest so far.
+double evaluate_into(const std::function<double(double)>& clearance, double t,
+                         Certificate& out) {
+  const double c = clearance(t);
+  ++out.evaluations;
+  if (c < out.min_clearance) {
+    out.min_clearance = c;
+    out.at_time = t;
+  }
+  return c;
+}
+
+// The clearance at look_first and +-step/8, +-step/4, +-step/2 around it (within [t0, t1]);
+// true as soon as one is at the floor: the bodies touch there, nothing can be certified.
+bool probe_first(const std::function<double(double)>& clearance,
+                 const std::optional<double>& look_first, double t0, double t1, double step,
+                 double floor, Certificate& out) {
+  if (!look_first || !(*look_first >= t0 && *look_first <= t1)) return false;
+  for (const double f : {0.0, -0.125, 0.125, -0.25, 0.25, -0.5, 0.5}) {
+    evaluate_into(clearance, std::clamp(*look_first + f * step, t0, t1), out);
+    if (out.min_clearance <= floor) {
+      out.certified = false;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace
 
 Certificate certify_clearance(const std::function<double(double)>& clearance, double lipschitz,
                               double t0, double t1, double step, double tolerance,
-                              long max_evaluations, double floor) {
+                              long max_evaluations, double floor,
+                              std::optional<double> look_first) {
   const long kMaxEvaluations = max_evaluations;
   Certificate out;
+  out.min_clearance = std::numeric_limits<double>::infinity();
+  auto evaluate = [&](double t) { return evaluate_into(clearance, t, out); };
+  if (probe_first(clearance, look_first, t0, t1, step, floor, out)) return out;
   struct Span {
     double a, b, ca, cb;
   };
@@ -19,18 +56,10 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
   const double span = std::max(0.0, t1 - t0);
   const long n = std::max(1L, static_cast<long>(std::ceil(span / step - 1e-9)));
   double prev_t = t0;
-  double prev_c = clearance(t0);
-  out.evaluations = 1;
-  out.min_clearance = prev_c;
-  out.at_time = t0;
+  double prev_c = evaluate(t0);
   for (long i = 1; i <= n; ++i) {
     const double t = i == n ? t1 : t0 + static_cast<double>(i) * step;
-    const double c = clearance(t);
-    ++out.evaluations;
-    if (c < out.min_clearance) {
-      out.min_clearance = c;
-      out.at_time = t;
-    }
+    const double c = evaluate(t);
     stack.push_back({prev_t, t, prev_c, c});
     prev_t = t;
     prev_c = c;
@@ -40,12 +69,7 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
   };
   auto split = [&](const Span& s, std::vector<Span>& into) {
     const double m = 0.5 * (s.a + s.b);
-    const double cm = clearance(m);
-    ++out.evaluations;
-    if (cm < out.min_clearance) {
-      out.min_clearance = cm;
-      out.at_time = m;
-    }
+    const double cm = evaluate(m);
     into.push_back({s.a, m, s.ca, cm});
     into.push_back({m, s.b, cm, s.cb});
   };
@@ -129,7 +153,7 @@ Certificate certify_motions(
     const std::function<double(const std::vector<paths::Trajectory>&, double)>& clearance,
     const std::vector<paths::Trajectory>& motions, const std::vector<double>& turn_radius,
     double lipschitz, double t0, double t1, double step, double tolerance, long max_evaluations,
-    double floor) {
+    double floor, std::optional<double> look_first) {
   struct Turn {
     std::size_t body;
     PoseJump jump;
@@ -143,7 +167,8 @@ Certificate certify_motions(
   }
   auto in_time = [&](double t) { return clearance(motions, t); };
   if (turns.empty()) {
-    return certify_clearance(in_time, lipschitz, t0, t1, step, tolerance, max_evaluations, floor);
+    return certify_clearance(in_time, lipschitz, t0, t1, step, tolerance, max_evaluations, floor,
+                             look_first);
   }
   std::sort(turns.begin(), turns.end(),
             [](const Turn& a, const Turn& b) { return a.jump.time < b.jump.time; });
@@ -159,12 +184,16 @@ Certificate certify_motions(
     }
     out.evaluations += c.evaluations;
   };
+  // A touch (a clearance at the floor) anywhere decides the whole.
+  auto touched = [&] { return out.min_clearance <= floor; };
+  if (probe_first(in_time, look_first, t0, t1, step, floor, out)) return out;
   double from = t0;
   for (const Turn& turn : turns) {
     if (turn.jump.time - kOff > from) {
       merge(certify_clearance(in_time, lipschitz, from, turn.jump.time - kOff, step, tolerance,
                               max_evaluations, floor),
             0.0);
+      if (touched()) return out;
     }
     from = std::max(from, turn.jump.time + kOff);
     // The turn: the body at its vertex with a fixed yaw from yaw_before to yaw_after.
@@ -182,6 +211,7 @@ Certificate certify_motions(
     c.at_time = t;
     // Within kOff of the turn the bodies move at most lipschitz * kOff more.
     merge(c, lipschitz * kOff);
+    if (touched()) return out;
   }
   if (t1 > from) {
     merge(certify_clearance(in_time, lipschitz, from, t1, step, tolerance, max_evaluations, floor),

@@ -60,9 +60,10 @@ class Resolver {
 
   const TimeGrid& grid() const { return grid_; }
 
-  Certificate certify(const paths::PathPtr& path, const std::shared_ptr<const Timing>& timing) const {
+  Certificate certify(const paths::PathPtr& path, const std::shared_ptr<const Timing>& timing,
+                      std::optional<double> look_first = std::nullopt) const {
     return certify_among(low_, paths::Trajectory(path, timing, low_.heading), around_, period_,
-                         options_);
+                         options_, look_first);
   }
 
   double lateness(const Timing& t) const { return t.arrival_time() - low_.profile->arrival_time(); }
@@ -131,14 +132,17 @@ class Resolver {
       return reject(c, "no collision-free translation up to " + text(limits_.max_translation) +
                            " m");
     }
-    // Sample-exact exit; pushed on by 1, 2, 4 ... 32 mm until certified.
+    // Sample-exact exit; pushed on by 1, 2, 4 ... 32 mm until certified, each try looking first
+    // where the last one touched.
+    std::optional<double> touched_at;
     for (const double dist : internal::certification_pushes(*d, limits_.max_translation)) {
       const Vec2 delta = dist * dir;
       paths::PathPtr moved = paths::translate(low_.path, Vec3(delta.x(), delta.y(), 0.0));
       if (around_.workspace) {
         if (auto why = workspace_violation(low_, *moved, *around_.workspace)) return reject(c, *why);
       }
-      const Certificate cert = certify(moved, c.timing);
+      const Certificate cert = certify(moved, c.timing, touched_at);
+      touched_at = cert.at_time;
       if (cert.certified) {
         c.path = moved;
         c.translation = delta;

@@ -60,7 +60,7 @@ CollisionRegion region_among(const Robot& low, const paths::Path& low_path,
 
 Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
                           const Surroundings& around, double period,
-                          const AnalysisOptions& options) {
+                          const AnalysisOptions& options, std::optional<double> look_first) {
   const bool no_obstacles = around.obstacles == nullptr || around.obstacles->empty();
   bool all_discs = no_obstacles && low.disc.has_value();
   double t1 = motion.timing()->arrival_time();
@@ -118,7 +118,7 @@ Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
         return c;
       },
       motions, turn_radius, lipschitz, 0.0, t1, options.certificate_step > 0.0 ? options.certificate_step : period,
-      tolerance, budget, all_discs ? -1e300 : 0.0);
+      tolerance, budget, all_discs ? -1e300 : 0.0, all_discs ? std::nullopt : look_first);
 }
 
 std::optional<std::string> workspace_violation(const Robot& low, const paths::Path& path,

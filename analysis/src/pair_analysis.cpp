@@ -223,8 +223,10 @@ class PairContext {
                                 options.region, stats, fixed);
   }
 
-  // Continuous-time check of the low trajectory against the high one and the obstacles.
-  Certificate certify(const paths::Trajectory& low) const {
+  // Continuous-time check of the low trajectory against the high one and the obstacles;
+  // look_first: where a nearby trajectory touched (see certify_clearance), for FCL queries.
+  Certificate certify(const paths::Trajectory& low,
+                      std::optional<double> look_first = std::nullopt) const {
     const double dt = grid.period();
     const double tol = options.certificate_tolerance;
     if (discs && obstacles.empty()) return certify_discs(th, *h.disc, low, *l.disc, dt, tol);
@@ -286,7 +288,8 @@ class PairContext {
         },
         {th, low}, {h.disc ? 0.0 : h.body.radius_about_z(), l.disc ? 0.0 : l.body.radius_about_z()},
         lipschitz, 0.0, t1, dt, discs ? tol : options.query_certificate_tolerance,
-        discs ? 2'000'000L : options.query_certificate_evaluations, discs ? -1e300 : 0.0);
+        discs ? 2'000'000L : options.query_certificate_evaluations, discs ? -1e300 : 0.0,
+        discs ? std::nullopt : look_first);
   }
 
   paths::Trajectory moved(const Vec2& d) const { return tl.with_path(paths::translate(l.path, lift(d))); }
@@ -303,12 +306,16 @@ class PairContext {
   std::optional<std::vector<RoundedPolygon>> pieces;  // their part of the disc collision area
 };
 
-// A distance along dir beyond `from` (whose certificate failed already) that the certificate
-// proves free: from + 1, 2, 4 ... 32 mm.
-std::optional<double> certified_beyond(const PairContext& c, const Vec2& dir, double from) {
+// A distance along dir beyond `from` (whose certificate failed already, touching at time
+// `touched_at`) that the certificate proves free: from + 1, 2, 4 ... 32 mm. Each try looks first
+// where the last one touched: a push that still touches there fails at once.
+std::optional<double> certified_beyond(const PairContext& c, const Vec2& dir, double from,
+                                       double touched_at) {
   const std::vector<double> pushes = internal::certification_pushes(from, c.options.max_translation);
   for (std::size_t i = 1; i < pushes.size(); ++i) {
-    if (c.certify(c.moved(pushes[i] * dir)).certified) return pushes[i];
+    const Certificate k = c.certify(c.moved(pushes[i] * dir), touched_at);
+    if (k.certified) return pushes[i];
+    touched_at = k.at_time;
   }
   return std::nullopt;
 }
@@ -348,8 +355,9 @@ OptimalTranslation query_optimal(const PairContext& c, internal::MotionOracle& o
   out.vector = best_d * dir;
   out.distance = best_d;
   out.certificate = c.certify(c.moved(out.vector));
-  const auto safe = out.certificate->certified ? std::optional<double>(best_d)
-                                               : certified_beyond(c, dir, best_d);
+  const auto safe = out.certificate->certified
+                        ? std::optional<double>(best_d)
+                        : certified_beyond(c, dir, best_d, out.certificate->at_time);
   if (safe) out.certified_vector = *safe * dir;
   return out;
 }
@@ -466,7 +474,8 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
     t.certificate = c.certify(c.moved(*t.exact_distance * directions[i]));
     t.certified_distance = t.certificate->certified
                                ? t.exact_distance
-                               : certified_beyond(c, directions[i], *t.exact_distance);
+                               : certified_beyond(c, directions[i], *t.exact_distance,
+                                                  t.certificate->at_time);
   }
   out.optimal = query_optimal(c, oracle);
   return out;

@@ -63,6 +63,42 @@ TEST(CertificateTest, DipBetweenTwoSamplesIsFound) {
   EXPECT_NEAR(c.at_time, 0.0537, 1e-6);
 }
 
+// look_first: where a neighbouring trajectory touched is evaluated before the samples.
+TEST(CertificateTest, LookingFirstWhereANeighbourTouchedFailsAtOnce) {
+  // As FCL gives it: 0 while the bodies touch (the dip below 0 is cut), floor 0.
+  const auto f = [](double t) { return std::max(0.0, dip(t, 0.0537, 0.004, 1.5)); };
+  const Certificate plain = certify_clearance(f, 375.0, 0.0, 1.0, 0.1, 1e-6, 2'000'000, 0.0);
+  EXPECT_FALSE(plain.certified);
+  EXPECT_GT(plain.evaluations, 11);  // the 11 samples read 1, the touch needs subdivision
+  const Certificate at = certify_clearance(f, 375.0, 0.0, 1.0, 0.1, 1e-6, 2'000'000, 0.0, 0.0537);
+  EXPECT_FALSE(at.certified);
+  EXPECT_EQ(at.evaluations, 1);
+  EXPECT_EQ(at.min_clearance, 0.0);
+  EXPECT_EQ(at.at_time, 0.0537);
+  // One eighth of a step off (12.5 ms, the dip is 8 ms wide): the second probe, 12.5 ms back,
+  // is the touch.
+  const Certificate near =
+      certify_clearance(f, 375.0, 0.0, 1.0, 0.1, 1e-6, 2'000'000, 0.0, 0.0537 + 0.0125);
+  EXPECT_FALSE(near.certified);
+  EXPECT_EQ(near.evaluations, 2);
+  EXPECT_NEAR(near.at_time, 0.0537, 1e-15);
+  // Outside [t0, t1] it is not looked at.
+  const Certificate outside =
+      certify_clearance(f, 375.0, 0.0, 1.0, 0.1, 1e-6, 2'000'000, 0.0, 1.5);
+  EXPECT_EQ(outside.evaluations, plain.evaluations);
+}
+
+TEST(CertificateTest, LookingFirstWhereNothingTouchesOnlyAddsItsSevenEvaluations) {
+  const auto f = [](double t) { return std::abs(std::sin(t)) + 0.5; };
+  const Certificate plain = certify_clearance(f, 1.0, 0.0, 10.0, 0.37, 1e-6, 2'000'000, 0.0);
+  const Certificate hinted = certify_clearance(f, 1.0, 0.0, 10.0, 0.37, 1e-6, 2'000'000, 0.0, 5.0);
+  EXPECT_TRUE(plain.certified);
+  EXPECT_TRUE(hinted.certified);
+  EXPECT_EQ(hinted.min_clearance, plain.min_clearance);
+  EXPECT_EQ(hinted.at_time, plain.at_time);
+  EXPECT_EQ(hinted.evaluations, plain.evaluations + 7);
+}
+
 TEST(CertificateTest, ShallowDipBetweenSamplesIsBoundedFromBelow) {
   // The same dip down to 0.1 only: certified, with the minimum 0.1 to within the tolerance.
   const auto f = [](double t) { return dip(t, 0.0537, 0.004, 0.9); };
@@ -151,6 +187,42 @@ TEST(CertificateTest, ATurnOnTheSpotIntoAnObstacleIsNotCertified) {
       EXPECT_GT(c.min_clearance, 0.2);
     }
   }
+}
+
+// certify_motions cuts the time at the turns; a touch found where it looks first ends the whole
+// check, and one found in any piece ends it too.
+TEST(CertificateTest, MotionsWithTurnsStopAtATouchFoundFirst) {
+  const Scenario sc = turning_box(Vec2(0.6, 0.6));
+  const std::vector<Robot> robots = make_robots(sc);
+  const paths::Trajectory tr = robots[0].trajectory();
+  const double turn = tr.timing()->time_at(2.0);
+  const double touch = 0.5 * turn;  // on the first straight stretch
+  const double r = robots[0].body.radius_about_z();
+  const double period = sc.servo_period;
+  auto clearance = [&](const std::vector<paths::Trajectory>&, double t) {
+    return std::max(0.0, dip(t, touch, 0.25 * period, 1.5));  // Lipschitz 1.5 / (period / 4)
+  };
+  const double lipschitz = 6.0 / period;
+  const Certificate plain =
+      certify_motions(clearance, {tr}, {r}, lipschitz, 0.0, 2.0 * turn, period, 1e-6, 2'000'000, 0.0);
+  EXPECT_FALSE(plain.certified);
+  EXPECT_GT(plain.evaluations, 2);
+  const Certificate hinted = certify_motions(clearance, {tr}, {r}, lipschitz, 0.0, 2.0 * turn, period,
+                                             1e-6, 2'000'000, 0.0, touch);
+  EXPECT_FALSE(hinted.certified);
+  EXPECT_EQ(hinted.evaluations, 1);
+  EXPECT_EQ(hinted.at_time, touch);
+  // Nothing to touch: certified with the hint as without it.
+  auto apart = [&](const std::vector<paths::Trajectory>&, double t) {
+    return 1.0 + std::abs(t - touch);
+  };
+  const Certificate free_plain =
+      certify_motions(apart, {tr}, {r}, 1.0, 0.0, 2.0 * turn, period, 1e-6, 2'000'000, 0.0);
+  const Certificate free_hinted = certify_motions(apart, {tr}, {r}, 1.0, 0.0, 2.0 * turn, period,
+                                                  1e-6, 2'000'000, 0.0, touch);
+  EXPECT_TRUE(free_plain.certified);
+  EXPECT_TRUE(free_hinted.certified);
+  EXPECT_EQ(free_hinted.evaluations, free_plain.evaluations + 7);
 }
 
 TEST(CertificateTest, DiscClearanceIsTheLargerOfTheXyAndVerticalGaps) {

@@ -6,6 +6,7 @@
 
 #include <functional>
 #include <limits>
+#include <optional>
 #include <vector>
 
 namespace collmap::analysis {
@@ -29,10 +30,16 @@ struct Certificate {
 /// prove a clearly separated pair); when they run out the result is not certified. The search
 /// stops as soon as a clearance <= floor is found (for clearances that never go below 0, such
 /// as FCL's, floor = 0: the bodies touch, nothing lower can be found).
+/// `look_first` (s), when given and within [t0, t1], is where a nearby trajectory was found
+/// touching (the at_time of its failed certificate): the clearance is evaluated there and at
+/// +-step/8, +-step/4, +-step/2 before anything else, so that a trajectory that still touches
+/// there fails after a few evaluations instead of a whole pass. Those values count like any
+/// other.
 Certificate certify_clearance(const std::function<double(double)>& clearance, double lipschitz,
                               double t0, double t1, double step, double tolerance = 1e-6,
                               long max_evaluations = 2'000'000,
-                              double floor = -std::numeric_limits<double>::infinity());
+                              double floor = -std::numeric_limits<double>::infinity(),
+                              std::optional<double> look_first = std::nullopt);
 
 /// Clearance of two discs at their poses (m): the xy gap between the cylinders, or the vertical
 /// gap when their height ranges do not meet, whichever is larger.
@@ -63,11 +70,14 @@ std::vector<PoseJump> pose_jumps(const paths::Trajectory& trajectory);
 /// certified on its own (1e-9 s off each cut), and each turn is certified over the yaw — the body
 /// at its vertex turning from yaw_before to yaw_after, its points moving at most turn_radius per
 /// radian, the other bodies where they are at that time. The result holds for every time of
-/// [t0, t1] and every pose of the turns; evaluations add up over the parts.
+/// [t0, t1] and every pose of the turns; evaluations add up over the parts. `look_first` goes
+/// to the piece of time that holds it (see certify_clearance); a touch found there ends the
+/// whole check.
 Certificate certify_motions(
     const std::function<double(const std::vector<paths::Trajectory>&, double)>& clearance,
     const std::vector<paths::Trajectory>& motions, const std::vector<double>& turn_radius,
     double lipschitz, double t0, double t1, double step, double tolerance = 1e-6,
-    long max_evaluations = 2'000'000, double floor = -std::numeric_limits<double>::infinity());
+    long max_evaluations = 2'000'000, double floor = -std::numeric_limits<double>::infinity(),
+    std::optional<double> look_first = std::nullopt);
 
 }  // namespace collmap::analysis

@@ -35,9 +35,12 @@ CollisionRegion region_among(const Robot& low, const paths::Path& low_path,
 /// against every higher robot and obstacle, from t = 0 to the latest arrival, at `period`
 /// steps subdivided where needed (tolerance and evaluation budget from `options`: the disc
 /// values when every pair is a disc pair without obstacles, the FCL-query values otherwise).
+/// look_first (s): where a nearby motion touched, looked at before anything else (see
+/// certify_clearance; used with FCL queries only).
 Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
                           const Surroundings& around, double period,
-                          const AnalysisOptions& options = {});
+                          const AnalysisOptions& options = {},
+                          std::optional<double> look_first = std::nullopt);
 
 /// Why the low robot's footprint, moved along `path` with its heading, leaves the workspace
 /// (the first place found, in words with coordinates), or nullopt when it stays inside. Exact
