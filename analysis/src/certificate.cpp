@@ -11,8 +11,7 @@ namespace collmap::analysis {
 namespace {
 
 // clearance(t), counted in out and kept when it is the smallest so far.
-double evaluate_into(const std::function<double(double)>& clearance, double t,
-                         Certificate& out) {
+double evaluate_into(const std::function<double(double)>& clearance, double t, Certificate& out) {
   const double c = clearance(t);
   ++out.evaluations;
   if (c < out.min_clearance) {

@@ -70,9 +70,9 @@ std::vector<PoseJump> pose_jumps(const paths::Trajectory& trajectory);
 /// certified on its own (1e-9 s off each cut), and each turn is certified over the yaw — the body
 /// at its vertex turning from yaw_before to yaw_after, its points moving at most turn_radius per
 /// radian, the other bodies where they are at that time. The result holds for every time of
-/// [t0, t1] and every pose of the turns; evaluations add up over the parts. `look_first` goes
-/// to the piece of time that holds it (see certify_clearance); a touch found there ends the
-/// whole check.
+/// [t0, t1] and every pose of the turns; evaluations add up over the parts. `look_first` (see
+/// certify_clearance) is looked at before any part; a clearance <= floor found there or in any
+/// part ends the whole check (not certified).
 Certificate certify_motions(
     const std::function<double(const std::vector<paths::Trajectory>&, double)>& clearance,
     const std::vector<paths::Trajectory>& motions, const std::vector<double>& turn_radius,
