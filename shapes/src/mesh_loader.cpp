@@ -1,7 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include "mesh_loader_internal.hpp"
 
+#include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
+#include <assimp/importerdesc.h>
 #include <assimp/config.h>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -88,6 +90,29 @@ bool collect(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     }
   }
   return true;
+}
+
+/// False when assimp would guess the file's format from its content: Importer::ReadFile takes the
+/// one importer of the extension when there is one; when several share it (".gltf": glTF 1 and
+/// 2) it asks each whether it recognizes the file, and when none does it asks every importer.
+bool claimed_by_its_extension(const Assimp::Importer& importer, const std::string& file,
+                              const std::string& extension) {
+  const std::string bare = extension.substr(1);
+  std::vector<const Assimp::BaseImporter*> readers;
+  for (std::size_t i = 0; i < importer.GetImporterCount(); ++i) {
+    const aiImporterDesc* info = importer.GetImporterInfo(i);
+    const Assimp::BaseImporter* reader = importer.GetImporter(i);
+    if (info == nullptr || reader == nullptr || info->mFileExtensions == nullptr) continue;
+    std::istringstream list(info->mFileExtensions);
+    std::string known;
+    bool listed = false;
+    while (list >> known) listed = listed || known == bare;
+    if (listed) readers.push_back(reader);
+  }
+  if (readers.size() == 1) return true;
+  return std::any_of(readers.begin(), readers.end(), [&](const Assimp::BaseImporter* r) {
+    return r->CanRead(file, importer.GetIOHandler(), false);
+  });
 }
 
 /// The first problem of a PLY file's header, or "" when it is well formed. assimp 5.2's PLY
@@ -267,6 +292,13 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   // importers do not always give (an OFF face without indices made Triangulate fail an assertion
   // and abort the process, Debian's assimp keeping its assertions on; found by the mesh fuzzer,
   // tests/fuzz/regressions/mesh/).
+  // When the importers of a file's extension decline it, assimp guesses the format from the
+  // content and hands the file to any other importer, unhardened ones included (a PLY header in
+  // a .gltf file hung its PLY reader; tests/fuzz/regressions/mesh/ply_header_in_gltf.gltf.bin).
+  // A file is read only by an importer of its own extension.
+  if (!claimed_by_its_extension(importer, spec.file, extension)) {
+    cannot_read("its content is not that of a '" + extension + "' file");
+  }
   if (extension == ".ply") {
     const std::string problem = ply_header_problem(spec.file);
     if (!problem.empty()) cannot_read(problem);

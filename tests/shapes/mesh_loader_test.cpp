@@ -314,6 +314,22 @@ TEST(MeshLoaderTest, RefusesAMalformedPlyHeaderInsteadOfHanging) {
                        "line"));
 }
 
+TEST(MeshLoaderTest, ReadsAFileOnlyWithTheImporterOfItsExtension) {
+  // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/ply_header_in_gltf.gltf.bin, first byte
+  // 0x12 = .gltf): a malformed PLY header in a .gltf file. Both glTF importers decline it, and
+  // assimp then guessed the format from the content and gave it to its PLY reader, which did not
+  // return. collmap's own PLY header check never saw it (the extension is .gltf).
+  const test_support::TempFolder dir("mesh_guessed_format");
+  const std::string file = fuzz_finding(dir, "ply_header_in_gltf.gltf.bin", "ply.gltf");
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            unreadable(file, "its content is not that of a '.gltf' file"));
+  // A well-formed PLY file under a glTF name is refused the same way, not read as PLY.
+  const std::string box = dir.write("box.glb", test::ply_box());
+  EXPECT_EQ(invalid_message(mesh_spec(box)),
+            unreadable(box, "its content is not that of a '.glb' file"));
+  EXPECT_EQ(Body::from_spec(mesh_spec(dir.write("box.ply", test::ply_box()))).triangle_count(), 12u);
+}
+
 TEST(MeshLoaderTest, RefusesAnObjWithAFaceIndexOutOfRange) {
   // Found by the mesh fuzzer (tests/fuzz/regressions/mesh/obj_group_line_leak.obj.bin, first
   // byte 1 = .obj): the '~' coordinate ends the vertex list early, so a face names a vertex that
