@@ -6,6 +6,8 @@
 
 #include <algorithm>
 #include <map>
+#include <optional>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -20,6 +22,46 @@ shapes::Placement placement_at(const paths::Path& path, const paths::Heading& he
     yaw = std::atan2(t.y(), t.x());
   }
   return shapes::placement(path.point(lambda), yaw);
+}
+
+HeightRange path_heights(const paths::Path& path) {
+  const std::vector<Vec3> vertices = path.linear_vertices();
+  HeightRange out{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
+  auto take = [&](double z) {
+    out.lo = std::min(out.lo, z);
+    out.hi = std::max(out.hi, z);
+  };
+  if (!vertices.empty()) {
+    for (const Vec3& v : vertices) take(v.z());
+    return out;
+  }
+  constexpr int kSamples = 4096;
+  const double length = path.length();
+  for (int i = 0; i <= kSamples; ++i) take(path.point_at(length * i / kSamples).z());
+  // Between two samples h apart the path climbs at most h (arc length), so h/2 beyond them;
+  // twice that covers the arc-length table's error.
+  const double margin = 2.0 * length / kSamples;
+  out.lo -= margin;
+  out.hi += margin;
+  return out;
+}
+
+std::optional<std::pair<shapes::Body, shapes::Body>> parts_that_can_touch(
+    const shapes::Body& a, HeightRange a_heights, const shapes::Body& b, HeightRange b_heights) {
+  // The band of a's frame that b can reach, widened to whole millimetres.
+  auto band = [](const shapes::Body& other, HeightRange other_h, HeightRange own_h) {
+    const shapes::Bounds x = other.local_bounds();
+    constexpr double kGrain = 1e-3;
+    return std::pair{std::floor((x.min.z() + other_h.lo - own_h.hi) / kGrain) * kGrain,
+                     std::ceil((x.max.z() + other_h.hi - own_h.lo) / kGrain) * kGrain};
+  };
+  const auto [alo, ahi] = band(b, b_heights, a_heights);
+  std::optional<shapes::Body> pa = a.in_z_band(alo, ahi);
+  if (!pa) return std::nullopt;
+  const auto [blo, bhi] = band(*pa, a_heights, b_heights);
+  std::optional<shapes::Body> pb = b.in_z_band(blo, bhi);
+  if (!pb) return std::nullopt;
+  return std::pair{std::move(*pa), std::move(*pb)};
 }
 
 double point_speed_per_length(const paths::Path& path, const paths::Heading& heading,
@@ -61,6 +103,7 @@ class SampleSolver {
         tol_(options.tolerance),
         step_(options.interior_step),
         hulls_(query.has_hulls()),
+        pieces_(query.has_pieces()),
         high_turns_on_spot_(high_turns_on_spot) {
     // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
     // freedom may not reach across them.
@@ -227,11 +270,19 @@ class SampleSolver {
   }
 
   // Clearance, recorded as a proof when > 0: exact for primitives (0 when they overlap); for
-  // meshes the hulls' distance, or kNear when the hulls touch (the meshes may or may not: boolean
-  // queries decide there).
-  double clearance(double s) {
+  // meshes the hulls' distance, else the pieces' when it proves a step, else kNear (the meshes
+  // may or may not touch: boolean queries decide there).
+  // Bisections ask without pieces: within a step of an overlap no proof reaches a step.
+  double clearance(double s, bool pieces = true) {
     const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
-    const double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
+    double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
+    if (!(d > 0.0) && pieces && pieces_) {
+      // The hulls touch: the distance between the meshes' pieces, when it proves at least one
+      // step of a march (a robot between the legs of a frame is far from each of them).
+      const double useful = kappa_ * step_;
+      const double p = query_.piece_clearance(high_, low, useful);
+      if (p >= useful) d = p;
+    }
     if (d > 0.0) {
       witnesses_.push_back(Witness{s, d, t_});
       add_cover(witnesses_.back());
@@ -252,13 +303,18 @@ class SampleSolver {
     double b = from;
     bool hit = hulls_ && overlaps(from);
     if (hit && free_before >= 0.0) a = free_before;
+    // Pieces are asked at the first step, then after 1, 2, 4 ... steps while they prove
+    // nothing (a body sliding along another's part stays near it).
+    long skip = 0, wait = 0;
     while (!hit && a < length_) {
       b = std::min(length_, a + step_);
       hit = overlaps(b);
       if (!hit) {
         a = b;
-        const double d = clearance(a);
+        const bool ask = pieces_ && wait-- <= 0;
+        const double d = clearance(a, ask);
         if (d > 0.0 && std::max(0.0, proven(d)) / kappa_ >= min_proof) break;
+        if (ask) wait = skip = std::min<long>(2 * skip + 1, 64);
       }
     }
     if (!hit) return a;
@@ -273,7 +329,7 @@ class SampleSolver {
   double boundary_from_free(double a, double b) {
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
-      const double d = clearance(m);
+      const double d = clearance(m, false);
       if (d > 0.0) {
         // A proof holds inside its piece only (a corner under tangent heading turns the body
         // on the spot).
@@ -302,7 +358,7 @@ class SampleSolver {
     double a = inside, b = probe;  // a overlaps, b is free
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
-      const double d = clearance(m);
+      const double d = clearance(m, false);
       if (d > 0.0) {
         b = std::max({a, m - std::max(0.0, proven(d)) / kappa_, piece(m).first});
         b = std::min(b, m);
@@ -312,7 +368,7 @@ class SampleSolver {
         a = m;
       }
     }
-    clearance(b);  // a proof of freedom that starts at the end of the interval
+    clearance(b, false);  // a proof of freedom that starts at the end of the interval
     return b;
   }
 
@@ -320,6 +376,7 @@ class SampleSolver {
   const PathBody& low_;
   double length_, kappa_, aging_, tol_, step_;
   bool hulls_;
+  bool pieces_;
   bool high_turns_on_spot_;
   std::vector<double> breaks_;
   std::vector<Witness> witnesses_;
@@ -352,7 +409,19 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
                                      const GeneralRegionOptions& options, RegionStats* stats,
                                      const IntervalSet& obstacles) {
   check_low(low);
-  shapes::ProximityQuery query(high_body, *low.body);
+  // Only the parts of the bodies that can reach each other's heights are queried: the same
+  // overlaps, cheaper (a deck over a robot that passes under it drops out).
+  const auto parts =
+      parts_that_can_touch(high_body, path_heights(*high.path()), *low.body, path_heights(*low.path));
+  if (!parts) {
+    std::vector<IntervalSet> samples(grid.size(), obstacles);
+    if (stats) {
+      stats->samples += grid.size();
+      stats->distance_queries_per_sample.resize(stats->distance_queries_per_sample.size() + grid.size(), 0);
+    }
+    return CollisionRegion(grid, low.path->length(), std::move(samples));
+  }
+  shapes::ProximityQuery query(parts->first, parts->second);
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
   const double high_speed = high.timing()->max_speed() *
                             point_speed_per_length(*high.path(), high.heading(), high_body);
@@ -380,7 +449,18 @@ IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& pl
                            const PathBody& low, const GeneralRegionOptions& options,
                            RegionStats* stats) {
   check_low(low);
-  shapes::ProximityQuery query(body, *low.body);
+  // A placement that only turns about z keeps the body at one height (see build_general_region).
+  std::optional<std::pair<shapes::Body, shapes::Body>> parts =
+      std::pair{body, *low.body};
+  if (std::abs(placement.linear()(2, 2) - 1.0) < 1e-12) {
+    const double z = placement.translation().z();
+    parts = parts_that_can_touch(body, HeightRange{z, z}, *low.body, path_heights(*low.path));
+    if (!parts) {
+      if (stats) stats->samples += 1;
+      return {};
+    }
+  }
+  shapes::ProximityQuery query(parts->first, parts->second);
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
   SampleSolver solver(query, low, kappa, 0.0, scaled_options(options, body, *low.body));
   IntervalSet out = solver.solve(placement, 0.0);

@@ -150,8 +150,8 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   impl.footprint_hull = outline;
 }
 
-void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
-  impl.mesh = internal::load_mesh(spec);
+/// Bounds, radius about z and footprint of a mesh body, from impl.mesh.
+void measure_mesh(Body::Impl& impl) {
   const std::vector<Vec3>& vertices = impl.mesh.vertices;
   impl.bounds = Bounds{vertices.front(), vertices.front()};
   std::vector<Vec2> projected;
@@ -163,7 +163,178 @@ void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
     projected.push_back(v.head<2>());
   }
   impl.footprint_hull = internal::convex_hull_2d(std::move(projected));
+}
 
+/// The pieces of a surface mesh (see Body::Impl::Pieces).
+std::shared_ptr<const Body::Impl::Pieces> make_pieces(const TriangleMesh& mesh) {
+  using Pieces = Body::Impl::Pieces;
+  // Connected components, by shared vertices.
+  std::vector<int> parent(mesh.vertices.size());
+  for (std::size_t i = 0; i < parent.size(); ++i) parent[i] = static_cast<int>(i);
+  auto root = [&](int v) {
+    while (parent[static_cast<std::size_t>(v)] != v) {
+      int& p = parent[static_cast<std::size_t>(v)];
+      p = parent[static_cast<std::size_t>(p)];
+      v = p;
+    }
+    return v;
+  };
+  for (const auto& t : mesh.triangles) {
+    const int r0 = root(t[0]);
+    for (int k = 1; k < 3; ++k) {
+      const int rk = root(t[k]);
+      if (rk != r0) parent[static_cast<std::size_t>(rk)] = r0;
+    }
+  }
+  std::vector<std::vector<int>> groups;
+  {
+    std::vector<int> group_of(mesh.vertices.size(), -1);
+    for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+      int& g = group_of[static_cast<std::size_t>(root(mesh.triangles[i][0]))];
+      if (g < 0) {
+        g = static_cast<int>(groups.size());
+        groups.emplace_back();
+      }
+      groups[static_cast<std::size_t>(g)].push_back(static_cast<int>(i));
+    }
+  }
+  auto centroid = [&](int i) {
+    const auto& t = mesh.triangles[static_cast<std::size_t>(i)];
+    return Vec3((mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0);
+  };
+  auto out = std::make_shared<Pieces>();
+  std::vector<Vec3> centres;
+  std::vector<double> radii;
+  // Splits a group in halves along its longest extent until it is small enough, then keeps it.
+  std::vector<std::vector<int>> todo = std::move(groups);
+  while (!todo.empty()) {
+    std::vector<int> g = std::move(todo.back());
+    todo.pop_back();
+    if (g.size() > Pieces::kPieceTriangles) {
+      Vec3 lo = centroid(g[0]), hi = lo;
+      for (int i : g) {
+        lo = lo.cwiseMin(centroid(i));
+        hi = hi.cwiseMax(centroid(i));
+      }
+      Eigen::Index axis = 0;
+      (hi - lo).maxCoeff(&axis);
+      const auto mid = g.begin() + static_cast<std::ptrdiff_t>(g.size() / 2);
+      std::nth_element(g.begin(), mid, g.end(),
+                       [&](int a, int b) { return centroid(a)[axis] < centroid(b)[axis]; });
+      todo.emplace_back(g.begin(), mid);
+      todo.emplace_back(mid, g.end());
+      continue;
+    }
+    std::vector<Vec3> pts;
+    for (int i : g) {
+      for (int v : mesh.triangles[static_cast<std::size_t>(i)]) pts.push_back(mesh.vertices[v]);
+    }
+    std::sort(pts.begin(), pts.end(), [](const Vec3& a, const Vec3& b) {
+      return std::lexicographical_compare(a.data(), a.data() + 3, b.data(), b.data() + 3);
+    });
+    pts.erase(std::unique(pts.begin(), pts.end()), pts.end());
+    const TriangleMesh hull = internal::convex_hull_3d(pts);
+    if (!hull.triangles.empty()) pts = hull.vertices;  // flat pieces keep all their points
+    Vec3 lo = pts[0], hi = pts[0];
+    for (const Vec3& p : pts) {
+      lo = lo.cwiseMin(p);
+      hi = hi.cwiseMax(p);
+    }
+    const Vec3 c = 0.5 * (lo + hi);
+    double r = 0.0;
+    for (const Vec3& p : pts) r = std::max(r, (p - c).norm());
+    centres.push_back(c);
+    radii.push_back(r);
+    out->points.push_back(std::move(pts));
+  }
+  // The sphere tree: halves of the pieces by their centres, recursively.
+  std::vector<int> order(out->points.size());
+  for (std::size_t i = 0; i < order.size(); ++i) order[i] = static_cast<int>(i);
+  struct Task {
+    int node;
+    std::size_t begin, end;
+  };
+  out->nodes.emplace_back();
+  std::vector<Task> tasks{{0, 0, order.size()}};
+  while (!tasks.empty()) {
+    const Task task = tasks.back();
+    tasks.pop_back();
+    Vec3 lo = centres[static_cast<std::size_t>(order[task.begin])], hi = lo;
+    for (std::size_t i = task.begin; i < task.end; ++i) {
+      const std::size_t k = static_cast<std::size_t>(order[i]);
+      lo = lo.cwiseMin(centres[k] - Vec3::Constant(radii[k]));
+      hi = hi.cwiseMax(centres[k] + Vec3::Constant(radii[k]));
+    }
+    Pieces::Node node;
+    node.centre = 0.5 * (lo + hi);
+    for (std::size_t i = task.begin; i < task.end; ++i) {
+      const std::size_t k = static_cast<std::size_t>(order[i]);
+      node.radius = std::max(node.radius, (centres[k] - node.centre).norm() + radii[k]);
+    }
+    if (task.end - task.begin == 1) {
+      node.piece = order[task.begin];
+      node.centre = centres[static_cast<std::size_t>(node.piece)];
+      node.radius = radii[static_cast<std::size_t>(node.piece)];
+    } else {
+      Vec3 clo = centres[static_cast<std::size_t>(order[task.begin])], chi = clo;
+      for (std::size_t i = task.begin; i < task.end; ++i) {
+        clo = clo.cwiseMin(centres[static_cast<std::size_t>(order[i])]);
+        chi = chi.cwiseMax(centres[static_cast<std::size_t>(order[i])]);
+      }
+      Eigen::Index axis = 0;
+      (chi - clo).maxCoeff(&axis);
+      const std::size_t mid = task.begin + (task.end - task.begin) / 2;
+      std::nth_element(order.begin() + static_cast<std::ptrdiff_t>(task.begin),
+                       order.begin() + static_cast<std::ptrdiff_t>(mid),
+                       order.begin() + static_cast<std::ptrdiff_t>(task.end), [&](int a, int b) {
+                         return centres[static_cast<std::size_t>(a)][axis] <
+                                centres[static_cast<std::size_t>(b)][axis];
+                       });
+      node.left = static_cast<int>(out->nodes.size());
+      node.right = node.left + 1;
+      out->nodes.emplace_back();
+      out->nodes.emplace_back();
+      tasks.push_back({node.left, task.begin, mid});
+      tasks.push_back({node.right, mid, task.end});
+    }
+    out->nodes[static_cast<std::size_t>(task.node)] = node;
+  }
+  return out;
+}
+
+/// The surface model of a mesh body: the OBBRSS BVH of impl.mesh's triangles, and the convex hull
+/// of its vertices as the lower bound of its distances.
+void build_surface_model(Body::Impl& impl) {
+  const std::vector<Vec3>& vertices = impl.mesh.vertices;
+  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
+  std::vector<fcl::Vector3d> points(vertices.begin(), vertices.end());
+  std::vector<fcl::Triangle> triangles;
+  triangles.reserve(impl.mesh.triangles.size());
+  for (const auto& t : impl.mesh.triangles) {
+    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
+                           static_cast<std::size_t>(t[2]));
+  }
+  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
+  model->addSubModel(points, triangles);
+  model->endModel();
+  model->computeLocalAABB();
+  impl.geometry = model;
+  // The hull bounds distances from below: queries ask it first.
+  impl.bound_geometry = nullptr;
+  const TriangleMesh hull = internal::convex_hull_3d(vertices);
+  if (!hull.triangles.empty()) {
+    std::vector<std::vector<int>> faces;
+    faces.reserve(hull.triangles.size());
+    for (const auto& t : hull.triangles) faces.push_back({t[0], t[1], t[2]});
+    impl.bound_geometry = make_convex(hull.vertices, faces);
+  }
+  impl.pieces = make_pieces(impl.mesh);
+}
+
+void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
+  impl.mesh = internal::load_mesh(spec);
+  measure_mesh(impl);
+  const std::vector<Vec3>& vertices = impl.mesh.vertices;
   impl.convex_hull_model = spec.convex_hull_model;
   if (spec.convex_hull_model) {
     impl.hull = internal::convex_hull_3d(vertices);
@@ -179,28 +350,7 @@ void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
     impl.geometry = make_convex(impl.hull.vertices, faces);
     return;
   }
-
-  auto model = std::make_shared<fcl::BVHModel<fcl::OBBRSSd>>();
-  std::vector<fcl::Vector3d> points(vertices.begin(), vertices.end());
-  std::vector<fcl::Triangle> triangles;
-  triangles.reserve(impl.mesh.triangles.size());
-  for (const auto& t : impl.mesh.triangles) {
-    triangles.emplace_back(static_cast<std::size_t>(t[0]), static_cast<std::size_t>(t[1]),
-                           static_cast<std::size_t>(t[2]));
-  }
-  model->beginModel(static_cast<int>(triangles.size()), static_cast<int>(points.size()));
-  model->addSubModel(points, triangles);
-  model->endModel();
-  model->computeLocalAABB();
-  impl.geometry = model;
-  // The hull bounds distances from below: queries ask it first.
-  const TriangleMesh hull = internal::convex_hull_3d(vertices);
-  if (!hull.triangles.empty()) {
-    std::vector<std::vector<int>> faces;
-    faces.reserve(hull.triangles.size());
-    for (const auto& t : hull.triangles) faces.push_back({t[0], t[1], t[2]});
-    impl.bound_geometry = make_convex(hull.vertices, faces);
-  }
+  build_surface_model(impl);
 }
 
 }  // namespace
@@ -289,5 +439,57 @@ const TriangleMesh& Body::collision_mesh() const {
 }
 
 std::size_t Body::triangle_count() const { return impl_->mesh.triangles.size(); }
+
+std::optional<Body> Body::in_z_band(double lo, double hi) const {
+  if (!(std::isfinite(lo) && std::isfinite(hi) && lo <= hi)) {
+    throw InvalidInput("a z band needs finite lo <= hi, got [" + number_text(lo) + ", " +
+                       number_text(hi) + "]");
+  }
+  const Impl& whole = *impl_;
+  if (whole.type != ShapeSpec::Type::Mesh || whole.convex_hull_model) return *this;
+  const std::lock_guard<std::mutex> lock(whole.band_mutex);
+  for (const Impl::Band& b : whole.bands) {
+    if (b.lo == lo && b.hi == hi) {
+      if (!b.part) return std::nullopt;
+      return Body(b.part);
+    }
+  }
+  const TriangleMesh& mesh = whole.mesh;
+  std::vector<int> index(mesh.vertices.size(), -1);
+  auto part = std::make_shared<Impl>();
+  part->type = whole.type;
+  for (const auto& t : mesh.triangles) {
+    const double z0 = std::min({mesh.vertices[t[0]].z(), mesh.vertices[t[1]].z(),
+                                mesh.vertices[t[2]].z()});
+    const double z1 = std::max({mesh.vertices[t[0]].z(), mesh.vertices[t[1]].z(),
+                                mesh.vertices[t[2]].z()});
+    if (z1 < lo || z0 > hi) continue;
+    std::array<int, 3> kept{};
+    for (int k = 0; k < 3; ++k) {
+      int& i = index[static_cast<std::size_t>(t[k])];
+      if (i < 0) {
+        i = static_cast<int>(part->mesh.vertices.size());
+        part->mesh.vertices.push_back(mesh.vertices[static_cast<std::size_t>(t[k])]);
+      }
+      kept[k] = i;
+    }
+    part->mesh.triangles.push_back(kept);
+  }
+  std::shared_ptr<const Impl> made;
+  if (part->mesh.triangles.size() == mesh.triangles.size()) {
+    made = impl_;
+  } else if (!part->mesh.triangles.empty()) {
+    part->geometry_in_body = whole.geometry_in_body;
+    measure_mesh(*part);
+    build_surface_model(*part);
+    part->geometry->computeLocalAABB();
+    made = part;
+  }
+  constexpr std::size_t kKeptBands = 8;
+  if (whole.bands.size() == kKeptBands) whole.bands.erase(whole.bands.begin());
+  whole.bands.push_back(Impl::Band{lo, hi, made});
+  if (!made) return std::nullopt;
+  return Body(made);
+}
 
 }  // namespace collmap::shapes

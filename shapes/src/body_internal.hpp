@@ -8,6 +8,7 @@
 #include <fcl/geometry/collision_geometry.h>
 
 #include <memory>
+#include <mutex>
 #include <vector>
 
 namespace collmap::shapes {
@@ -31,6 +32,32 @@ class Body::Impl {
   /// Meshes with the mesh model: their convex hull as an FCL convex, whose distances are lower
   /// bounds of the mesh's and ~100 times cheaper (null for every other body).
   std::shared_ptr<fcl::CollisionGeometryd> bound_geometry;
+
+  /// Surface meshes: convex pieces that together hold every triangle (connected components, split
+  /// in halves until each has at most kPieceTriangles triangles), each as the vertices of its
+  /// convex hull, under a tree of bounding spheres. Distances between pieces bound the mesh's
+  /// from below far more tightly than the whole hull's where a body has separate parts (legs).
+  struct Pieces {
+    static constexpr std::size_t kPieceTriangles = 256;
+    struct Node {
+      Vec3 centre = Vec3::Zero();  //!< m, body frame
+      double radius = 0.0;         //!< m: holds the node's pieces
+      int left = -1, right = -1;   //!< children (inner nodes)
+      int piece = -1;              //!< leaves: index into points
+    };
+    std::vector<Node> nodes;               //!< nodes[0] is the root
+    std::vector<std::vector<Vec3>> points; //!< per piece: its hull's vertices (body frame, m)
+  };
+  std::shared_ptr<const Pieces> pieces;
+
+  /// Surface meshes: the parts in_z_band() made, by band (null: no triangle meets it), the
+  /// newest last; a few are kept, so that the many regions of one pair build them once.
+  struct Band {
+    double lo, hi;
+    std::shared_ptr<const Impl> part;
+  };
+  mutable std::mutex band_mutex;
+  mutable std::vector<Band> bands;
 };
 
 }  // namespace collmap::shapes

@@ -11,6 +11,8 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <array>
+#include <limits>
+#include <vector>
 #include <cstdint>
 #include <mutex>
 #include <utility>
@@ -127,6 +129,11 @@ struct ProximityQuery::State {
   const Mesh* mesh_a = nullptr;
   const Mesh* mesh_b = nullptr;
   std::array<std::intptr_t, 2> witness{-1, -1};
+  // piece_clearance's pairs of tree nodes still to look at (kept to reuse its memory).
+  struct Pair {
+    int i, j;
+  };
+  std::vector<Pair> pair_stack;
 };
 
 ProximityQuery::ProximityQuery(Body a, Body b)
@@ -169,6 +176,8 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
   return d > kShallowOverlap ? d : 0.0;
 }
 
+constexpr double ProximityQuery::kExactBelow;
+
 double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
   if (!state_->bound_a) return clearance(a, b);
   double d = hull_clearance(a, b);
@@ -184,7 +193,129 @@ double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
     const double swapped = s.distance_result.min_distance;
     d = std::min(d, swapped > kShallowOverlap ? swapped : 0.0);
   }
-  return d > 0.0 ? d : clearance(a, b);
+  if (d > 0.0) return d;
+  // The hulls touch: the pieces' bound when it is large enough that the exact distance would
+  // change nothing a certificate decides, else the exact distance.
+  if (has_pieces()) {
+    const double p = piece_clearance(a, b, kExactBelow);
+    if (p >= kExactBelow) return p;
+  }
+  return clearance(a, b);
+}
+
+namespace {
+
+using Pieces = Body::Impl::Pieces;
+
+/// A lower bound of the distance between the hulls of points pa (frame of a) and pb (placed in
+/// a's frame by r, t), m, from the separation along directions x of Frank-Wolfe steps towards
+/// the least point of their Minkowski difference: for every x, min over pa of x.p - max over pb
+/// of x.q bounds |x| times the distance. Stops once the bound reaches `enough`, once the difference has a point nearer than
+/// `useless` (returns -1), or within 2 % of the least point.
+double piece_bound(const std::vector<Vec3>& pa, const std::vector<Vec3>& pb, const Eigen::Matrix3d& r,
+                   const Vec3& t, const Vec3& towards, double enough, double useless) {
+  // The point of the difference pa - (r pb + t) that is least along x.
+  auto least = [&](const Vec3& x) {
+    const Vec3* best_a = &pa[0];
+    double da = x.dot(pa[0]);
+    for (const Vec3& p : pa) {
+      const double d = x.dot(p);
+      if (d < da) {
+        da = d;
+        best_a = &p;
+      }
+    }
+    const Vec3 xb = r.transpose() * x;
+    const Vec3* best_b = &pb[0];
+    double db = xb.dot(pb[0]);
+    for (const Vec3& q : pb) {
+      const double d = xb.dot(q);
+      if (d > db) {
+        db = d;
+        best_b = &q;
+      }
+    }
+    return Vec3(*best_a - (r * *best_b + t));
+  };
+  Vec3 x = towards.squaredNorm() > 0.0 ? towards : Vec3::UnitX();
+  x = least(x);  // a point of the difference
+  double bound = -std::numeric_limits<double>::infinity();
+  constexpr int kSteps = 32;
+  for (int k = 0; k < kSteps; ++k) {
+    const double n = x.norm();
+    if (n <= useless) return -1.0;
+    const Vec3 s = least(x);
+    bound = std::max(bound, x.dot(s) / n);
+    if (bound >= enough || n - bound <= 0.02 * n) break;
+    const Vec3 d = s - x;
+    const double dd = d.squaredNorm();
+    const double g = dd > 0.0 ? -x.dot(d) / dd : 0.0;
+    if (!(g > 0.0)) break;
+    x += std::min(1.0, g) * d;
+  }
+  return bound;
+}
+
+}  // namespace
+
+bool ProximityQuery::has_pieces() const {
+  return state_->body_a.impl().pieces && state_->body_b.impl().pieces;
+}
+
+double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, double useful) {
+  if (!has_pieces()) return hull_clearance(a, b);
+  ++distance_queries_;
+  ++piece_queries_;
+  const Pieces& pa = *state_->body_a.impl().pieces;
+  const Pieces& pb = *state_->body_b.impl().pieces;
+  // b's body frame in a's.
+  const Placement m = a.inverse() * b;
+  const Eigen::Matrix3d r = m.linear();
+  const Vec3 t = m.translation();
+  // Rounding in the separations (~1e-15 m) and hull points left out within ~1e-10 of the extent.
+  const double reserve = 1e-9;
+  double best = std::numeric_limits<double>::infinity();
+  using Pair = State::Pair;
+  std::vector<Pair>& stack = state_->pair_stack;
+  stack.clear();
+  stack.push_back({0, 0});
+  while (!stack.empty()) {
+    const Pair p = stack.back();
+    stack.pop_back();
+    const Pieces::Node& na = pa.nodes[static_cast<std::size_t>(p.i)];
+    const Pieces::Node& nb = pb.nodes[static_cast<std::size_t>(p.j)];
+    const Vec3 cb = r * nb.centre + t;
+    const double spheres = (na.centre - cb).norm() - na.radius - nb.radius;
+    if (spheres >= best) continue;
+    if (na.piece >= 0 && nb.piece >= 0) {
+      const auto ia = static_cast<std::size_t>(na.piece);
+      const auto ib = static_cast<std::size_t>(nb.piece);
+      const double d = piece_bound(pa.points[ia], pb.points[ib], r, t,
+                                   cb - na.centre, best, useful + reserve);
+      if (d < 0.0) return 0.0;
+      best = std::min(best, std::max(spheres, d));
+      if (best - reserve < useful) return 0.0;
+      continue;
+    }
+    // Open the larger node; the nearer child is looked at first (pushed last).
+    const bool open_a = nb.piece >= 0 || (na.piece < 0 && na.radius >= nb.radius);
+    if (open_a) {
+      const Pieces::Node& l = pa.nodes[static_cast<std::size_t>(na.left)];
+      const Pieces::Node& rr = pa.nodes[static_cast<std::size_t>(na.right)];
+      const bool left_nearer = (l.centre - cb).norm() - l.radius <= (rr.centre - cb).norm() - rr.radius;
+      stack.push_back({left_nearer ? na.right : na.left, p.j});
+      stack.push_back({left_nearer ? na.left : na.right, p.j});
+    } else {
+      const Pieces::Node& l = pb.nodes[static_cast<std::size_t>(nb.left)];
+      const Pieces::Node& rr = pb.nodes[static_cast<std::size_t>(nb.right)];
+      const bool left_nearer = (na.centre - (r * l.centre + t)).norm() - l.radius <=
+                               (na.centre - (r * rr.centre + t)).norm() - rr.radius;
+      stack.push_back({p.i, left_nearer ? nb.right : nb.left});
+      stack.push_back({p.i, left_nearer ? nb.left : nb.right});
+    }
+  }
+  const double d = best - reserve;
+  return d > 0.0 ? d : 0.0;
 }
 
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {

@@ -10,6 +10,7 @@
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/line_path.hpp>
+#include <collmap/paths/spline_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "support/disc_scenarios.hpp"
@@ -396,6 +397,80 @@ TEST(GeneralRegionTest, MeshRegionsMatchDenseSamplingCrazyflies) {
   // 1.355 mm steps (a twentieth of the Crazyflie's 27.1 mm height), as the header allows. More
   // would mean the march got coarser.
   EXPECT_LE(tally.missed_runs, 2);
+}
+
+// ---------------------------------------------------------------------------------------------
+// Heights: only the parts of meshes that can reach each other are queried
+
+TEST(GeneralRegionTest, PathHeightsAreExactForLinesAndBoundCurves) {
+  const paths::LinePath line(Vec3(0, 0, 0.2), Vec3(1, 1, 0.5));
+  const HeightRange l = path_heights(line);
+  EXPECT_DOUBLE_EQ(l.lo, 0.2);
+  EXPECT_DOUBLE_EQ(l.hi, 0.5);
+  // A spline that climbs past its points: dense samples stay inside, within two spacings.
+  const paths::SplinePath spline({Vec3(0, 0, 0), Vec3(1, 0, 0.4), Vec3(2, 0, 0.4), Vec3(3, 0, 0)});
+  const HeightRange c = path_heights(spline);
+  double lo = 1e300, hi = -1e300;
+  for (int i = 0; i <= 200000; ++i) {
+    const double z = spline.point_at(spline.length() * i / 200000.0).z();
+    lo = std::min(lo, z);
+    hi = std::max(hi, z);
+  }
+  EXPECT_GT(hi, 0.4);  // it overshoots between the two high points
+  EXPECT_LE(c.lo, lo);
+  EXPECT_GE(c.hi, hi);
+  const double spacing = spline.length() / 4096.0;
+  EXPECT_LE(hi - c.hi, 0.0);
+  EXPECT_LE(c.hi - hi, 2.5 * spacing);
+  EXPECT_LE(lo - c.lo, 2.5 * spacing);
+}
+
+TEST(GeneralRegionTest, PartsThatCanTouchFollowTheHeightsTheFramesReach) {
+  const shapes::Body frame = shapes::Body::from_spec(mesh_spec("rbkairos_frames.stl"));
+  const shapes::Body bot =
+      shapes::Body::from_spec(mesh_spec("turtlebot3_burger_base.stl", Vec3::Zero(), Vec3::Zero(), 0.001));
+  // Both on the floor: the frame loses its deck (above the robot's 0.1415 m), the robot keeps
+  // everything (the frame's legs reach higher than the robot).
+  const auto floor = parts_that_can_touch(frame, {0, 0}, bot, {0, 0});
+  ASSERT_TRUE(floor.has_value());
+  EXPECT_LT(floor->first.triangle_count(), frame.triangle_count() / 4);
+  EXPECT_EQ(floor->second.triangle_count(), bot.triangle_count());
+  // The band is widened to whole millimetres: the robot 0.4 mm higher gets the same part.
+  const auto higher = parts_that_can_touch(frame, {0, 0}, bot, {0.0004, 0.0004});
+  ASSERT_TRUE(higher.has_value());
+  EXPECT_EQ(&higher->first.impl(), &floor->first.impl());
+  // The robot lifted 10 cm reaches the deck: more of the frame.
+  const auto lifted = parts_that_can_touch(frame, {0, 0}, bot, {0.0, 0.1});
+  ASSERT_TRUE(lifted.has_value());
+  EXPECT_GT(lifted->first.triangle_count(), floor->first.triangle_count());
+  // A robot flying 1 m above everything never touches the frame.
+  const double top = frame.local_bounds().max.z();
+  EXPECT_FALSE(parts_that_can_touch(frame, {0, 0}, bot, {top + 0.01, top + 1.0}).has_value());
+}
+
+// A box flying over the RB-KAIROS frame crosses its footprint but never comes down to it: the
+// region is empty and built without a query; lowered onto the frame's height it is not.
+TEST(GeneralRegionTest, BodiesThatNeverReachEachOthersHeightsHaveAnEmptyRegion) {
+  const shapes::Body frame = shapes::Body::from_spec(mesh_spec("rbkairos_frames.stl"));
+  const shapes::Body box = shapes::Body::from_spec(box_spec(Vec3(0.3, 0.3, 0.2)));
+  const double top = frame.local_bounds().max.z();
+  auto region_at = [&](double z, RegionStats& stats) {
+    const paths::PathPtr high_path = std::make_shared<paths::LinePath>(Vec3(-1, 0, 0), Vec3(1, 0, 0));
+    const paths::Trajectory high(high_path, std::make_shared<VelocityProfile>(2.0, 0.5, 1.0));
+    const paths::LinePath low_path(Vec3(0, -2, z), Vec3(0, 2, z));
+    const PathBody low{&low_path, paths::Heading{}, &box};
+    return build_general_region(high, frame, low, TimeGrid(0.1, 4.0), {}, &stats);
+  };
+  RegionStats above, onto;
+  const CollisionRegion over = region_at(top + 0.001, above);
+  for (std::size_t k = 0; k < over.size(); ++k) EXPECT_TRUE(over.at(k).empty()) << k;
+  EXPECT_EQ(above.distance_queries + above.collision_queries, 0);
+  EXPECT_EQ(above.samples, over.size());
+  const CollisionRegion low = region_at(top - 0.05, onto);
+  std::size_t hit = 0;
+  for (std::size_t k = 0; k < low.size(); ++k) hit += low.at(k).empty() ? 0 : 1;
+  EXPECT_GT(hit, low.size() / 2);
+  EXPECT_GT(onto.collision_queries, 0);
 }
 
 // ---------------------------------------------------------------------------------------------

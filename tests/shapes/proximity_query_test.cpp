@@ -3,6 +3,7 @@
 // model that answers it.
 #include <collmap/shapes/proximity_query.hpp>
 
+#include "body_internal.hpp"
 #include "shape_files.hpp"
 #include "support/temp_folder.hpp"
 
@@ -10,6 +11,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
+#include <string>
 #include <random>
 #include <thread>
 #include <utility>
@@ -383,6 +386,216 @@ TEST(ProximityQueryTest, MovesKeepTheStateAndTheCounts) {
   EXPECT_FALSE(moved.overlaps(at(0, 0, 0), at(0, 4, 0)));
   EXPECT_EQ(moved.distance_queries(), 2);
   EXPECT_EQ(moved.collision_queries(), 1);
+}
+
+
+/// The TurtleBot3 (0.1415 m tall) and the RB-KAIROS frame, whose deck lies above it.
+struct UnderDeck {
+  Body frame = Body::from_spec(mesh_spec(data_mesh("rbkairos_frames.stl")));
+  Body turtlebot = Body::from_spec(mesh_spec(data_mesh("turtlebot3_burger_base.stl"), 0.001));
+};
+
+TEST(ProximityQueryTest, AZBandKeepsExactlyTheTrianglesThatMeetIt) {
+  const UnderDeck d;
+  const double lo = 0.0, hi = d.turtlebot.local_bounds().max.z();
+  EXPECT_NEAR(hi, 0.1415, 1e-4);
+  const std::optional<Body> part = d.frame.in_z_band(lo, hi);
+  ASSERT_TRUE(part.has_value());
+  // By hand: a triangle is kept when its z extent meets [lo, hi].
+  std::size_t meeting = 0;
+  const TriangleMesh& m = d.frame.mesh();
+  for (const auto& t : m.triangles) {
+    const double z0 = std::min({m.vertices[t[0]].z(), m.vertices[t[1]].z(), m.vertices[t[2]].z()});
+    const double z1 = std::max({m.vertices[t[0]].z(), m.vertices[t[1]].z(), m.vertices[t[2]].z()});
+    meeting += z1 >= lo && z0 <= hi;
+  }
+  EXPECT_EQ(part->triangle_count(), meeting);
+  EXPECT_LT(part->triangle_count(), d.frame.triangle_count() / 4);  // the deck is most of it
+  for (const auto& t : part->mesh().triangles) {
+    const auto& v = part->mesh().vertices;
+    EXPECT_LE(std::min({v[t[0]].z(), v[t[1]].z(), v[t[2]].z()}), hi);
+    EXPECT_GE(std::max({v[t[0]].z(), v[t[1]].z(), v[t[2]].z()}), lo);
+  }
+  // Its vertices are those its triangles use, no others.
+  EXPECT_LE(part->mesh().vertices.size(), 3 * part->triangle_count());
+  EXPECT_LE(part->local_bounds().max.z(), d.frame.local_bounds().max.z());
+  EXPECT_EQ(part->type(), ShapeSpec::Type::Mesh);
+  // Asked again: the same part.
+  EXPECT_EQ(&d.frame.in_z_band(lo, hi)->impl(), &part->impl());
+  // A band holding everything gives the body itself; one above it nothing.
+  const Bounds all = d.frame.local_bounds();
+  EXPECT_EQ(&d.frame.in_z_band(all.min.z(), all.max.z())->impl(), &d.frame.impl());
+  EXPECT_FALSE(d.frame.in_z_band(all.max.z() + 1e-6, all.max.z() + 1.0).has_value());
+  // Solids come back whole.
+  const Body b = box(Vec3(1, 1, 1));
+  EXPECT_EQ(&b.in_z_band(5.0, 6.0)->impl(), &b.impl());
+  ShapeSpec hull = mesh_spec(data_mesh("rbkairos_frames.stl"));
+  hull.convex_hull_model = true;
+  const Body solid = Body::from_spec(hull);
+  EXPECT_EQ(&solid.in_z_band(lo, hi)->impl(), &solid.impl());
+  try {
+    (void)d.frame.in_z_band(1.0, 0.5);
+    ADD_FAILURE() << "no InvalidInput";
+  } catch (const InvalidInput& e) {
+    EXPECT_NE(std::string(e.what()).find("[1, 0.5]"), std::string::npos) << e.what();
+  }
+  EXPECT_THROW((void)d.frame.in_z_band(0.0, std::nan("")), InvalidInput);
+}
+
+// Placements that only turn about z keep every triangle at its height: overlap answers against
+// the parts are those against the whole bodies, and their distances are no smaller.
+TEST(ProximityQueryTest, PartsInTheirZBandsOverlapExactlyAsTheWholeBodies) {
+  const UnderDeck d;
+  const Body frame_part = *d.frame.in_z_band(0.0, 0.142);
+  const Body bot_part = *d.turtlebot.in_z_band(d.frame.local_bounds().min.z(), 0.142);
+  ProximityQuery whole(d.frame, d.turtlebot);
+  ProximityQuery part(frame_part, bot_part);
+  std::mt19937 rng(77);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int hits = 0, misses = 0;
+  for (int i = 0; i < 400; ++i) {
+    const Placement pa = at(0.1 * u(rng), 0.1 * u(rng), 0.0, 0.2 * u(rng));
+    const Placement pb = at(0.6 * u(rng), 0.5 * u(rng), 0.0, kPi * u(rng));
+    const bool hit = whole.overlaps(pa, pb);
+    EXPECT_EQ(part.overlaps(pa, pb), hit) << i;
+    (hit ? hits : misses) += 1;
+    if (i % 40 == 0) {
+      EXPECT_GE(part.clearance(pa, pb), whole.clearance(pa, pb) - 1e-12) << i;
+    }
+  }
+  EXPECT_GT(hits, 20);
+  EXPECT_GT(misses, 20);
+  // Under the deck, beside its opening: the whole frame is 5.5 mm above the robot, the part
+  // (legs and the frame's lower rails) 0.29 m away.
+  EXPECT_NEAR(whole.clearance(at(0, 0, 0), at(0, 0.2, 0)), 0.0055, 5e-4);
+  EXPECT_GT(part.clearance(at(0, 0, 0), at(0, 0.2, 0)), 0.25);
+}
+
+
+// White-box: the pieces hold every vertex of the mesh, and every sphere of the tree holds the
+// points of the pieces under it.
+TEST(ProximityQueryTest, PiecesHoldEveryVertexUnderTheirSpheres) {
+  const UnderDeck d;
+  for (const Body* body : {&d.frame, &d.turtlebot}) {
+    const auto& pieces = *body->impl().pieces;
+    ASSERT_FALSE(pieces.nodes.empty());
+    std::vector<int> leaves;
+    for (std::size_t i = 0; i < pieces.nodes.size(); ++i) {
+      const auto& n = pieces.nodes[i];
+      if (n.piece >= 0) {
+        leaves.push_back(static_cast<int>(i));
+        for (const Vec3& p : pieces.points[static_cast<std::size_t>(n.piece)]) {
+          EXPECT_LE((p - n.centre).norm(), n.radius + 1e-12);
+        }
+        continue;
+      }
+      // Every point of every piece under the node lies in its sphere.
+      std::vector<int> below{n.left, n.right};
+      while (!below.empty()) {
+        const auto& c = pieces.nodes[static_cast<std::size_t>(below.back())];
+        below.pop_back();
+        if (c.piece < 0) {
+          below.push_back(c.left);
+          below.push_back(c.right);
+          continue;
+        }
+        for (const Vec3& p : pieces.points[static_cast<std::size_t>(c.piece)]) {
+          EXPECT_LE((p - n.centre).norm(), n.radius + 1e-12);
+        }
+      }
+    }
+    EXPECT_EQ(leaves.size(), pieces.points.size());
+    EXPECT_GE(pieces.points.size(), body->triangle_count() / 256);
+    // Every vertex is inside the hull of some piece: within the sphere of a piece whose points'
+    // bounding box holds it.
+    const auto& vertices = body->mesh().vertices;
+    for (std::size_t v = 0; v < vertices.size(); v += 13) {
+      bool held = false;
+      for (const auto& pts : pieces.points) {
+        Vec3 lo = pts[0], hi = pts[0];
+        for (const Vec3& p : pts) {
+          lo = lo.cwiseMin(p);
+          hi = hi.cwiseMax(p);
+        }
+        if ((vertices[v].array() >= lo.array() - 1e-12).all() &&
+            (vertices[v].array() <= hi.array() + 1e-12).all()) {
+          held = true;
+          break;
+        }
+      }
+      EXPECT_TRUE(held) << "vertex " << v;
+    }
+  }
+}
+
+// The piece bound against FCL's exact mesh distance: never above it, close to it, and > 0 where
+// the hulls touch but the bodies are far apart (the robot between the frame's legs).
+TEST(ProximityQueryTest, PieceClearanceBoundsTheMeshDistanceFromBelowAndTightly) {
+  const UnderDeck d;
+  const Body frame_part = *d.frame.in_z_band(0.0, 0.142);
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  const Body jackal = Body::from_spec(mesh_spec(data_mesh("jackal_base.stl")));
+  struct Case {
+    const Body* a;
+    const Body* b;
+    double spread;
+  };
+  std::mt19937 rng(913);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  std::vector<double> ratios;
+  int hulls_touch_pieces_prove = 0;
+  for (const Case c : {Case{&frame_part, &d.turtlebot, 0.5}, Case{&mir, &jackal, 1.2}}) {
+    ProximityQuery q(*c.a, *c.b);
+    ASSERT_TRUE(q.has_pieces());
+    long expected_queries = 0;
+    for (int i = 0; i < 150; ++i) {
+      const Placement pa = at(0.05 * u(rng), 0.05 * u(rng), 0.0, 0.2 * u(rng));
+      const Placement pb = at(c.spread * u(rng), c.spread * u(rng), 0.0, kPi * u(rng));
+      const double exact = q.clearance(pa, pb);
+      const double bound = q.piece_clearance(pa, pb);
+      ++expected_queries;
+      // (clearance_bound below asks the pieces when the hulls touch)
+      if (q.hull_clearance(pa, pb) == 0.0) ++expected_queries;
+      EXPECT_GE(bound, 0.0);
+      EXPECT_LE(bound, exact + 1e-12) << i;
+      if (exact > 0.01) ratios.push_back(bound / exact);
+      if (exact > 0.05 && q.hull_clearance(pa, pb) == 0.0 && bound > 0.5 * exact) {
+        ++hulls_touch_pieces_prove;
+      }
+      // clearance_bound: the hulls' distance when they are apart, else the pieces' when it is
+      // at least kExactBelow, else the exact distance.
+      const double hull = q.hull_clearance(pa, pb);
+      const double cb = q.clearance_bound(pa, pb);
+      EXPECT_LE(cb, exact + 1e-12) << i;
+      if (hull == 0.0 && bound >= ProximityQuery::kExactBelow) {
+        EXPECT_EQ(cb, bound) << i;
+      } else if (hull == 0.0) {
+        EXPECT_EQ(cb, exact) << i;
+      }
+      // Asked to prove more than it can, it says 0; asked for less, it gives the same bound.
+      if (bound > 0.0) {
+        EXPECT_EQ(q.piece_clearance(pa, pb, 0.5 * bound), bound) << i;
+        EXPECT_EQ(q.piece_clearance(pa, pb, 2.0 * bound + 1e-6), 0.0) << i;
+        expected_queries += 2;
+      }
+    }
+    EXPECT_EQ(q.piece_queries(), expected_queries);
+  }
+  ASSERT_GT(ratios.size(), 100U);
+  std::sort(ratios.begin(), ratios.end());
+  EXPECT_GT(ratios[ratios.size() / 2], 0.9);  // median
+  EXPECT_GT(ratios[ratios.size() / 10], 0.5);
+  EXPECT_GT(hulls_touch_pieces_prove, 20);
+  // Under the deck's opening-side, where the whole frame's hull holds the robot.
+  ProximityQuery q(frame_part, d.turtlebot);
+  EXPECT_EQ(q.hull_clearance(at(0, 0, 0), at(0, 0.2, 0)), 0.0);
+  EXPECT_GT(q.piece_clearance(at(0, 0, 0), at(0, 0.2, 0)), 0.2);
+  // Pairs without pieces on both sides: the hull bound.
+  ProximityQuery with_box(frame_part, box(Vec3(0.2, 0.2, 0.1)));
+  EXPECT_FALSE(with_box.has_pieces());
+  EXPECT_EQ(with_box.piece_clearance(at(0, 0, 0), at(2, 0, 0)),
+            with_box.hull_clearance(at(0, 0, 0), at(2, 0, 0)));
+  EXPECT_EQ(with_box.piece_queries(), 0);
 }
 
 }  // namespace

@@ -58,6 +58,23 @@ IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& pl
 double point_speed_per_length(const paths::Path& path, const paths::Heading& heading,
                               const shapes::Body& body);
 
+/// Heights of a path's points, m: lo <= z <= hi.
+struct HeightRange {
+  double lo = 0.0;  //!< m
+  double hi = 0.0;  //!< m
+};
+
+/// The heights a path reaches: exact for piecewise-linear paths (their vertices); for curved
+/// ones the range of 4097 points evenly spaced in s, widened by two spacings (|dz/ds| <= 1).
+HeightRange path_heights(const paths::Path& path);
+
+/// The parts of two bodies that can touch while their frames keep to these heights and turn only
+/// about z (as every collmap placement does): Body::in_z_band of each with the band the other
+/// can reach, widened to whole millimetres (so that nearby ranges share parts). Overlap answers
+/// of the parts are those of the bodies; nullopt when they can never touch.
+std::optional<std::pair<shapes::Body, shapes::Body>> parts_that_can_touch(
+    const shapes::Body& a, HeightRange a_heights, const shapes::Body& b, HeightRange b_heights);
+
 /// Placement of a body on a path at traveled length s.
 shapes::Placement placement_at(const paths::Path& path, const paths::Heading& heading, double s);
 

@@ -10,6 +10,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -87,6 +88,17 @@ class Body {
   const TriangleMesh& collision_mesh() const;
   /// Number of triangles of mesh() (0 for primitives).
   std::size_t triangle_count() const;
+
+  /// The part of a surface mesh that can meet the band lo <= z <= hi of the body frame: its
+  /// triangles whose z extent meets [lo, hi]. When the placements of a pair of bodies only turn
+  /// them about z and keep their frames within known heights, each triangle can only touch the
+  /// other body within a band, and the triangles outside it never touch it: overlap tests
+  /// against the part give the same answers as against the whole, cheaper, and its distances
+  /// (larger, or equal) still prove freedom for such motions. Primitives and convex-hull models
+  /// (solids) come back whole, as does a mesh whose triangles all meet the band; nullopt when none
+  /// does. Parts are kept per band (a few): asking again for the same band is cheap. Throws
+  /// InvalidInput for a band that is not finite or has lo > hi.
+  std::optional<Body> in_z_band(double lo, double hi) const;
 
   class Impl;
   /// The private implementation (for collmap's own .cpp files).

@@ -33,15 +33,33 @@ class ProximityQuery {
   /// overlap tests it may make are not counted: below 1e-5 m, and first for a mesh against a
   /// sphere, whose FCL sphere-triangle distance is undefined when they intersect).
   double clearance(const Placement& a, const Placement& b);
+  /// Below this bound (m) clearance_bound() gives the exact clearance of two meshes whose hulls
+  /// touch.
+  static constexpr double kExactBelow = 0.01;
   /// A lower bound of clearance(a, b), m, cheap for meshes: the distance between their convex
-  /// hulls when that is > 0, else the exact clearance. For primitives it is the exact clearance.
-  /// Counts one distance query, two when the hulls touch.
+  /// hulls when that is > 0; else, for two surface meshes, piece_clearance() when it is at least
+  /// kExactBelow; else the exact clearance. For primitives it is the exact clearance. Counts a
+  /// distance query for each of those it asks.
   double clearance_bound(const Placement& a, const Placement& b);
   /// True when a body is a mesh: hull_clearance() then differs from clearance().
   bool has_hulls() const;
   /// The distance between the bodies' convex hulls (meshes) or the bodies (primitives), m: a
   /// lower bound of clearance(); 0 when the hulls touch. Counts one distance query.
   double hull_clearance(const Placement& a, const Placement& b);
+  /// True when both bodies are surface meshes: piece_clearance() then bounds more tightly than
+  /// hull_clearance().
+  bool has_pieces() const;
+  /// A lower bound of clearance(a, b), m, for two surface meshes: the least distance between
+  /// convex pieces of them (connected components, split to at most 256 triangles; see Body),
+  /// found through trees of bounding spheres, each piece distance bounded from below by the
+  /// separation of the pieces along a direction (Frank-Wolfe steps towards the nearest points),
+  /// so the bound never depends on an iteration converging. Between bodies with separate parts
+  /// (a robot between the legs of a frame) it proves freedom where the hulls touch. When the
+  /// bound is below `useful` it may stop early and return 0. For other pairs: hull_clearance().
+  /// Counts one distance query.
+  double piece_clearance(const Placement& a, const Placement& b, double useful = 0.0);
+  /// Of the distance queries, the piece ones.
+  long piece_queries() const { return piece_queries_; }
   /// True when the bodies touch or overlap. Counts one collision query. Between two surface
   /// meshes, the pair of triangles of the last overlap FCL found is tested first, with FCL's own
   /// triangle test: while it still intersects, it proves the overlap without a BVH traversal
@@ -63,6 +81,7 @@ class ProximityQuery {
   std::unique_ptr<State> state_;
   long distance_queries_ = 0;
   long hull_queries_ = 0;
+  long piece_queries_ = 0;
   long collision_queries_ = 0;
   long witness_overlaps_ = 0;
 };
