@@ -25,25 +25,8 @@ shapes::Placement placement_at(const paths::Path& path, const paths::Heading& he
 }
 
 HeightRange path_heights(const paths::Path& path) {
-  const std::vector<Vec3> vertices = path.linear_vertices();
-  HeightRange out{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity()};
-  auto take = [&](double z) {
-    out.lo = std::min(out.lo, z);
-    out.hi = std::max(out.hi, z);
-  };
-  if (!vertices.empty()) {
-    for (const Vec3& v : vertices) take(v.z());
-    return out;
-  }
-  constexpr int kSamples = 4096;
-  const double length = path.length();
-  for (int i = 0; i <= kSamples; ++i) take(path.point_at(length * i / kSamples).z());
-  // Between two samples h apart the path climbs at most h (arc length), so h/2 beyond them;
-  // twice that covers the arc-length table's error.
-  const double margin = 2.0 * length / kSamples;
-  out.lo -= margin;
-  out.hi += margin;
-  return out;
+  const auto [lo, hi] = path.height_bounds();
+  return HeightRange{lo, hi};
 }
 
 std::optional<std::pair<shapes::Body, shapes::Body>> parts_that_can_touch(

@@ -9,6 +9,8 @@
 #include <collmap/analysis/robot.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/arc_path.hpp>
+#include <collmap/paths/bezier_path.hpp>
+#include <collmap/paths/translated_path.hpp>
 #include <collmap/paths/line_path.hpp>
 #include <collmap/paths/spline_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
@@ -419,10 +421,29 @@ TEST(GeneralRegionTest, PathHeightsAreExactForLinesAndBoundCurves) {
   EXPECT_GT(hi, 0.4);  // it overshoots between the two high points
   EXPECT_LE(c.lo, lo);
   EXPECT_GE(c.hi, hi);
-  const double spacing = spline.length() / 4096.0;
+  const double spacing = spline.length() / 1024.0;
   EXPECT_LE(hi - c.hi, 0.0);
   EXPECT_LE(c.hi - hi, 2.5 * spacing);
   EXPECT_LE(lo - c.lo, 2.5 * spacing);
+  // Exact without sampling: a planar spline, an arc, a Bezier curve (its control points' range,
+  // which holds the curve), and each moved by a translation.
+  const paths::PathPtr flat = std::make_shared<paths::SplinePath>(
+      std::vector<Vec3>{Vec3(0, 0, 0.3), Vec3(1, 1, 0.3), Vec3(2, 0, 0.3)});
+  EXPECT_EQ(path_heights(*flat).lo, 0.3);
+  EXPECT_EQ(path_heights(*flat).hi, 0.3);
+  const paths::ArcPath arc(Vec3(1, 2, -0.25), 1.0, 0.0, kPi);
+  EXPECT_EQ(path_heights(arc).lo, -0.25);
+  EXPECT_EQ(path_heights(arc).hi, -0.25);
+  const paths::BezierPath bezier(Vec3(0, 0, 0), Vec3(1, 0, 1), Vec3(2, 0, -0.5), Vec3(3, 0, 0.2));
+  EXPECT_EQ(path_heights(bezier).lo, -0.5);
+  EXPECT_EQ(path_heights(bezier).hi, 1.0);
+  for (int i = 0; i <= 1000; ++i) {
+    const double z = bezier.point(i / 1000.0).z();
+    EXPECT_TRUE(z >= -0.5 && z <= 1.0) << z;
+  }
+  const paths::PathPtr moved = paths::translate(flat, Vec3(5, 0, 0.1));
+  EXPECT_NEAR(path_heights(*moved).lo, 0.4, 1e-15);
+  EXPECT_NEAR(path_heights(*moved).hi, 0.4, 1e-15);
 }
 
 TEST(GeneralRegionTest, PartsThatCanTouchFollowTheHeightsTheFramesReach) {

@@ -64,8 +64,7 @@ struct HeightRange {
   double hi = 0.0;  //!< m
 };
 
-/// The heights a path reaches: exact for piecewise-linear paths (their vertices); for curved
-/// ones the range of 4097 points evenly spaced in s, widened by two spacings (|dz/ds| <= 1).
+/// The heights a path reaches: paths::Path::height_bounds().
 HeightRange path_heights(const paths::Path& path);
 
 /// The parts of two bodies that can touch while their frames keep to these heights and turn only

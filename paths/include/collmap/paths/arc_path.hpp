@@ -26,6 +26,9 @@ class ArcPath final : public Path {
   /// s = lambda * length(), m (lambda clamped to [0, 1]).
   double s_at(double lambda) const override;
 
+  /// The arc's height, center.z, m.
+  std::pair<double, double> height_bounds() const override { return {center_.z(), center_.z()}; }
+
   /// Center, m.
   const Vec3& center() const { return center_; }
   /// Radius, m.

@@ -34,6 +34,16 @@ class BezierPath final : public Path {
   /// Arc length from p0 to the point at lambda, m (lambda clamped to [0, 1]).
   double s_at(double lambda) const override;
 
+  /// The control points' heights, m (the curve lies in their convex hull).
+  std::pair<double, double> height_bounds() const override {
+    double lo = control_[0].z(), hi = lo;
+    for (const Vec3& p : control_) {
+      lo = std::min(lo, p.z());
+      hi = std::max(hi, p.z());
+    }
+    return {lo, hi};
+  }
+
   /// The control points p0 .. p3, m.
   const std::array<Vec3, 4>& control_points() const { return control_; }
 

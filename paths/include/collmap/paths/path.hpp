@@ -3,7 +3,10 @@
 
 #include <collmap/core/types.hpp>
 
+#include <algorithm>
+#include <limits>
 #include <memory>
+#include <utility>
 #include <vector>
 
 namespace collmap::paths {
@@ -28,6 +31,31 @@ class Path {
   /// When the path is made of straight segments: its vertices in order (>= 2); otherwise empty.
   /// Lets closed-form region builders treat the path segment by segment.
   virtual std::vector<Vec3> linear_vertices() const { return {}; }
+  /// Heights of the path's points, m: {lo, hi} with lo <= z <= hi at every point. Exact for
+  /// straight segments, arcs and splines whose points share one height; a Bezier curve gives its
+  /// control points' range (the curve lies in their hull). The default, for curves that may
+  /// climb past their points, takes 1025 points evenly spaced in s and widens their range by two
+  /// spacings (|dz/ds| <= 1, with room for the arc-length table's error).
+  virtual std::pair<double, double> height_bounds() const {
+    const std::vector<Vec3> vertices = linear_vertices();
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    if (!vertices.empty()) {
+      for (const Vec3& v : vertices) {
+        lo = std::min(lo, v.z());
+        hi = std::max(hi, v.z());
+      }
+      return {lo, hi};
+    }
+    constexpr int kSamples = 1024;
+    const double l = length();
+    for (int i = 0; i <= kSamples; ++i) {
+      const double z = point_at(l * i / kSamples).z();
+      lo = std::min(lo, z);
+      hi = std::max(hi, z);
+    }
+    const double margin = 2.0 * l / kSamples;
+    return {lo - margin, hi + margin};
+  }
 
   /// Point at arc length s, m.
   Vec3 point_at(double s) const { return point(lambda_at(s)); }

@@ -41,6 +41,16 @@ class SplinePath final : public Path {
   /// Arc length from the first point to the point at lambda, m (lambda clamped to [0, 1]).
   double s_at(double lambda) const override;
 
+  /// Their common height when all points share one (each segment is an affine combination of
+  /// points), else the sampled bound of Path::height_bounds (the curve may climb past them), m.
+  std::pair<double, double> height_bounds() const override {
+    const double z = points_.front().z();
+    for (const Vec3& p : points_) {
+      if (p.z() != z) return Path::height_bounds();
+    }
+    return {z, z};
+  }
+
   /// The interpolated points with consecutive duplicates removed, m.
   const std::vector<Vec3>& points() const { return points_; }
   /// lambda at which the curve passes each of points() (0 first, 1 last).

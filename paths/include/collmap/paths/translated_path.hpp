@@ -18,6 +18,11 @@ class TranslatedPath final : public Path {
   double lambda_at(double s) const override { return base_->lambda_at(s); }
   double s_at(double lambda) const override { return base_->s_at(lambda); }
   std::vector<Vec3> linear_vertices() const override;
+  /// The base's heights, moved by offset.z, m.
+  std::pair<double, double> height_bounds() const override {
+    const auto [lo, hi] = base_->height_bounds();
+    return {lo + offset_.z(), hi + offset_.z()};
+  }
 
   /// The untranslated path.
   const PathPtr& base() const { return base_; }
