@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <collmap/analysis/general_region.hpp>
 #include <collmap/analysis/multi_robot.hpp>
 #include <collmap/analysis/robot.hpp>
 #include <collmap/core/time_grid.hpp>
@@ -38,8 +39,17 @@ class MotionOracle {
     const paths::Trajectory tl(low.path, std::move(timing), low.heading);
     const std::size_t n =
         std::max(grid.size(), grid.first_at_or_after(tl.timing()->arrival_time()) + 1);
+    // Translations move the low robot in xy only: just the parts of the bodies that can reach
+    // each other's heights are queried (see build_general_region); none for a pair that never can.
+    const HeightRange low_heights = path_heights(*low.path);
+    auto parts = [&](const shapes::Body& body, HeightRange heights) {
+      auto p = parts_that_can_touch(body, heights, low.body, low_heights);
+      touches_.push_back(p.has_value());
+      return p ? std::move(*p) : std::pair{body, low.body};
+    };
     for (const Robot* h : around.higher) {
-      queries_.emplace_back(h->body, low.body);
+      auto [hb, lb] = parts(h->body, path_heights(*h->path));
+      queries_.emplace_back(std::move(hb), std::move(lb));
       const paths::Trajectory th = h->trajectory();
       std::vector<shapes::Placement> at;
       for (std::size_t k = 0; k < n; ++k) {
@@ -49,7 +59,16 @@ class MotionOracle {
       high_.push_back(std::move(at));
     }
     if (around.obstacles != nullptr) {
-      for (const Obstacle& o : *around.obstacles) fixed_.emplace_back(o.body, low.body);
+      for (const Obstacle& o : *around.obstacles) {
+        if (std::abs(o.placement.linear()(2, 2) - 1.0) < 1e-12) {
+          const double z = o.placement.translation().z();
+          auto [ob, lb] = parts(o.body, HeightRange{z, z});
+          fixed_.emplace_back(std::move(ob), std::move(lb));
+        } else {
+          touches_.push_back(true);
+          fixed_.emplace_back(o.body, low.body);
+        }
+      }
     }
     for (std::size_t k = 0; k < n; ++k) {
       const paths::Pose p = tl.pose(grid.time(k));
@@ -71,12 +90,15 @@ class MotionOracle {
           const bool heights =
               a.z() - robot_.disc->height <= b.z() && b.z() <= a.z() + h.disc->height;
           if (heights && (Vec2(a.x() - b.x(), a.y() - b.y())).squaredNorm() <= r * r) return true;
-        } else if (queries_[i].overlaps(high_[i][k], pl)) {
+        } else if (touches_[i] && queries_[i].overlaps(high_[i][k], pl)) {
           return true;
         }
       }
       for (std::size_t i = 0; i < fixed_.size(); ++i) {
-        if (fixed_[i].overlaps((*around_.obstacles)[i].placement, pl)) return true;
+        if (touches_[high_.size() + i] &&
+            fixed_[i].overlaps((*around_.obstacles)[i].placement, pl)) {
+          return true;
+        }
       }
       return false;
     };
@@ -136,6 +158,7 @@ class MotionOracle {
   const Surroundings& around_;
   std::vector<shapes::ProximityQuery> queries_;
   std::vector<shapes::ProximityQuery> fixed_;
+  std::vector<bool> touches_;  // per query (higher robots, then obstacles): can they ever touch
   std::vector<std::vector<shapes::Placement>> high_;
   std::vector<shapes::Placement> low_;
   std::size_t last_hit_ = static_cast<std::size_t>(-1);
