@@ -394,13 +394,14 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
   check_low(low);
   // Only the parts of the bodies that can reach each other's heights are queried: the same
   // overlaps, cheaper (a deck over a robot that passes under it drops out).
-  const auto parts =
-      parts_that_can_touch(high_body, path_heights(*high.path()), *low.body, path_heights(*low.path));
+  const auto parts = parts_that_can_touch(high_body, path_heights(*high.path()), *low.body,
+                                          path_heights(*low.path));
   if (!parts) {
     std::vector<IntervalSet> samples(grid.size(), obstacles);
     if (stats) {
       stats->samples += grid.size();
-      stats->distance_queries_per_sample.resize(stats->distance_queries_per_sample.size() + grid.size(), 0);
+      std::vector<long>& per = stats->distance_queries_per_sample;
+      per.resize(per.size() + grid.size(), 0);
     }
     return CollisionRegion(grid, low.path->length(), std::move(samples));
   }

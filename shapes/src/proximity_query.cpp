@@ -11,11 +11,11 @@
 #include <fcl/narrowphase/distance.h>
 
 #include <array>
-#include <limits>
-#include <vector>
 #include <cstdint>
+#include <limits>
 #include <mutex>
 #include <utility>
+#include <vector>
 
 namespace collmap::shapes {
 namespace {
@@ -210,10 +210,11 @@ using Pieces = Body::Impl::Pieces;
 /// A lower bound of the distance between the hulls of points pa (frame of a) and pb (placed in
 /// a's frame by r, t), m, from the separation along directions x of Frank-Wolfe steps towards
 /// the least point of their Minkowski difference: for every x, min over pa of x.p - max over pb
-/// of x.q bounds |x| times the distance. Stops once the bound reaches `enough`, once the difference has a point nearer than
-/// `useless` (returns -1), or within 2 % of the least point.
-double piece_bound(const std::vector<Vec3>& pa, const std::vector<Vec3>& pb, const Eigen::Matrix3d& r,
-                   const Vec3& t, const Vec3& towards, double enough, double useless) {
+/// of x.q bounds |x| times the distance. Stops once the bound reaches `enough`, once the
+/// difference has a point nearer than `useless` (returns -1), or within 2 % of the least point.
+double piece_bound(const std::vector<Vec3>& pa, const std::vector<Vec3>& pb,
+                   const Eigen::Matrix3d& r, const Vec3& t, const Vec3& towards, double enough,
+                   double useless) {
   // The point of the difference pa - (r pb + t) that is least along x.
   auto least = [&](const Vec3& x) {
     const Vec3* best_a = &pa[0];
@@ -302,7 +303,8 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
     if (open_a) {
       const Pieces::Node& l = pa.nodes[static_cast<std::size_t>(na.left)];
       const Pieces::Node& rr = pa.nodes[static_cast<std::size_t>(na.right)];
-      const bool left_nearer = (l.centre - cb).norm() - l.radius <= (rr.centre - cb).norm() - rr.radius;
+      const bool left_nearer =
+          (l.centre - cb).norm() - l.radius <= (rr.centre - cb).norm() - rr.radius;
       stack.push_back({left_nearer ? na.right : na.left, p.j});
       stack.push_back({left_nearer ? na.left : na.right, p.j});
     } else {

@@ -448,8 +448,8 @@ TEST(GeneralRegionTest, PathHeightsAreExactForLinesAndBoundCurves) {
 
 TEST(GeneralRegionTest, PartsThatCanTouchFollowTheHeightsTheFramesReach) {
   const shapes::Body frame = shapes::Body::from_spec(mesh_spec("rbkairos_frames.stl"));
-  const shapes::Body bot =
-      shapes::Body::from_spec(mesh_spec("turtlebot3_burger_base.stl", Vec3::Zero(), Vec3::Zero(), 0.001));
+  const shapes::Body bot = shapes::Body::from_spec(
+      mesh_spec("turtlebot3_burger_base.stl", Vec3::Zero(), Vec3::Zero(), 0.001));
   // Both on the floor: the frame loses its deck (above the robot's 0.1415 m), the robot keeps
   // everything (the frame's legs reach higher than the robot).
   const auto floor = parts_that_can_touch(frame, {0, 0}, bot, {0, 0});
@@ -476,7 +476,8 @@ TEST(GeneralRegionTest, BodiesThatNeverReachEachOthersHeightsHaveAnEmptyRegion) 
   const shapes::Body box = shapes::Body::from_spec(box_spec(Vec3(0.3, 0.3, 0.2)));
   const double top = frame.local_bounds().max.z();
   auto region_at = [&](double z, RegionStats& stats) {
-    const paths::PathPtr high_path = std::make_shared<paths::LinePath>(Vec3(-1, 0, 0), Vec3(1, 0, 0));
+    const paths::PathPtr high_path =
+        std::make_shared<paths::LinePath>(Vec3(-1, 0, 0), Vec3(1, 0, 0));
     const paths::Trajectory high(high_path, std::make_shared<VelocityProfile>(2.0, 0.5, 1.0));
     const paths::LinePath low_path(Vec3(0, -2, z), Vec3(0, 2, z));
     const PathBody low{&low_path, paths::Heading{}, &box};
