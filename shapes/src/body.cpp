@@ -450,6 +450,7 @@ std::optional<Body> Body::in_z_band(double lo, double hi) const {
   const std::lock_guard<std::mutex> lock(whole.band_mutex);
   for (const Impl::Band& b : whole.bands) {
     if (b.lo == lo && b.hi == hi) {
+      if (b.whole) return *this;
       if (!b.part) return std::nullopt;
       return Body(b.part);
     }
@@ -475,10 +476,9 @@ std::optional<Body> Body::in_z_band(double lo, double hi) const {
     }
     part->mesh.triangles.push_back(kept);
   }
+  const bool all = part->mesh.triangles.size() == mesh.triangles.size();
   std::shared_ptr<const Impl> made;
-  if (part->mesh.triangles.size() == mesh.triangles.size()) {
-    made = impl_;
-  } else if (!part->mesh.triangles.empty()) {
+  if (!all && !part->mesh.triangles.empty()) {
     part->geometry_in_body = whole.geometry_in_body;
     measure_mesh(*part);
     build_surface_model(*part);
@@ -487,7 +487,8 @@ std::optional<Body> Body::in_z_band(double lo, double hi) const {
   }
   constexpr std::size_t kKeptBands = 8;
   if (whole.bands.size() == kKeptBands) whole.bands.erase(whole.bands.begin());
-  whole.bands.push_back(Impl::Band{lo, hi, made});
+  whole.bands.push_back(Impl::Band{lo, hi, made, all});
+  if (all) return *this;
   if (!made) return std::nullopt;
   return Body(made);
 }

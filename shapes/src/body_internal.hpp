@@ -50,11 +50,13 @@ class Body::Impl {
   };
   std::shared_ptr<const Pieces> pieces;
 
-  /// Surface meshes: the parts in_z_band() made, by band (null: no triangle meets it), the
-  /// newest last; a few are kept, so that the many regions of one pair build them once.
+  /// Surface meshes: the parts in_z_band() made, by band (null: no triangle meets it, unless
+  /// whole: all do, and the part is the body itself, not held here so as not to hold itself),
+  /// the newest last; a few are kept, so that the many regions of one pair build them once.
   struct Band {
     double lo, hi;
     std::shared_ptr<const Impl> part;
+    bool whole = false;
   };
   mutable std::mutex band_mutex;
   mutable std::vector<Band> bands;
