@@ -29,6 +29,12 @@ HeightRange path_heights(const paths::Path& path) {
   return HeightRange{lo, hi};
 }
 
+std::optional<HeightRange> placement_heights(const shapes::Placement& placement) {
+  if (!(std::abs(placement.linear()(2, 2) - 1.0) < 1e-12)) return std::nullopt;
+  const double z = placement.translation().z();
+  return HeightRange{z, z};
+}
+
 std::optional<std::pair<shapes::Body, shapes::Body>> parts_that_can_touch(
     const shapes::Body& a, HeightRange a_heights, const shapes::Body& b, HeightRange b_heights) {
   // The band of a's frame that b can reach, widened to whole millimetres.
@@ -434,11 +440,9 @@ IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& pl
                            RegionStats* stats) {
   check_low(low);
   // A placement that only turns about z keeps the body at one height (see build_general_region).
-  std::optional<std::pair<shapes::Body, shapes::Body>> parts =
-      std::pair{body, *low.body};
-  if (std::abs(placement.linear()(2, 2) - 1.0) < 1e-12) {
-    const double z = placement.translation().z();
-    parts = parts_that_can_touch(body, HeightRange{z, z}, *low.body, path_heights(*low.path));
+  std::optional<std::pair<shapes::Body, shapes::Body>> parts = std::pair{body, *low.body};
+  if (const std::optional<HeightRange> z = placement_heights(placement)) {
+    parts = parts_that_can_touch(body, *z, *low.body, path_heights(*low.path));
     if (!parts) {
       if (stats) stats->samples += 1;
       return {};

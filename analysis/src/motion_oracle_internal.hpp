@@ -60,9 +60,8 @@ class MotionOracle {
     }
     if (around.obstacles != nullptr) {
       for (const Obstacle& o : *around.obstacles) {
-        if (std::abs(o.placement.linear()(2, 2) - 1.0) < 1e-12) {
-          const double z = o.placement.translation().z();
-          auto [ob, lb] = parts(o.body, HeightRange{z, z});
+        if (const std::optional<HeightRange> z = placement_heights(o.placement)) {
+          auto [ob, lb] = parts(o.body, *z);
           fixed_.emplace_back(std::move(ob), std::move(lb));
         } else {
           touches_.push_back(true);

@@ -198,10 +198,12 @@ std::shared_ptr<const Body::Impl::Pieces> make_pieces(const TriangleMesh& mesh) 
       groups[static_cast<std::size_t>(g)].push_back(static_cast<int>(i));
     }
   }
-  auto centroid = [&](int i) {
-    const auto& t = mesh.triangles[static_cast<std::size_t>(i)];
-    return Vec3((mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0);
-  };
+  std::vector<Vec3> centroids;
+  centroids.reserve(mesh.triangles.size());
+  for (const auto& t : mesh.triangles) {
+    centroids.emplace_back((mesh.vertices[t[0]] + mesh.vertices[t[1]] + mesh.vertices[t[2]]) / 3.0);
+  }
+  auto centroid = [&](int i) -> const Vec3& { return centroids[static_cast<std::size_t>(i)]; };
   auto out = std::make_shared<Pieces>();
   std::vector<Vec3> centres;
   std::vector<double> radii;

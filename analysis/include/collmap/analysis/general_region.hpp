@@ -67,6 +67,10 @@ struct HeightRange {
 /// The heights a path reaches: paths::Path::height_bounds().
 HeightRange path_heights(const paths::Path& path);
 
+/// The height of a body frame at a fixed placement, m, when the placement only turns it about z
+/// (its points then keep their heights); nullopt for any other rotation.
+std::optional<HeightRange> placement_heights(const shapes::Placement& placement);
+
 /// The parts of two bodies that can touch while their frames keep to these heights and turn only
 /// about z (as every collmap placement does): Body::in_z_band of each with the band the other
 /// can reach, widened to whole millimetres (so that nearby ranges share parts). Overlap answers
