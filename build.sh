@@ -37,6 +37,8 @@ werror=OFF
 # ccache: the same objects from any clone folder (debug info of the sanitizer and fuzz builds
 # then names the folder that compiled first).
 export CCACHE_NOHASHDIR=true
+# ... and from any sibling folder: paths below the parent folder are hashed relative to it.
+export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$PWD")}"
 
 build() {
   install_missing "${PACKAGES[@]}"

@@ -104,8 +104,13 @@ class SampleSolver {
         s += (v[i] - v[i - 1]).norm();
         breaks_.push_back(s);
       }
+      for (std::size_t i = 1; i < v.size(); ++i) {
+        const Vec3 d = v[i] - v[i - 1];
+        piece_yaws_.push_back(std::atan2(d.y(), d.x()));
+      }
     }
     breaks_.push_back(length_);
+    if (piece_yaws_.size() + 1 != breaks_.size()) piece_yaws_.clear();
   }
 
   IntervalSet solve(const shapes::Placement& high, double t) {
@@ -217,12 +222,27 @@ class SampleSolver {
     return (proven(w.d) - aging_ * std::abs(t_ - w.t)) / kappa_;
   }
 
-  // The piece [breaks_[i], breaks_[i+1]] holding s.
-  std::pair<double, double> piece(double s) const {
+  // The index i of the piece [breaks_[i], breaks_[i+1]] holding s (a corner starts its piece).
+  std::size_t piece_index(double s) const {
     auto it = std::upper_bound(breaks_.begin(), breaks_.end(), s);
     if (it == breaks_.begin()) ++it;
     if (it == breaks_.end()) --it;
-    return {*(it - 1), *it};
+    return static_cast<std::size_t>(it - breaks_.begin()) - 1;
+  }
+
+  // The piece [breaks_[i], breaks_[i+1]] holding s.
+  std::pair<double, double> piece(double s) const {
+    const std::size_t i = piece_index(s);
+    return {breaks_[i], breaks_[i + 1]};
+  }
+
+  // The low body at s. Under tangent heading on a piecewise-linear path it takes the heading of
+  // the piece that holds s, the piece whose stretch a proof made at s covers. The path's own
+  // lookup goes through lambda = s / length and back, and rounding can put a corner on the
+  // segment before it: a proof made there with the old heading would cover the new piece.
+  shapes::Placement low_placement(double s) const {
+    if (piece_yaws_.empty()) return placement_at(*low_.path, low_.heading, s);
+    return shapes::placement(low_.path->point(low_.path->lambda_at(s)), piece_yaws_[piece_index(s)]);
   }
 
   // The stretch a proof covers at this sample, [x - r, x + r) clipped to its piece: a proof
@@ -263,7 +283,7 @@ class SampleSolver {
   // may or may not touch: boolean queries decide there).
   // Bisections ask without pieces: within a step of an overlap no proof reaches a step.
   double clearance(double s, bool pieces = true) {
-    const shapes::Placement low = placement_at(*low_.path, low_.heading, s);
+    const shapes::Placement low = low_placement(s);
     double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
     if (!(d > 0.0) && pieces && pieces_) {
       // The hulls touch: the distance between the meshes' pieces, when it proves at least one
@@ -281,7 +301,7 @@ class SampleSolver {
   }
 
   bool overlaps(double s) {
-    return query_.overlaps(high_, placement_at(*low_.path, low_.heading, s));
+    return query_.overlaps(high_, low_placement(s));
   }
 
   // March from `from` (free, or overlapping when the hulls touch; free_before as in solve())
@@ -368,6 +388,7 @@ class SampleSolver {
   bool pieces_;
   bool high_turns_on_spot_;
   std::vector<double> breaks_;
+  std::vector<double> piece_yaws_;  // tangent heading on a piecewise-linear path: per piece, rad
   std::vector<Witness> witnesses_;
   std::map<double, double> cover_;  // stretches proven free at this sample: start -> end
   shapes::Placement high_ = shapes::Placement::Identity();

@@ -66,6 +66,8 @@ void set_round(Body::Impl& impl, double radius, double height) {
   impl.radius_about_z = radius;
   impl.footprint_hull = round_outline(radius);
   impl.geometry_in_body = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5 * height));
+  impl.support.radius = radius;
+  impl.support.height = height;
 }
 
 /// An FCL convex polytope with triangle or polygon faces (counter-clockwise from outside).
@@ -139,6 +141,7 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   faces.push_back(bottom);
   faces.push_back(top);
   impl.geometry = make_convex(vertices, faces);
+  impl.support.points = vertices;
 
   impl.bounds = Bounds{Vec3(outline[0].x(), outline[0].y(), 0.0),
                        Vec3(outline[0].x(), outline[0].y(), height)};
@@ -330,6 +333,7 @@ void build_surface_model(Body::Impl& impl) {
     for (const auto& t : hull.triangles) faces.push_back({t[0], t[1], t[2]});
     impl.bound_geometry = make_convex(hull.vertices, faces);
   }
+  impl.support.points = hull.triangles.empty() ? vertices : hull.vertices;
   impl.pieces = make_pieces(impl.mesh);
 }
 
@@ -350,6 +354,7 @@ void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
     faces.reserve(impl.hull.triangles.size());
     for (const auto& t : impl.hull.triangles) faces.push_back({t[0], t[1], t[2]});
     impl.geometry = make_convex(impl.hull.vertices, faces);
+    impl.support.points = impl.hull.vertices;
     return;
   }
   build_surface_model(impl);
@@ -374,6 +379,7 @@ Body Body::from_spec(const ShapeSpec& spec) {
       const double h = positive_length(spec, "height", spec.height);
       impl->geometry = std::make_shared<fcl::Cylinderd>(r, h);
       set_round(*impl, r, h);
+      impl->support.kind = Impl::Support::Kind::Cylinder;
       break;
     }
     case ShapeSpec::Type::Capsule: {
@@ -390,6 +396,7 @@ Body Body::from_spec(const ShapeSpec& spec) {
         impl->geometry = std::make_shared<fcl::Capsuled>(r, h - 2.0 * r);
       }
       set_round(*impl, r, h);
+      impl->support.kind = Impl::Support::Kind::Capsule;
       break;
     }
     case ShapeSpec::Type::Sphere: {
@@ -398,6 +405,8 @@ Body Body::from_spec(const ShapeSpec& spec) {
       impl->bounds = Bounds{Vec3::Constant(-r), Vec3::Constant(r)};
       impl->radius_about_z = r;
       impl->footprint_hull = round_outline(r);
+      impl->support.kind = Impl::Support::Kind::Sphere;
+      impl->support.radius = r;
       break;
     }
     case ShapeSpec::Type::Box: {
@@ -412,6 +421,9 @@ Body Body::from_spec(const ShapeSpec& spec) {
       impl->footprint_hull = {Vec2(-half.x(), -half.y()), Vec2(half.x(), -half.y()),
                               Vec2(half.x(), half.y()), Vec2(-half.x(), half.y())};
       impl->geometry_in_body = Eigen::Isometry3d(Eigen::Translation3d(0.0, 0.0, 0.5 * size.z()));
+      impl->support.kind = Impl::Support::Kind::Box;
+      impl->support.half = half;
+      impl->support.height = size.z();
       break;
     }
     case ShapeSpec::Type::Polygon:
@@ -424,6 +436,38 @@ Body Body::from_spec(const ShapeSpec& spec) {
   if (impl->geometry == nullptr) throw_invalid(spec.where, "unknown shape type");
   impl->geometry->computeLocalAABB();
   return Body(std::move(impl));
+}
+
+Vec3 Body::Impl::Support::farthest(const Vec3& dir) const {
+  const double xy = dir.head<2>().norm();
+  switch (kind) {
+    case Kind::Cylinder: {
+      const Vec2 rim = xy > 0.0 ? Vec2(radius / xy * dir.head<2>()) : Vec2::Zero();
+      return Vec3(rim.x(), rim.y(), dir.z() > 0.0 ? height : 0.0);
+    }
+    case Kind::Sphere:
+    case Kind::Capsule: {
+      const double n = dir.norm();
+      const Vec3 ball = n > 0.0 ? Vec3(radius / n * dir) : Vec3::Zero();
+      if (kind == Kind::Sphere) return ball;
+      return ball + Vec3(0.0, 0.0, dir.z() > 0.0 ? height - radius : radius);
+    }
+    case Kind::Box:
+      return Vec3(dir.x() >= 0.0 ? half.x() : -half.x(), dir.y() >= 0.0 ? half.y() : -half.y(),
+                  dir.z() > 0.0 ? height : 0.0);
+    case Kind::Points:
+      break;
+  }
+  const Vec3* best = &points.front();
+  double most = dir.dot(*best);
+  for (const Vec3& p : points) {
+    const double d = dir.dot(p);
+    if (d > most) {
+      most = d;
+      best = &p;
+    }
+  }
+  return *best;
 }
 
 ShapeSpec::Type Body::type() const { return impl_->type; }

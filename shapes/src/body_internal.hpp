@@ -50,6 +50,21 @@ class Body::Impl {
   };
   std::shared_ptr<const Pieces> pieces;
 
+  /// The convex set whose distances ProximityQuery checks FCL's against: the collision model of
+  /// a convex body (disc, cylinder, sphere, capsule, box, polygon, convex-hull mesh) or the
+  /// convex hull of a surface mesh, in the body frame, as its support mapping.
+  struct Support {
+    enum class Kind { Cylinder, Sphere, Capsule, Box, Points };
+    Kind kind = Kind::Points;
+    double radius = 0.0;          //!< cylinder, sphere, capsule, m
+    double height = 0.0;          //!< cylinder, capsule (z from 0), box (size z), m
+    Vec2 half = Vec2::Zero();     //!< box: half the size in x and y, m
+    std::vector<Vec3> points;     //!< points: the vertices whose hull the set is, m
+    /// The point of the set farthest along dir (body frame), m.
+    Vec3 farthest(const Vec3& dir) const;
+  };
+  Support support;
+
   /// Surface meshes: the parts in_z_band() made, by band (null: no triangle meets it, unless
   /// whole: all do, and the part is the body itself, not held here so as not to hold itself),
   /// the newest last; a few are kept, so that the many regions of one pair build them once.

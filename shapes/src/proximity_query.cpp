@@ -10,7 +10,9 @@
 #include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <fcl/narrowphase/distance.h>
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 #include <limits>
 #include <mutex>
@@ -27,6 +29,10 @@ constexpr double kGjkTolerance = 1e-12;
 
 /// Below this distance, m, GJK may have missed a shallow overlap: the boolean query decides.
 constexpr double kShallowOverlap = 1e-5;
+
+/// A distance that no proof backs, of bodies that an overlap test says are apart: > 0, and
+/// smaller than any step a caller could take on it.
+constexpr double kApartUnproven = std::numeric_limits<double>::min();
 
 /// FCL's CollisionObject constructor recomputes the local AABB of the (shared) geometry, a write;
 /// making objects one at a time keeps bodies safe to share between threads.
@@ -53,7 +59,8 @@ struct ProximityQuery::State {
     // which is the common case here; the independent GJK is right there and as fast. Overlap
     // tests keep libccd (exact for separated and overlapping pairs, and faster).
     distance_request.enable_signed_distance = false;
-    distance_request.enable_nearest_points = false;
+    // The nearest points give the direction along which each distance is checked.
+    distance_request.enable_nearest_points = true;
     distance_request.gjk_solver_type = fcl::GST_INDEP;
     distance_request.distance_tolerance = kGjkTolerance;
     collision_request.num_max_contacts = 1;
@@ -73,6 +80,61 @@ struct ProximityQuery::State {
     overlap_before_distance = (is_mesh(ga) && is_sphere(gb)) || (is_sphere(ga) && is_mesh(gb));
     mesh_a = dynamic_cast<const Mesh*>(&ga);
     mesh_b = dynamic_cast<const Mesh*>(&gb);
+    const auto convex = [](const Body& body) {
+      return body.type() != ShapeSpec::Type::Mesh || body.impl().convex_hull_model;
+    };
+    convex_pair = convex(body_a) && convex(body_b);
+  }
+
+  // The point of body's convex set (Body::Impl::Support) farthest along dir, world frame.
+  static Vec3 farthest(const Body& body, const Placement& placement, const Vec3& dir) {
+    return placement * body.impl().support.farthest(placement.linear().transpose() * dir);
+  }
+
+  // A lower bound of the distance between the convex sets of the bodies at these placements,
+  // m (<= 0 when none was found): the least extent of their Minkowski difference b - a along x,
+  // which bounds the distance for every direction x. FCL's GJK answers (distance d, nearest
+  // points) are usually right and the first direction then confirms d; FCL 0.7 sometimes ends
+  // far off (boxes that overlap by centimetres reported 0.1 m apart), and then Frank-Wolfe steps
+  // improve the direction, each bound valid whatever the iteration does.
+  double separation(const Placement& a, const Placement& b, double d) {
+    const Vec3 x = distance_result.nearest_points[1] - distance_result.nearest_points[0];
+    const double first = separation_from(a, b, d, x);
+    if (first >= d * (1.0 - 1e-12)) return first;
+    // Unconfirmed: GJK again with the bodies swapped starts from another direction.
+    const CollisionObjectPtr& ga = bound_a ? bound_a : object_a;
+    const CollisionObjectPtr& gb = bound_b ? bound_b : object_b;
+    fcl::DistanceResultd swapped;
+    fcl::distance(gb.get(), ga.get(), distance_request, swapped);
+    const double ds = swapped.min_distance;
+    if (!(ds > 0.0)) return first;
+    return std::max(first, separation_from(a, b, std::min(d, ds),
+                                           swapped.nearest_points[0] - swapped.nearest_points[1]));
+  }
+
+  double separation_from(const Placement& a, const Placement& b, double d, Vec3 x) const {
+    const auto least = [&](const Vec3& dir) {
+      return Vec3(farthest(body_b, b, -dir) - farthest(body_a, a, dir));
+    };
+    if (!(x.squaredNorm() > 0.0) || !x.allFinite()) x = b.translation() - a.translation();
+    if (!(x.squaredNorm() > 0.0)) x = Vec3::UnitX();
+    double bound = -std::numeric_limits<double>::infinity();
+    constexpr int kSteps = 256;
+    for (int k = 0; k < kSteps; ++k) {
+      const double n = x.norm();
+      if (!(n > 0.0)) break;
+      const Vec3 p = least(x);
+      bound = std::max(bound, x.dot(p) / n);
+      // Confirmed to rounding, or within 1e-9 relative of the least point's norm (the distance
+      // lies between the two).
+      if (bound >= d * (1.0 - 1e-12) || n - bound <= 1e-9 * n) break;
+      const Vec3 step = p - x;
+      const double ss = step.squaredNorm();
+      const double g = ss > 0.0 ? -x.dot(step) / ss : 0.0;
+      if (!(g > 0.0)) break;
+      x += std::min(1.0, g) * step;
+    }
+    return bound;
   }
 
   bool collide() {
@@ -109,6 +171,7 @@ struct ProximityQuery::State {
     object_b->computeAABB();
   }
 
+  using CollisionObjectPtr = std::unique_ptr<fcl::CollisionObjectd>;
   Body body_a;
   Body body_b;
   std::unique_ptr<fcl::CollisionObjectd> object_a;
@@ -122,6 +185,8 @@ struct ProximityQuery::State {
   fcl::CollisionRequestd collision_request;
   fcl::CollisionResultd collision_result;
   bool overlap_before_distance = false;
+  // Both collision models are convex: their FCL distances are checked by separation().
+  bool convex_pair = false;
   // Mesh-mesh pairs: both triangle models, and the pair of triangles (indices into each) that
   // overlapped last; a pair that still intersects proves an overlap without a traversal (in a
   // ray scan or a march through a collision interval, the same triangles keep crossing).
@@ -154,9 +219,15 @@ double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   // counts as apart.
   const double d = s.distance_result.min_distance;
   if (!(d > 0.0)) return 0.0;
-  // GJK can miss a shallow overlap and report a tiny positive distance.
-  if (d < kShallowOverlap && s.collide()) return 0.0;
-  return d;
+  // Between convex bodies, what a separating direction proves (FCL's GJK may be far off).
+  const double proof = s.convex_pair ? std::min(d, s.separation(a, b, d)) : d;
+  // GJK can miss a shallow overlap and report a tiny positive distance; an unconfirmed one may
+  // be an overlap too.
+  if (proof < kShallowOverlap) {
+    if (s.collide()) return 0.0;
+    return std::max(proof, kApartUnproven);
+  }
+  return proof;
 }
 
 bool ProximityQuery::has_hulls() const { return static_cast<bool>(state_->bound_a); }
@@ -173,26 +244,17 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
   s.distance_result.clear();
   fcl::distance(s.bound_a.get(), s.bound_b.get(), s.distance_request, s.distance_result);
   const double d = s.distance_result.min_distance;
-  return d > kShallowOverlap ? d : 0.0;
+  if (!(d > kShallowOverlap)) return 0.0;
+  // Hulls are convex: keep what a separating direction proves (FCL's GJK may be far off).
+  const double proof = std::min(d, s.separation(a, b, d));
+  return proof > kShallowOverlap ? proof : 0.0;
 }
 
 constexpr double ProximityQuery::kExactBelow;
 
 double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
   if (!state_->bound_a) return clearance(a, b);
-  double d = hull_clearance(a, b);
-  if (d > 0.0) {
-    // FCL 0.7's GJK sometimes ends far from the true distance between two convex bodies (found
-    // by the independent check: a box against a box mesh's hull, 0.118 m for 0.004 m). A bound
-    // must never be too large, so ask again with the objects swapped (GJK then starts from
-    // another direction) and keep the smaller answer.
-    State& s = *state_;
-    ++distance_queries_;
-    s.distance_result.clear();
-    fcl::distance(s.bound_b.get(), s.bound_a.get(), s.distance_request, s.distance_result);
-    const double swapped = s.distance_result.min_distance;
-    d = std::min(d, swapped > kShallowOverlap ? swapped : 0.0);
-  }
+  const double d = hull_clearance(a, b);  // proven by a separating direction
   if (d > 0.0) return d;
   // The hulls touch: the pieces' bound when it is large enough that the exact distance would
   // change nothing a certificate decides, else the exact distance.

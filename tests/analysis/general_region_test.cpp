@@ -16,6 +16,7 @@
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "support/disc_scenarios.hpp"
+#include "support/prism_distance.hpp"
 
 #include <gtest/gtest.h>
 
@@ -652,6 +653,114 @@ TEST(GeneralRegionTest, ProofsDoNotCrossATangentCorner) {
   }
   EXPECT_GT(checked, 1000u);
   EXPECT_GT(inside, 10u);  // the pair's region is not empty
+}
+
+// Regressions (found by an adversarial separating-axis check): long thin boxes under tangent
+// heading whose regions missed decimetres of collision. On the polyline, a proof of freedom was
+// made at a corner with the heading of the segment before it (s -> lambda -> s rounding put the
+// corner there) and then covered the segment after it; on the straight lines, FCL's GJK called
+// overlapping boxes 6 cm apart and the builder took that as a proof. Every sample's intervals are
+// compared with the prisms' exact distance (separating axes) every millimetre.
+namespace {
+
+struct BruteForceMisses {
+  long checked = 0, colliding = 0, missed = 0;
+  double longest_miss = 0.0;  // m, the longest run of missed samples
+  std::string first;
+};
+
+// Outline (counter-clockwise; empty for a circle) and radius of a disc or box body.
+std::pair<std::vector<Vec2>, double> outline_of(const ShapeSpec& shape) {
+  if (shape.type == ShapeSpec::Type::Disc) return {{}, shape.radius};
+  const Vec2 h = 0.5 * shape.size.head<2>();
+  return {{{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}}, 0.0};
+}
+
+double height_of(const ShapeSpec& shape) {
+  return shape.type == ShapeSpec::Type::Box ? shape.size.z() : shape.height;
+}
+
+BruteForceMisses region_misses(const std::string& yaml) {
+  const Scenario sc = parse_scenario(yaml, "regression.yaml");
+  const std::vector<Robot> robots = make_robots(sc);
+  const TimeGrid grid = scenario_grid(sc, robots);
+  const PathBody low{robots[1].path.get(), robots[1].heading, &robots[1].body};
+  const CollisionRegion region =
+      build_general_region(robots[0].trajectory(), robots[0].body, low, grid);
+  const auto [high_outline, high_radius] = outline_of(sc.robots[0].shape);
+  const auto [low_outline, low_radius] = outline_of(sc.robots[1].shape);
+  const paths::Trajectory high = robots[0].trajectory();
+  BruteForceMisses out;
+  const double length = robots[1].path->length();
+  for (std::size_t k = 0; k < grid.size(); ++k) {
+    const paths::Pose ph = high.pose(grid.time(k));
+    const test_support::Prism a = test_support::place_prism(
+        high_outline, high_radius, 0.0, height_of(sc.robots[0].shape), ph.position, ph.yaw);
+    double run = 0.0;
+    for (double sl = 0.0; sl <= length; sl += 1e-3) {
+      const shapes::Placement pl = placement_at(*robots[1].path, robots[1].heading, sl);
+      const double yaw = std::atan2(pl.linear()(1, 0), pl.linear()(0, 0));
+      const test_support::Prism b = test_support::place_prism(
+          low_outline, low_radius, 0.0, height_of(sc.robots[1].shape), pl.translation(), yaw);
+      ++out.checked;
+      const bool hit = test_support::prism_distance(a, b) == 0.0;
+      const bool in_region = region.at(k).contains(sl);
+      out.colliding += hit ? 1 : 0;
+      if (hit && !in_region) {
+        ++out.missed;
+        run += 1e-3;
+        out.longest_miss = std::max(out.longest_miss, run);
+        if (out.first.empty()) {
+          out.first = "t = " + std::to_string(grid.time(k)) + " s, s = " + std::to_string(sl) +
+                      " m, region" + describe(region.at(k));
+        }
+      } else {
+        run = 0.0;
+      }
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+TEST(GeneralRegionTest, ThinBoxOnAPolylineCornerIsNotMissed) {
+  const BruteForceMisses m = region_misses(R"(collmap: 1
+servo_period: 0.2
+robots:
+  - name: r1
+    shape: {type: disc, radius: 0.2664}
+    path: {type: polyline, points: [[-1.516, -1.378], [-0.3098, -0.8367], [-0.6877, -0.4154], [-0.373, -0.4347], [-0.0822, -0.6961], [0.0884, -0.1933], [0.047, -0.1262], [0.263, -0.048], [0.4648, 0.0425], [0.3854, 0.5246], [0.9282, 0.5798], [0.6479, 1.2841], [1.4076, 1.4311]]}
+    profile: {type: trapezoidal, vmax: 1.199, accel: 2.341}
+    heading: {mode: fixed, yaw_deg: 16.08}
+  - name: r2
+    shape: {type: box, size: [1.6573, 0.0501, 1.0]}
+    path: {type: polyline, points: [[2.1894, -0.7714], [0.5794, -0.5056], [0.6471, -0.3311], [0.314, 0.6537], [0.3002, 0.7814], [0.2037, 0.6576], [-0.8757, 0.7554], [-1.6383, 1.365]]}
+    profile: {type: trapezoidal, vmax: 1.069, accel: 2.973, start_delay: 2.15}
+    heading: {mode: tangent}
+)");
+  EXPECT_GT(m.colliding, 5000);
+  // A miss can only be within the tolerance (1e-6 m) of an interval end: never a whole 1 mm step.
+  EXPECT_EQ(m.missed, 0) << m.first << "; longest " << m.longest_miss << " m";
+}
+
+TEST(GeneralRegionTest, BoxesThatGjkCallsApartOnStraightLinesAreNotMissed) {
+  const BruteForceMisses m = region_misses(R"(collmap: 1
+servo_period: 0.02
+robots:
+  - name: r1
+    shape: {type: box, size: [0.8909, 0.2504, 1.0]}
+    path: {type: line, points: [[2.7207, -1.2643], [-2.2228, 0.8448]]}
+    profile: {type: trapezoidal, vmax: 0.829, accel: 0.32}
+    heading: {mode: tangent}
+  - name: r2
+    shape: {type: box, size: [0.3253, 0.4414, 1.0]}
+    path: {type: line, points: [[-0.8716, 1.3799], [1.1342, -1.506]]}
+    profile: {type: trapezoidal, vmax: 0.691, accel: 1.593, start_delay: 2.039}
+    heading: {mode: tangent}
+)");
+  EXPECT_GT(m.colliding, 50000);
+  EXPECT_EQ(m.missed, 0) << m.first << "; longest " << m.longest_miss << " m";
 }
 
 }  // namespace collmap::analysis

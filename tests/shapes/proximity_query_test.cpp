@@ -5,6 +5,7 @@
 
 #include "body_internal.hpp"
 #include "shape_files.hpp"
+#include "support/prism_distance.hpp"
 #include "support/temp_folder.hpp"
 
 #include <gtest/gtest.h>
@@ -62,6 +63,114 @@ TEST(ProximityQueryTest, SphereSphereMatchesTheClosedForm) {
   }
   EXPECT_EQ(q.distance_queries(), 501);
   EXPECT_GE(q.collision_queries(), 490);
+}
+
+// Two boxes crossing on straight lines under tangent heading, where the region builder missed
+// decimetres of collision: FCL 0.7's GJK (GST_INDEP) calls some of their overlapping placements
+// up to 0.1 m apart. On a 1 cm grid of both robots' positions every clearance must be at most
+// the separating-axis distance, 0 where they overlap.
+TEST(ProximityQueryTest, BoxesThatGjkCallsApartOverlap) {
+  const Vec3 a0(2.7207, -1.2643, 0.0), a1(-2.2228, 0.8448, 0.0);
+  const Vec3 b0(-0.8716, 1.3799, 0.0), b1(1.1342, -1.506, 0.0);
+  const Vec3 ua = (a1 - a0).normalized(), ub = (b1 - b0).normalized();
+  const double yaw_a = std::atan2(ua.y(), ua.x()), yaw_b = std::atan2(ub.y(), ub.x());
+  const Vec2 ha(0.44545, 0.1252), hb(0.16265, 0.2207);
+  ProximityQuery q(box(Vec3(2.0 * ha.x(), 2.0 * ha.y(), 1.0)),
+                   box(Vec3(2.0 * hb.x(), 2.0 * hb.y(), 1.0)));
+  auto outline = [](const Vec2& h) {
+    return std::vector<Vec2>{{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}};
+  };
+  long overlapping = 0;
+  for (int i = 0; i <= 550; ++i) {
+    for (int j = 0; j <= 350; ++j) {
+      const Vec3 pa = a0 + 0.01 * i * ua, pb = b0 + 0.01 * j * ub;
+      const double truth = test_support::prism_distance(
+          test_support::place_prism(outline(ha), 0.0, 0.0, 1.0, pa, yaw_a),
+          test_support::place_prism(outline(hb), 0.0, 0.0, 1.0, pb, yaw_b));
+      const double d = q.clearance(placement(pa, yaw_a), placement(pb, yaw_b));
+      ASSERT_LE(d, truth + 1e-9) << "s_a = " << 0.01 * i << ", s_b = " << 0.01 * j;
+      overlapping += truth == 0.0 ? 1 : 0;
+    }
+  }
+  EXPECT_GT(overlapping, 1000);
+}
+
+// Every distance of convex bodies is a proof: never above the exact distance of the prisms (the
+// separating-axis oracle of tests/support/prism_distance.hpp), and equal to it but where FCL's
+// GJK ends off and the proof is a weaker bound. Random boxes as long and thin as 1:50,
+// convex polygons and cylinders, at random positions, yaws and heights, from contact to 1 m.
+TEST(ProximityQueryTest, ConvexDistancesNeverExceedTheSeparatingAxisDistance) {
+  std::mt19937 rng(20261218);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  struct Shape {
+    Body body;
+    std::vector<Vec2> outline;  // empty: a circle
+    double radius, height;
+  };
+  auto make = [&](int kind) {
+    const double height = 0.2 + u(rng);
+    if (kind == 0) {
+      const double length = 0.5 + 2.0 * u(rng);
+      const double width = length / (2.0 + 48.0 * u(rng));
+      const Vec2 h(0.5 * length, 0.5 * width);
+      return Shape{box(Vec3(length, width, height)),
+                   {{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}},
+                   0.0,
+                   height};
+    }
+    if (kind == 1) {
+      // A thin convex polygon: points on a squashed ellipse, counter-clockwise.
+      const int n = 3 + static_cast<int>(6.0 * u(rng));
+      const double rx = 0.3 + u(rng), ry = rx / (2.0 + 20.0 * u(rng));
+      const double phase = 2.0 * kPi * u(rng);
+      std::vector<Vec2> pts;
+      for (int i = 0; i < n; ++i) {
+        const double t = phase + 2.0 * kPi * i / n;
+        pts.emplace_back(rx * std::cos(t), ry * std::sin(t));
+      }
+      ShapeSpec s = spec(ShapeSpec::Type::Polygon);
+      s.points = pts;
+      s.height = height;
+      return Shape{Body::from_spec(s), pts, 0.0, height};
+    }
+    const double r = 0.05 + 0.4 * u(rng);
+    return Shape{round(ShapeSpec::Type::Cylinder, r, height), {}, r, height};
+  };
+  int checked = 0, exact = 0, overlaps = 0;
+  for (int i = 0; i < 20000; ++i) {
+    const Shape a = make(i % 3);
+    const Shape b = make((i / 3) % 3);
+    const Vec3 pa(0.0, 0.0, 0.0);
+    const double ya = 2.0 * kPi * u(rng), yb = 2.0 * kPi * u(rng);
+    const double reach = a.body.radius_about_z() + b.body.radius_about_z();
+    const double angle = 2.0 * kPi * u(rng);
+    const double dist = reach * (0.2 + 0.9 * u(rng));
+    const Vec3 pb(dist * std::cos(angle), dist * std::sin(angle), (u(rng) - 0.5) * 0.4);
+    const test_support::Prism oa =
+        test_support::place_prism(a.outline, a.radius, 0.0, a.height, pa, ya);
+    const test_support::Prism ob =
+        test_support::place_prism(b.outline, b.radius, 0.0, b.height, pb, yb);
+    const double truth = test_support::prism_distance(oa, ob);
+    ProximityQuery q(a.body, b.body);
+    const double d = q.clearance(placement(pa, ya), placement(pb, yb));
+    ASSERT_LE(d, truth + 1e-9) << "case " << i << ": " << d << " for " << truth;
+    // Curved outlines come from GJK to ~1e-11 m, polygons to rounding.
+    if (std::abs(d - truth) <= 1e-7) ++exact;
+    // Apart by more than GJK's shallow-overlap margin: apart, and proven by at least a third.
+    if (truth > 1e-5) {
+      EXPECT_GE(d, truth / 3.0) << "case " << i;
+    }
+    if (truth == 0.0) {
+      ++overlaps;
+      EXPECT_EQ(d, 0.0) << "case " << i;
+    }
+    ++checked;
+  }
+  EXPECT_GT(overlaps, 2000);
+  EXPECT_GT(checked - overlaps, 10000);
+  // Where GJK ends off (a few in 10 000), the proof is a weaker bound; everywhere else it is the
+  // exact distance.
+  EXPECT_GE(exact, checked - 10) << "proofs weaker than the exact distance";
 }
 
 TEST(ProximityQueryTest, SpheresThatTouchOverlap) {

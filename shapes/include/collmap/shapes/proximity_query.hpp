@@ -16,8 +16,12 @@ namespace collmap::shapes {
 /// inside a mesh is not seen by a surface-mesh query, so a mesh body may be given a convex-hull
 /// collision model (see Body); signed distance is not used (it is slow or unreliable in FCL 0.7).
 /// Distances use FCL's own GJK (libccd's is wrong for parallel, aligned faces), within about
-/// 1e-11 m for curved shapes and to rounding for polytopes and meshes; a distance below 1e-5 m
-/// is confirmed by an overlap test. Touching counts as overlap
+/// 1e-11 m for curved shapes and to rounding for polytopes and meshes. FCL 0.7's GJK sometimes
+/// ends far off (long boxes that overlap by centimetres called 0.1 m apart), so every distance
+/// between convex bodies, and between hulls, is checked: it is the separation of the two bodies
+/// along a direction (from GJK's nearest points, improved by Frank-Wolfe steps when they do not
+/// confirm GJK's distance), a lower bound of the true distance that is the distance itself
+/// wherever GJK is right. A distance below 1e-5 m is confirmed by an overlap test. Touching counts as overlap
 /// for spheres, boxes and meshes; for curved pairs (discs, cylinders, capsules) exact touching
 /// may go either way.
 class ProximityQuery {
