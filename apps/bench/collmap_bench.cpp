@@ -1,14 +1,14 @@
 // SPDX-License-Identifier: MIT
 // collmap_bench: the figures the README quotes. Names follow DESIGN.md's Benchmarks section.
-#include <collmap/analysis/collision_area.hpp>
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/general_region.hpp>
-#include <collmap/analysis/region_outline.hpp>
+#include <collmap/analysis/areas/collision_area.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
+#include <collmap/analysis/areas/region_outline.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/plan.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/planning/plan.hpp>
 
 #include "compare_scenarios.hpp"
 #include "warehouse_generator.hpp"

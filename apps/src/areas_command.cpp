@@ -5,8 +5,8 @@
 #include "commands.hpp"
 #include "report_json.hpp"
 
-#include <collmap/analysis/collision_area.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/areas/collision_area.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <collmap/analysis/collision_area.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/areas/collision_area.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <functional>

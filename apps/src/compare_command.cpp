@@ -6,7 +6,7 @@
 #include "compare_scenarios.hpp"
 #include "compare_study.hpp"
 
-#include <collmap/analysis/space_time_planner.hpp>
+#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 

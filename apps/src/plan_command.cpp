@@ -6,7 +6,7 @@
 #include "report_json.hpp"
 #include "warehouse_generator.hpp"
 
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/error.hpp>
 
 #include <CLI/CLI.hpp>

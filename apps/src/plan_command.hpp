@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <collmap/analysis/plan.hpp>
+#include <collmap/analysis/planning/plan.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <functional>

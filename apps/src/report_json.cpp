@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "report_json.hpp"
 
-#include <collmap/analysis/region_outline.hpp>
+#include <collmap/analysis/areas/region_outline.hpp>
 #include <collmap/core/servo_timing.hpp>
 
 #include <nlohmann/json.hpp>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <collmap/analysis/collision_area.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/velocity_study.hpp>
+#include <collmap/analysis/areas/collision_area.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/velocity_study.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <optional>

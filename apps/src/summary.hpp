@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/velocity_study.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/velocity_study.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <string>

@@ -3,9 +3,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <collmap/analysis/certificate.hpp>
-#include <collmap/analysis/multi_robot.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/certificate/certificate.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 #include <limits>
 #include <string>

@@ -1,13 +1,13 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/collision_area.hpp>
+#include <collmap/analysis/areas/collision_area.hpp>
 
 #include <gtest/gtest.h>
 
-#include <collmap/analysis/disc_collision_area.hpp>
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/general_region.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/analysis/avoidance/disc_collision_area.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/map/tlvstc.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/paths/translated_path.hpp>

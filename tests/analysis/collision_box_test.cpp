@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <collmap/analysis/collision_box.hpp>
-#include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/map/collision_box.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <optional>
 #include <random>
 #include <utility>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include <gtest/gtest.h>
 
-#include <collmap/analysis/collision_region.hpp>
+#include <collmap/analysis/map/collision_region.hpp>
 #include <collmap/core/error.hpp>
 #include <string>
 #include <utility>

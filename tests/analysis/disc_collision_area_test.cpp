@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <collmap/analysis/disc_collision_area.hpp>
+#include <collmap/analysis/avoidance/disc_collision_area.hpp>
 #include <collmap/core/error.hpp>
 #include <limits>
 #include <random>

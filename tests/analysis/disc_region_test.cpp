@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <collmap/analysis/disc_region.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/line_path.hpp>

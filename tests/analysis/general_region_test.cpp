@@ -2,11 +2,11 @@
 // The general region builder (analysis/general_region.hpp) against independent oracles: the disc
 // closed form, a hand-written closed form for axis-aligned boxes, dense sampling with direct
 // overlap queries on the shipped meshes, static obstacles, and the continuous-time certificate.
-#include <collmap/analysis/general_region.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
 
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/robot.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/robot.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/bezier_path.hpp>

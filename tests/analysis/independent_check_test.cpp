@@ -10,7 +10,7 @@
 //   - an overlap between samples is a false "free" of an answer collmap calls certified, and
 //     expected (counted) for a sample-exact one;
 //   - a pair collmap says collides with no overlap at any sample is a false "collides".
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/path_factory.hpp>
 #include <collmap/paths/translated_path.hpp>

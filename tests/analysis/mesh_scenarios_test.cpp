@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // The shipped mesh scenarios analysed end to end (data/scenarios), checked by direct overlap
 // queries at every servo sample, and the errors of mesh robots read from scenario files.
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 
-#include <collmap/analysis/general_region.hpp>
-#include <collmap/analysis/robot.hpp>
-#include <collmap/analysis/tlvstc.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
+#include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/map/tlvstc.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/translated_path.hpp>

@@ -3,7 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <limits>
 #include <random>
 #include <string>

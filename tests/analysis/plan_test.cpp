@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/plan.hpp>
+#include <collmap/analysis/planning/plan.hpp>
 
-#include <collmap/analysis/multi_robot.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "../support/disc_scenarios.hpp"

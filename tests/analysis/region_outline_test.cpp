@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
-#include <collmap/analysis/region_outline.hpp>
+#include <collmap/analysis/areas/region_outline.hpp>
 
 #include <gtest/gtest.h>
 
-#include <collmap/analysis/collision_box.hpp>
-#include <collmap/analysis/disc_region.hpp>
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/map/collision_box.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <algorithm>

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/velocity_study.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/velocity_study.hpp>
 #include <collmap/core/error.hpp>
 #include <limits>
 #include <string>

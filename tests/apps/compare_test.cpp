@@ -5,7 +5,7 @@
 #include "cli_run.hpp"
 #include "support/temp_folder.hpp"
 
-#include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <gmock/gmock.h>

@@ -2,8 +2,8 @@
 // A consumer of the installed collmap package: two disc robots whose straight paths cross at the
 // origin at the same time. Analyses the pair and checks what the collision map must tell about it;
 // exits with 0 only when every check holds.
-#include <collmap/analysis/pair_analysis.hpp>
-#include <collmap/analysis/space_time_planner.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 

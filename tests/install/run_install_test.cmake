@@ -59,7 +59,7 @@ endif()
 set(bad_includes "")
 foreach(header IN LISTS installed_headers)
   if(NOT header MATCHES
-     "^${prefix_re}/include/collmap/(core|paths|shapes|analysis)/[a-z0-9_]+\\.hpp$")
+     "^${prefix_re}/include/collmap/(core|paths|shapes|analysis)/([a-z]+/)?[a-z0-9_]+\\.hpp$")
     string(APPEND bad_includes "  ${header}: not a collmap public header\n")
     continue()
   endif()
