@@ -13,12 +13,14 @@ add_library(collmap_analysis
   src/map/collision_box.cpp
   src/map/collision_region.cpp
   src/map/tlvstc.cpp
+  src/pair/chosen_avoidance.cpp
   src/pair/pair_analysis.cpp
   src/pair/robot.cpp
   src/pair/surroundings.cpp
   src/pair/velocity_study.cpp
   src/planning/coordination.cpp
   src/planning/plan.cpp
+  src/planning/space_time_checker.cpp
   src/planning/space_time_planner.cpp
   src/regions/disc_region.cpp
   src/regions/general_region.cpp

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 // collmap_bench: the figures the README quotes. Names follow DESIGN.md's Benchmarks section.
 #include <collmap/analysis/areas/collision_area.hpp>
+#include <collmap/analysis/areas/region_outline.hpp>
 #include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/areas/region_outline.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>

@@ -11,10 +11,11 @@
 #include "summary.hpp"
 #include "view_page.hpp"
 
-#include <collmap/analysis/planning/coordination.hpp>
 #include <collmap/analysis/library_versions.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/velocity_study.hpp>
+#include <collmap/analysis/planning/coordination.hpp>
+#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/shapes/library_versions.hpp>

@@ -3,12 +3,12 @@
 
 #include "svg_writer.hpp"
 
-#include <collmap/analysis/pair/surroundings.hpp>
-#include <collmap/analysis/pair/pair_analysis.hpp>
-#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/analysis/avoidance/speed_reduction.hpp>
 #include <collmap/analysis/avoidance/time_delay.hpp>
 #include <collmap/analysis/map/tlvstc.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/paths/translated_path.hpp>
 

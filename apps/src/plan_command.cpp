@@ -7,6 +7,7 @@
 #include "warehouse_generator.hpp"
 
 #include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 
 #include <CLI/CLI.hpp>

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <cmath>
 #include <collmap/analysis/certificate/certificate.hpp>
-#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 #include <limits>
 #include <string>

@@ -4,10 +4,10 @@
 #include <gtest/gtest.h>
 
 #include <collmap/analysis/avoidance/disc_collision_area.hpp>
+#include <collmap/analysis/map/tlvstc.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/pair/pair_analysis.hpp>
-#include <collmap/analysis/map/tlvstc.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/paths/translated_path.hpp>

@@ -4,15 +4,15 @@
 // overlap queries on the shipped meshes, static obstacles, and the continuous-time certificate.
 #include <collmap/analysis/regions/general_region.hpp>
 
-#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/bezier_path.hpp>
-#include <collmap/paths/translated_path.hpp>
 #include <collmap/paths/line_path.hpp>
 #include <collmap/paths/spline_path.hpp>
+#include <collmap/paths/translated_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "support/disc_scenarios.hpp"

@@ -3,9 +3,9 @@
 // queries at every servo sample, and the errors of mesh robots read from scenario files.
 #include <collmap/analysis/pair/pair_analysis.hpp>
 
-#include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/pair/robot.hpp>
 #include <collmap/analysis/map/tlvstc.hpp>
+#include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/translated_path.hpp>

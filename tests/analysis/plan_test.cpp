@@ -2,6 +2,7 @@
 #include <collmap/analysis/planning/plan.hpp>
 
 #include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "../support/disc_scenarios.hpp"

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <collmap/analysis/map/collision_box.hpp>
-#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <algorithm>

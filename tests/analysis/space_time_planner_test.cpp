@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/planning/space_time_planner.hpp>
 
-#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/piecewise_linear_timing.hpp>
 #include <collmap/shapes/proximity_query.hpp>

@@ -4,10 +4,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/avoidance/speed_reduction.hpp>
 #include <collmap/analysis/avoidance/time_delay.hpp>
 #include <collmap/analysis/map/tlvstc.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/core/servo_timing.hpp>
 #include <limits>
 #include <memory>

@@ -2,9 +2,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/avoidance/time_delay.hpp>
 #include <collmap/analysis/map/tlvstc.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <optional>
 #include <random>
 #include <utility>

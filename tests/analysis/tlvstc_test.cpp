@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/map/tlvstc.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <random>
 #include <utility>

@@ -2,8 +2,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/avoidance/translation.hpp>
+#include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/line_path.hpp>
 #include <collmap/paths/polyline_path.hpp>

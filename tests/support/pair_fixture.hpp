@@ -5,8 +5,8 @@
 // the grid (until both rest), for the direct oracles of disc_oracle.hpp.
 
 #include <algorithm>
-#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/core/time_grid.hpp>
 #include <collmap/paths/trajectory.hpp>

@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
 #include <collmap/core/time_grid.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 

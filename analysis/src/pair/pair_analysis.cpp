@@ -4,11 +4,10 @@
 #include "avoidance/convex_polygon_internal.hpp"
 #include "pair/motion_oracle_internal.hpp"
 
-#include <collmap/analysis/planning/coordination.hpp>
 #include <collmap/analysis/avoidance/disc_collision_area.hpp>
+#include <collmap/analysis/avoidance/time_delay.hpp>
 #include <collmap/analysis/regions/disc_region.hpp>
 #include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/avoidance/time_delay.hpp>
 #include <collmap/paths/translated_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 

@@ -1,14 +1,16 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <collmap/analysis/avoidance/speed_reduction.hpp>
+#include <collmap/analysis/avoidance/translation.hpp>
 #include <collmap/analysis/certificate/certificate.hpp>
 #include <collmap/analysis/map/collision_box.hpp>
 #include <collmap/analysis/map/collision_region.hpp>
-#include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/pair/robot.hpp>
-#include <collmap/analysis/avoidance/speed_reduction.hpp>
 #include <collmap/analysis/map/tlvstc.hpp>
-#include <collmap/analysis/avoidance/translation.hpp>
+#include <collmap/analysis/pair/analysis_options.hpp>
+#include <collmap/analysis/pair/chosen_avoidance.hpp>
+#include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <array>
@@ -17,26 +19,6 @@
 #include <vector>
 
 namespace collmap::analysis {
-
-/// Options of a pair analysis.
-struct AnalysisOptions {
-  double max_translation = 10.0;  //!< m, largest translation searched
-  double max_delay = 3600.0;      //!< s, largest delay searched
-  double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance (disc pairs)
-  /// m, accuracy of min_clearance for pairs checked with FCL distance queries (meshes, boxes...)
-  double query_certificate_tolerance = 1e-4;
-  /// Clearance evaluations one certificate may make with FCL queries.
-  long query_certificate_evaluations = 6000;
-  int certified_substeps = 8;  //!< sub-samples per period for the certified translations
-  /// s: first step of the continuous-time checks of several robots (certify_among), refined
-  /// where the clearance bound needs it (the result does not depend on it, only the work
-  /// does); 0 = the servo period.
-  double certificate_step = 0.0;
-  GeneralRegionOptions region;  //!< the general region builder's options (non-disc pairs)
-  /// m: step of the translation searches of non-disc pairs (a free pocket of A narrower than
-  /// this along a search ray may be missed; the ends found are refined to 1e-4 m).
-  double translation_step = 5e-3;
-};
 
 /// Time delay results (the paper's Fig. 3).
 struct DelayAvoidance {
@@ -68,31 +50,6 @@ struct OptimalTranslation {
   std::string reason;              //!< why none was found
   std::optional<Certificate> certificate;  //!< continuous check
   std::optional<Vec2> certified_vector;  //!< shortest delta found free at every time, m
-};
-
-/// One avoidance method as considered for a robot.
-struct MethodOutcome {
-  std::string method;    //!< "delay", "speed_reduction", "translation_case1".."4",
-                         //!< "optimal_translation", "space_time_plan"
-  bool accepted = false; //!< found, within the limits and certified
-  double cost = 0.0;     //!< s, see Resolution (meaningful when accepted)
-  std::string reason;    //!< why it was rejected, or what it is when accepted
-};
-
-/// Which avoidance of a pair analysis the low robot takes: the same methods, costs, limits and
-/// policy rules as resolve_robot (coordination.hpp), read from the results analyze_pair computed (only certified
-/// results count: the certified delay, speed reduction, certified translation distances and
-/// the certified optimal vector). `method` is "none" when the pair does not collide and is
-/// certified, "" when nothing is accepted (then a fallback must plan).
-struct ChosenAvoidance {
-  std::string method;                   //!< chosen method, see MethodOutcome::method
-  std::string reason;                   //!< why
-  double cost = 0.0;                    //!< s, its cost
-  std::vector<MethodOutcome> outcomes;  //!< every method considered
-  /// The new path and timing when the method is "space_time_plan" (null otherwise).
-  paths::PathPtr path;
-  std::shared_ptr<const Timing> timing;  //!< see path
-  std::optional<Certificate> certificate;  //!< continuous check of path + timing
 };
 
 /// Everything the collision map tells about one pair (high keeps its trajectory).

@@ -3,9 +3,9 @@
 
 #include <collmap/analysis/certificate/certificate.hpp>
 #include <collmap/analysis/map/collision_region.hpp>
-#include <collmap/analysis/regions/general_region.hpp>
-#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/analysis_options.hpp>
 #include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/regions/general_region.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <optional>

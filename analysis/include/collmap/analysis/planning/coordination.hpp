@@ -2,10 +2,11 @@
 #pragma once
 
 #include <collmap/analysis/certificate/certificate.hpp>
-#include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/analysis/pair/analysis_options.hpp>
+#include <collmap/analysis/pair/chosen_avoidance.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/robot.hpp>
-#include <collmap/analysis/planning/space_time_planner.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/core/scenario.hpp>
 
 #include <functional>
@@ -63,21 +64,10 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
                          Policy policy, const LimitsSpec& limits,
                          const AnalysisOptions& options = {}, const Fallback& fallback = {});
 
-/// The OMPL space-time planner (plan_space_time) as a Fallback: `base` with the time bound set
-/// to the latest arrival allowed, the servo period of the call, the workspace (when given) as
-/// the planning bounds; the motion it returns is its re-timed, certified path.
-Fallback space_time_fallback(const SpaceTimePlanOptions& base = {});
-
 /// analyze_scenario, then, for every pair whose low robot accepts no collision-map method,
 /// the fallback against that pair's high robot, the obstacles and the workspace (accepted when
 /// within the limits and certified; chosen.method "space_time_plan" with its path and timing).
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options,
                                   const Fallback& fallback);
-
-/// Chooses the avoidance of `pair` for `low` (the pair's low robot) under its policy, limits and
-/// the workspace (translations whose path leaves it are rejected).
-ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Policy policy,
-                                 const LimitsSpec& limits,
-                                 const std::optional<WorkspaceSpec>& workspace);
 
 }  // namespace collmap::analysis

@@ -1,0 +1,28 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <collmap/analysis/regions/general_region.hpp>
+
+namespace collmap::analysis {
+
+/// Options of a pair analysis.
+struct AnalysisOptions {
+  double max_translation = 10.0;  //!< m, largest translation searched
+  double max_delay = 3600.0;      //!< s, largest delay searched
+  double certificate_tolerance = 1e-6;  //!< m, accuracy of min_clearance (disc pairs)
+  /// m, accuracy of min_clearance for pairs checked with FCL distance queries (meshes, boxes...)
+  double query_certificate_tolerance = 1e-4;
+  /// Clearance evaluations one certificate may make with FCL queries.
+  long query_certificate_evaluations = 6000;
+  int certified_substeps = 8;  //!< sub-samples per period for the certified translations
+  /// s: first step of the continuous-time checks of several robots (certify_among), refined
+  /// where the clearance bound needs it (the result does not depend on it, only the work
+  /// does); 0 = the servo period.
+  double certificate_step = 0.0;
+  GeneralRegionOptions region;  //!< the general region builder's options (non-disc pairs)
+  /// m: step of the translation searches of non-disc pairs (a free pocket of A narrower than
+  /// this along a search ray may be missed; the ends found are refined to 1e-4 m).
+  double translation_step = 5e-3;
+};
+
+}  // namespace collmap::analysis

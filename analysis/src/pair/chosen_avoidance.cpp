@@ -1,0 +1,122 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/pair/chosen_avoidance.hpp>
+
+#include <collmap/analysis/pair/pair_analysis.hpp>
+#include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/paths/translated_path.hpp>
+
+#include <algorithm>
+#include <sstream>
+
+namespace collmap::analysis {
+
+namespace {
+
+std::string text(double x) {
+  std::ostringstream os;
+  os << x;
+  return os.str();
+}
+
+}  // namespace
+
+ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Policy policy,
+                                 const LimitsSpec& limits,
+                                 const std::optional<WorkspaceSpec>& workspace) {
+  ChosenAvoidance out;
+  if (!pair.collides && pair.certificate.certified) {
+    out.method = "none";
+    out.reason = "no collision: the original trajectory is certified collision-free";
+    return out;
+  }
+  const double vmax = low.profile->vmax();
+  const double arrival = low.motion_timing()->arrival_time();
+  auto outcome = [](std::string method, bool ok, double cost, std::string why) {
+    return MethodOutcome{std::move(method), ok, cost, std::move(why)};
+  };
+  auto late = [&](double a) { return a - arrival; };
+  std::vector<MethodOutcome> tried;
+  const bool all = policy == Policy::Auto;
+  if (all || policy == Policy::Delay) {
+    const DelayAvoidance& d = pair.delay;
+    if (!d.minimal) {
+      tried.push_back(outcome("delay", false, 0.0, d.reason));
+    } else if (*d.minimal > limits.max_delay) {
+      tried.push_back(outcome("delay", false, 0.0,
+                              "needs " + text(*d.minimal) + " s, more than max_delay " +
+                                  text(limits.max_delay) + " s"));
+    } else if (!d.certificate || !d.certificate->certified) {
+      tried.push_back(outcome("delay", false, 0.0, "the minimal delay touches between samples"));
+    } else {
+      tried.push_back(outcome("delay", true, *d.minimal, "start " + text(*d.minimal) + " s later"));
+    }
+  }
+  if (all || policy == Policy::Speed) {
+    const SpeedReduction& sr = pair.speed_reduction;
+    if (!sr.found) {
+      tried.push_back(outcome("speed_reduction", false, 0.0, sr.reason));
+    } else if (late(sr.arrival_time) > limits.max_delay) {
+      tried.push_back(outcome("speed_reduction", false, 0.0,
+                              "arrives " + text(late(sr.arrival_time)) +
+                                  " s late, more than max_delay " + text(limits.max_delay) + " s"));
+    } else if (!pair.speed_reduction_certificate || !pair.speed_reduction_certificate->certified) {
+      tried.push_back(outcome("speed_reduction", false, 0.0,
+                              "the speed reduction touches between samples"));
+    } else {
+      tried.push_back(outcome("speed_reduction", true, late(sr.arrival_time),
+                              "slows down along the path, arrives " + text(late(sr.arrival_time)) +
+                                  " s late"));
+    }
+  }
+  auto translation = [&](const std::string& method, const std::optional<Vec2>& delta,
+                         const std::string& none) {
+    if (!delta) return outcome(method, false, 0.0, none);
+    const double d = delta->norm();
+    if (d > limits.max_translation) {
+      return outcome(method, false, 0.0,
+                     "needs " + text(d) + " m, more than max_translation " +
+                         text(limits.max_translation) + " m");
+    }
+    if (workspace) {
+      const paths::PathPtr moved = paths::translate(low.path, Vec3(delta->x(), delta->y(), 0.0));
+      if (auto why = workspace_violation(low, *moved, *workspace)) return outcome(method, false, 0.0, *why);
+    }
+    return outcome(method, true, d / vmax,
+                   "path moved by " + text(d) + " m along (" + text(delta->x() / std::max(d, 1e-300)) +
+                       ", " + text(delta->y() / std::max(d, 1e-300)) + ")");
+  };
+  if (all || policy == Policy::Translate) {
+    for (const TranslationAvoidance& t : pair.translations) {
+      const std::string name = "translation_case" + std::to_string(static_cast<int>(t.which));
+      std::optional<Vec2> delta;
+      if (t.certified_distance) delta = *t.certified_distance * t.direction;
+      tried.push_back(translation(name, delta,
+                                  t.exact_distance ? "no certified distance up to " +
+                                                         text(limits.max_translation) + " m"
+                                                   : t.reason));
+    }
+  }
+  if (all || policy == Policy::Optimal) {
+    tried.push_back(translation("optimal_translation", pair.optimal.certified_vector,
+                                pair.optimal.found ? "no certified optimal translation"
+                                                   : pair.optimal.reason));
+  }
+  const MethodOutcome* best = nullptr;
+  for (const MethodOutcome& o : tried) {
+    if (o.accepted && (best == nullptr || o.cost < best->cost)) best = &o;
+  }
+  out.outcomes = tried;
+  if (best == nullptr) {
+    out.reason = "no collision-map method was accepted";
+    return out;
+  }
+  out.method = best->method;
+  out.cost = best->cost;
+  out.reason = (all ? "least cost (" + text(best->cost) + " s) of " + std::to_string(tried.size()) +
+                          " methods"
+                    : std::string("policy ") + to_string(policy)) +
+               ": " + best->reason;
+  return out;
+}
+
+}  // namespace collmap::analysis
