@@ -46,6 +46,7 @@ endif()
 
 include(GNUInstallDirs)
 include(cmake/CollmapDependencies.cmake)
+include(cmake/CollmapAddLibrary.cmake)
 
 # Warnings for our own code, through one interface target.
 add_library(collmap_warnings INTERFACE)
@@ -69,16 +70,19 @@ target_link_libraries(collmap_collmap INTERFACE collmap::core collmap::paths col
 
 add_subdirectory(apps)
 
-# The installed package: public headers, the four static libraries and the umbrella target,
-# exported as collmap::core, ::paths, ::shapes, ::analysis and ::collmap, so that a consumer needs
-# only find_package(collmap) and target_link_libraries(... collmap::collmap).
+# The installed package: public headers, the static libraries of collmap_add_library() and the
+# umbrella target, exported as collmap::core, ::paths, ::shapes, ::map, ::areas, ::planning,
+# ::analysis and ::collmap, so that a consumer needs only find_package(collmap) and
+# target_link_libraries(... collmap::collmap) (or find_package(collmap COMPONENTS map) and
+# collmap::map, which needs neither CGAL nor OMPL).
 if(COLLMAP_INSTALL)
   include(CMakePackageConfigHelpers)
   set(COLLMAP_INSTALL_CMAKEDIR ${CMAKE_INSTALL_LIBDIR}/cmake/collmap)
   install(DIRECTORY core/include/ paths/include/ shapes/include/ analysis/include/
     DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}
     FILES_MATCHING PATTERN "*.hpp")
-  install(TARGETS collmap_core collmap_paths collmap_shapes collmap_analysis collmap_collmap
+  get_property(collmap_libraries GLOBAL PROPERTY COLLMAP_LIBRARIES)
+  install(TARGETS ${collmap_libraries} collmap_collmap
     EXPORT collmapTargets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(TARGETS collmap RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -3,7 +3,7 @@
 # OMPL_LIBRARIES names Boost libraries that may be absent: wrap libompl itself (the first entry)
 # in the namespaced imported target collmap_dep::ompl. Used by the build
 # (CollmapDependencies.cmake, which adds the compile interface) and by the installed package
-# config (collmap_analysis calls OMPL, so consumers link libompl).
+# config (collmap_planning calls OMPL, so consumers of it link libompl).
 if(NOT TARGET collmap_dep::ompl)
   list(GET OMPL_LIBRARIES 0 _collmap_ompl_lib)
   add_library(collmap_dep::ompl SHARED IMPORTED)
