@@ -10,21 +10,21 @@ add_custom_command(
   COMMENT "Embedding the default scenario")
 
 add_library(collmap_cli STATIC
-  src/cli.cpp
-  src/cmd_plot.cpp
-  src/areas_command.cpp
-  src/commands.cpp
-  src/plan_command.cpp
-  src/compare_command.cpp
-  src/compare_scenarios.cpp
-  src/compare_study.cpp
-  src/plot_figures.cpp
-  src/report_json.cpp
-  src/report_reader.cpp
-  src/summary.cpp
-  src/svg_writer.cpp
-  src/view_page.cpp
-  src/warehouse_generator.cpp
+  src/cli/areas_command.cpp
+  src/cli/cli.cpp
+  src/cli/commands.cpp
+  src/cli/compare_command.cpp
+  src/cli/plan_command.cpp
+  src/cli/plot_command.cpp
+  src/figures/plot_figures.cpp
+  src/figures/svg_writer.cpp
+  src/report/report_json.cpp
+  src/report/report_reader.cpp
+  src/report/summary.cpp
+  src/studies/compare_scenarios.cpp
+  src/studies/compare_study.cpp
+  src/studies/warehouse_generator.cpp
+  src/viewer/view_page.cpp
   ${COLLMAP_DEFAULT_SCENARIO_CPP}
 )
 target_include_directories(collmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)

@@ -10,8 +10,8 @@
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/planning/plan.hpp>
 
-#include "compare_scenarios.hpp"
-#include "warehouse_generator.hpp"
+#include "studies/compare_scenarios.hpp"
+#include "studies/warehouse_generator.hpp"
 #include <collmap/core/scenario.hpp>
 
 #include <benchmark/benchmark.h>

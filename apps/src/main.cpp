@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "cli.hpp"
+#include "cli/cli.hpp"
 
 #include <iostream>
 #include <string>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "cli.hpp"
+#include "cli/cli.hpp"
 
 #include <sstream>
 #include <string>

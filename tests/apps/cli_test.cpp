@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The collmap command run in-process: subcommands, outputs, exit codes and error messages.
-#include "cli.hpp"
+#include "cli/cli.hpp"
 
 #include "apps/cli_run.hpp"
 #include "support/json_schema_check.hpp"

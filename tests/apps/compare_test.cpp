@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
-#include "compare_scenarios.hpp"
-#include "compare_study.hpp"
+#include "studies/compare_scenarios.hpp"
+#include "studies/compare_study.hpp"
 
 #include "cli_run.hpp"
 #include "support/temp_folder.hpp"

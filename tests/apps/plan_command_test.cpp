@@ -1,12 +1,12 @@
 // SPDX-License-Identifier: MIT
 // `collmap plan` and `collmap generate warehouse` run in-process.
-#include "plan_command.hpp"
+#include "cli/plan_command.hpp"
 
 #include "apps/cli_run.hpp"
-#include "cli.hpp"
+#include "cli/cli.hpp"
+#include "studies/warehouse_generator.hpp"
 #include "support/json_schema_check.hpp"
 #include "support/temp_folder.hpp"
-#include "warehouse_generator.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>

@@ -1,11 +1,11 @@
 // SPDX-License-Identifier: MIT
 // `collmap plot` and the figures of `collmap demo`: well-formed SVG (parsed by tinyxml2) with the
 // elements each figure promises, the region outline, and the messages for bad inputs.
-#include "plot_figures.hpp"
+#include "figures/plot_figures.hpp"
 
 #include "apps/cli_run.hpp"
-#include "report_reader.hpp"
-#include "svg_writer.hpp"
+#include "figures/svg_writer.hpp"
+#include "report/report_reader.hpp"
 #include "support/temp_folder.hpp"
 
 #include <gmock/gmock.h>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The report schema (data/schema/report.schema.json) against what report_json writes, and the
 // invariants DESIGN.md guarantees for the demo's report.
-#include "report_json.hpp"
+#include "report/report_json.hpp"
 
 #include "apps/cli_run.hpp"
 #include "support/json_schema_check.hpp"

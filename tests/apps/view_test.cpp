@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
 // `collmap view`: one self-contained HTML page; in headless Chromium (when installed) it runs
 // without console errors and draws the robots where the report's trajectories put them.
-#include "view_page.hpp"
+#include "viewer/view_page.hpp"
 
 #include "apps/cli_run.hpp"
-#include "report_reader.hpp"
+#include "report/report_reader.hpp"
 #include "support/temp_folder.hpp"
 
 #include <gmock/gmock.h>

@@ -26,7 +26,7 @@ if(COLLMAP_FUZZ)
   set(_collmap_fuzz_libs_mesh collmap::shapes)
   # Only the report reader of the command, not the whole collmap_cli (and CGAL with it).
   set(_collmap_fuzz_libs_report collmap::core nlohmann_json::nlohmann_json)
-  set(_collmap_fuzz_extra_report ${PROJECT_SOURCE_DIR}/apps/src/report_reader.cpp)
+  set(_collmap_fuzz_extra_report ${PROJECT_SOURCE_DIR}/apps/src/report/report_reader.cpp)
   foreach(harness IN LISTS COLLMAP_FUZZ_HARNESSES)
     set(target collmap_${harness}_fuzzer)
     add_executable(${target} ${harness}_fuzzer.cpp ${harness}_input.cpp

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "fuzz/fuzz_inputs.hpp"
 
-#include "report_reader.hpp"
+#include "report/report_reader.hpp"
 
 #include <collmap/core/error.hpp>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "cli.hpp"
+#include "cli/cli.hpp"
 
-#include "commands.hpp"
+#include "cli/commands.hpp"
 
 #include <collmap/core/error.hpp>
 

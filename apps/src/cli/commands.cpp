@@ -1,15 +1,15 @@
 // SPDX-License-Identifier: MIT
-#include "commands.hpp"
+#include "cli/commands.hpp"
 
-#include "areas_command.hpp"
-#include "compare_command.hpp"
-#include "cli.hpp"
-#include "plan_command.hpp"
-#include "plot_figures.hpp"
-#include "report_json.hpp"
-#include "report_reader.hpp"
-#include "summary.hpp"
-#include "view_page.hpp"
+#include "cli/areas_command.hpp"
+#include "cli/cli.hpp"
+#include "cli/compare_command.hpp"
+#include "cli/plan_command.hpp"
+#include "figures/plot_figures.hpp"
+#include "report/report_json.hpp"
+#include "report/report_reader.hpp"
+#include "report/summary.hpp"
+#include "viewer/view_page.hpp"
 
 #include <collmap/analysis/library_versions.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>

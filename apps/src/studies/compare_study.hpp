@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "compare_scenarios.hpp"
+#include "studies/compare_scenarios.hpp"
 
 #include <cstdint>
 #include <functional>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "svg_writer.hpp"
+#include "figures/svg_writer.hpp"
 
 #include <cmath>
 #include <cstdio>

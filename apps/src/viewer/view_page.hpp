@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "report_reader.hpp"
+#include "report/report_reader.hpp"
 
 #include <cstddef>
 #include <string>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "view_page.hpp"
+#include "viewer/view_page.hpp"
 
-#include "svg_writer.hpp"
+#include "figures/svg_writer.hpp"
 
 #include <nlohmann/json.hpp>
 

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
-#include "cmd_plot.hpp"
+#include "cli/plot_command.hpp"
 
 #include <functional>
 #include <iosfwd>

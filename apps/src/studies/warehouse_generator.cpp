@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "warehouse_generator.hpp"
+#include "studies/warehouse_generator.hpp"
 
 #include <collmap/core/error.hpp>
 

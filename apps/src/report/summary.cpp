@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "summary.hpp"
+#include "report/summary.hpp"
 
 #include <cstdio>
 #include <sstream>

@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "compare_command.hpp"
+#include "cli/compare_command.hpp"
 
-#include "cli.hpp"
-#include "commands.hpp"
-#include "compare_scenarios.hpp"
-#include "compare_study.hpp"
+#include "cli/cli.hpp"
+#include "cli/commands.hpp"
+#include "studies/compare_scenarios.hpp"
+#include "studies/compare_study.hpp"
 
 #include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>

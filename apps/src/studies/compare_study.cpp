@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "compare_study.hpp"
+#include "studies/compare_study.hpp"
 
-#include "svg_writer.hpp"
+#include "figures/svg_writer.hpp"
 
 #include <collmap/analysis/avoidance/speed_reduction.hpp>
 #include <collmap/analysis/avoidance/time_delay.hpp>

@@ -1,7 +1,7 @@
 // SPDX-License-Identifier: MIT
-#include "plot_figures.hpp"
+#include "figures/plot_figures.hpp"
 
-#include "svg_writer.hpp"
+#include "figures/svg_writer.hpp"
 
 #include <algorithm>
 #include <cmath>

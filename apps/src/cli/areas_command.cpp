@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "areas_command.hpp"
+#include "cli/areas_command.hpp"
 
-#include "cli.hpp"
-#include "commands.hpp"
-#include "report_json.hpp"
+#include "cli/cli.hpp"
+#include "cli/commands.hpp"
+#include "report/report_json.hpp"
 
 #include <collmap/analysis/areas/collision_area.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>

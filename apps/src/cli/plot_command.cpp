@@ -1,9 +1,9 @@
 // SPDX-License-Identifier: MIT
-#include "cmd_plot.hpp"
+#include "cli/plot_command.hpp"
 
-#include "plot_figures.hpp"
-#include "report_reader.hpp"
-#include "view_page.hpp"
+#include "figures/plot_figures.hpp"
+#include "report/report_reader.hpp"
+#include "viewer/view_page.hpp"
 
 #include <collmap/core/error.hpp>
 

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "report_json.hpp"
+#include "report/report_json.hpp"
 
 #include <collmap/analysis/areas/region_outline.hpp>
 #include <collmap/core/servo_timing.hpp>

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "report_reader.hpp"
+#include "report/report_reader.hpp"
 
 #include <collmap/core/error.hpp>
 

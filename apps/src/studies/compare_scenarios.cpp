@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-#include "compare_scenarios.hpp"
+#include "studies/compare_scenarios.hpp"
 
 #include <collmap/core/error.hpp>
 #include <collmap/core/velocity_profile.hpp>

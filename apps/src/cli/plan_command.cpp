@@ -1,10 +1,10 @@
 // SPDX-License-Identifier: MIT
-#include "plan_command.hpp"
+#include "cli/plan_command.hpp"
 
-#include "cli.hpp"
-#include "commands.hpp"
-#include "report_json.hpp"
-#include "warehouse_generator.hpp"
+#include "cli/cli.hpp"
+#include "cli/commands.hpp"
+#include "report/report_json.hpp"
+#include "studies/warehouse_generator.hpp"
 
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/planning/space_time_planner.hpp>
