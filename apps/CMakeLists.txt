@@ -14,6 +14,7 @@ add_library(collmap_cli STATIC
   src/cli/cli.cpp
   src/cli/commands.cpp
   src/cli/compare_command.cpp
+  src/cli/output_files.cpp
   src/cli/plan_command.cpp
   src/cli/plot_command.cpp
   src/figures/plot_figures.cpp

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 // The collmap command run in-process: subcommands, outputs, exit codes and error messages.
 #include "cli/cli.hpp"
+#include "cli/default_scenario.hpp"
 
 #include "apps/cli_run.hpp"
 #include "support/json_schema_check.hpp"

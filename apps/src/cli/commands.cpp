@@ -2,8 +2,10 @@
 #include "cli/commands.hpp"
 
 #include "cli/areas_command.hpp"
-#include "cli/cli.hpp"
 #include "cli/compare_command.hpp"
+#include "cli/default_scenario.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/output_files.hpp"
 #include "cli/plan_command.hpp"
 #include "figures/plot_figures.hpp"
 #include "report/report_json.hpp"
@@ -23,11 +25,7 @@
 #include <CLI/CLI.hpp>
 
 #include <algorithm>
-#include <cerrno>
 #include <cmath>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <ostream>
 #include <sstream>
 
@@ -104,19 +102,6 @@ std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
 const std::vector<double> kDemoFactors = {0.85, 0.9, 1.0, 1.1, 1.2};
 
 }  // namespace
-
-std::string write_output(const std::string& dir, const std::string& name, const std::string& text) {
-  namespace fs = std::filesystem;
-  std::error_code ec;
-  fs::create_directories(dir, ec);
-  if (ec) throw IoError(dir + ": cannot create the output folder (" + ec.message() + ")");
-  const std::string path = (fs::path(dir) / name).string();
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw IoError(path + ": cannot write (" + std::strerror(errno) + ")");
-  return path;
-}
 
 void Commands::add_to(CLI::App& app) {
   add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);

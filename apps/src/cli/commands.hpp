@@ -47,7 +47,4 @@ class Commands {
   ViewOptions view_;
 };
 
-/// Writes text to dir/name (creating dir); throws IoError on failure. Returns the path written.
-std::string write_output(const std::string& dir, const std::string& name, const std::string& text);
-
 }  // namespace collmap::cli

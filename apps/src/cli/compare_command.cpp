@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli/compare_command.hpp"
 
-#include "cli/cli.hpp"
-#include "cli/commands.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/output_files.hpp"
 #include "studies/compare_scenarios.hpp"
 #include "studies/compare_study.hpp"
 

@@ -1,8 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "cli/plan_command.hpp"
 
-#include "cli/cli.hpp"
-#include "cli/commands.hpp"
+#include "cli/exit_code.hpp"
+#include "cli/output_files.hpp"
 #include "report/report_json.hpp"
 #include "studies/warehouse_generator.hpp"
 

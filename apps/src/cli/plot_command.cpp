@@ -1,34 +1,15 @@
 // SPDX-License-Identifier: MIT
 #include "cli/plot_command.hpp"
 
+#include "cli/output_files.hpp"
 #include "figures/plot_figures.hpp"
 #include "report/report_reader.hpp"
 #include "viewer/view_page.hpp"
 
 #include <collmap/core/error.hpp>
 
-#include <cerrno>
-#include <cstring>
-#include <filesystem>
-#include <fstream>
 
 namespace collmap::cli {
-
-void write_text_file(const std::string& path, const std::string& text) {
-  namespace fs = std::filesystem;
-  const fs::path parent = fs::path(path).parent_path();
-  if (!parent.empty()) {
-    std::error_code ec;
-    fs::create_directories(parent, ec);
-    if (ec) {
-      throw IoError(parent.string() + ": cannot create the output folder (" + ec.message() + ")");
-    }
-  }
-  std::ofstream f(path, std::ios::binary);
-  f << text;
-  f.close();
-  if (!f) throw IoError(path + ": cannot write (" + std::strerror(errno) + ")");
-}
 
 std::string run_plot(const PlotOptions& options) {
   std::string svg;

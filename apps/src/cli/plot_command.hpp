@@ -29,7 +29,4 @@ struct ViewOptions {
 /// written. Throws as run_plot.
 std::string run_view(const ViewOptions& options);
 
-/// Writes text to the file path, creating its folder; throws IoError on failure.
-void write_text_file(const std::string& path, const std::string& text);
-
 }  // namespace collmap::cli

@@ -1,0 +1,11 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+namespace collmap::cli {
+
+/// The embedded default scenario (the paper's simulation, data/scenarios/paper_table1.yaml).
+const std::string& default_scenario_text();
+
+}  // namespace collmap::cli

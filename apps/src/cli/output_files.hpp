@@ -1,0 +1,14 @@
+// SPDX-License-Identifier: MIT
+#pragma once
+
+#include <string>
+
+namespace collmap::cli {
+
+/// Writes text to the file path, creating its folder; throws IoError on failure.
+void write_text_file(const std::string& path, const std::string& text);
+
+/// Writes text to dir/name (creating dir); throws IoError on failure. Returns the path written.
+std::string write_output(const std::string& dir, const std::string& name, const std::string& text);
+
+}  // namespace collmap::cli
