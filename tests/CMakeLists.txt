@@ -21,6 +21,15 @@ add_subdirectory(analysis)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
 
+# The rooms: no include runs from a room up to a later one, and every header names its room
+# (tests/tools/check_rooms.cmake holds the order); the self-test plants violations in a fixture.
+add_test(NAME collmap.include_rooms
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${PROJECT_SOURCE_DIR}/tests/tools/check_rooms.cmake)
+add_test(NAME collmap.include_rooms_selftest
+  COMMAND ${CMAKE_COMMAND} -DCOLLMAP_SOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${PROJECT_SOURCE_DIR}/tests/tools/check_rooms_selftest.cmake)
+
 # The installed package as a consumer sees it: at test time, install this build into a prefix
 # under the build folder, build tests/install against it and run its app
 # (tests/install/run_install_test.cmake).

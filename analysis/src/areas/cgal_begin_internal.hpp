@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/areas: exact plane geometry (CGAL): collision areas, mesh footprints, region outlines.
 // Included right before CGAL headers in collmap's .cpp files (CGAL never reaches a public
 // header), and matched by `#pragma GCC diagnostic pop` right after them.
 // Exact numbers from Boost.Multiprecision instead of GMP/MPFR, so that the installed static

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/areas: exact plane geometry (CGAL): collision areas, mesh footprints, region outlines.
 #pragma once
 
 // The exact union of simple polygons, for code that must not include CGAL itself. Defined in

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/areas: exact plane geometry (CGAL): collision areas, mesh footprints, region outlines.
 #pragma once
 
 // Rings in the plane: a polygon's boundary as a vertex list, the last vertex joined to the first;

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/avoidance: delay, speed reduction, translations, disc translation-plane areas.
 #pragma once
 
 // Small convex polygons in the plane, for the reachable sets of the speed reduction. A polygon is

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// apps/cli: the command line: parsing, one file per subcommand, output files.
 #pragma once
 
 #include <collmap/analysis/areas/collision_area.hpp>

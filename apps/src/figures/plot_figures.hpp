@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// apps/figures: SVG figures: the drawing kit and one file per figure.
 #pragma once
 
 #include "report/report_reader.hpp"

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// apps/report: the report: report.json written and read back, the text summary.
 #pragma once
 
 #include <collmap/core/types.hpp>

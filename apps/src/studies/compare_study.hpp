@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// apps/studies: studies: generated scenarios, the OMPL comparison and its figures.
 #pragma once
 
 #include "studies/compare_scenarios.hpp"

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// apps/viewer: the HTML viewer of a report: the page and its script.
 #pragma once
 
 #include "report/report_reader.hpp"

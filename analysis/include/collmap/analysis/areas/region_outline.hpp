@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/areas: exact plane geometry (CGAL): collision areas, mesh footprints, region outlines.
 #pragma once
 
 #include <collmap/analysis/map/collision_box.hpp>

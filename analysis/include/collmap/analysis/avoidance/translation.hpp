@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/avoidance: delay, speed reduction, translations, disc translation-plane areas.
 #pragma once
 
 #include <collmap/analysis/map/collision_box.hpp>

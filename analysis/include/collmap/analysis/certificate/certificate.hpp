@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/certificate: continuous-time checks of trajectories between the servo samples.
 #pragma once
 
 #include <collmap/paths/trajectory.hpp>

@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/map: the collision map: a pair's region in (t, s), its box and the low robot's TLVSTC.
 #pragma once
 
 #include <collmap/core/interval_set.hpp>

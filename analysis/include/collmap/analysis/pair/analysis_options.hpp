@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/pair: a low robot against those above it: pair analysis and the choice of avoidance.
 #pragma once
 
 #include <collmap/analysis/regions/general_region.hpp>

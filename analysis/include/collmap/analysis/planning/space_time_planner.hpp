@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/planning: many robots: resolution, prioritized plans, space-time checker and planner.
 #pragma once
 
 #include <collmap/analysis/certificate/certificate.hpp>

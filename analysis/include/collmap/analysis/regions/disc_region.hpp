@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+// analysis/regions: building collision regions: the disc closed form and the general builder.
 #pragma once
 
 #include <collmap/analysis/map/collision_region.hpp>

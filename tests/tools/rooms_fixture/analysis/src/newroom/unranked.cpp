@@ -1,0 +1,2 @@
+// SPDX-License-Identifier: MIT
+#include <collmap/analysis/map/low.hpp>
