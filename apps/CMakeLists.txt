@@ -17,7 +17,11 @@ add_library(collmap_cli STATIC
   src/cli/output_files.cpp
   src/cli/plan_command.cpp
   src/cli/plot_command.cpp
-  src/figures/plot_figures.cpp
+  src/figures/areas_figure.cpp
+  src/figures/figure_kit.cpp
+  src/figures/map_figure.cpp
+  src/figures/paths_figure.cpp
+  src/figures/study_figure.cpp
   src/figures/svg_writer.cpp
   src/report/report_json.cpp
   src/report/report_reader.cpp
