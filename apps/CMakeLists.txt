@@ -1,13 +1,23 @@
 # SPDX-License-Identifier: MIT
-# The embedded default scenario: data/scenarios/paper_table1.yaml as a C++ string.
-set(COLLMAP_DEFAULT_SCENARIO ${PROJECT_SOURCE_DIR}/data/scenarios/paper_table1.yaml)
-set(COLLMAP_DEFAULT_SCENARIO_CPP ${CMAKE_CURRENT_BINARY_DIR}/default_scenario.cpp)
-add_custom_command(
-  OUTPUT ${COLLMAP_DEFAULT_SCENARIO_CPP}
-  COMMAND ${CMAKE_COMMAND} -DINPUT=${COLLMAP_DEFAULT_SCENARIO} -DOUTPUT=${COLLMAP_DEFAULT_SCENARIO_CPP}
-          -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  DEPENDS ${COLLMAP_DEFAULT_SCENARIO} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
-  COMMENT "Embedding the default scenario")
+# Text files embedded as C++ strings (cmake/EmbedText.cmake): the default scenario
+# (data/scenarios/paper_table1.yaml) and the viewer's script and style sheet.
+function(collmap_embed_text input function header out_var)
+  get_filename_component(name ${input} NAME)
+  set(output ${CMAKE_CURRENT_BINARY_DIR}/embedded_${name}.cpp)
+  add_custom_command(
+    OUTPUT ${output}
+    COMMAND ${CMAKE_COMMAND} -DINPUT=${input} -DOUTPUT=${output} -DFUNCTION=${function}
+            -DHEADER=${header} -P ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    DEPENDS ${input} ${PROJECT_SOURCE_DIR}/cmake/EmbedText.cmake
+    COMMENT "Embedding ${name}")
+  set(${out_var} ${output} PARENT_SCOPE)
+endfunction()
+collmap_embed_text(${PROJECT_SOURCE_DIR}/data/scenarios/paper_table1.yaml default_scenario_text
+  cli/default_scenario.hpp COLLMAP_DEFAULT_SCENARIO_CPP)
+collmap_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/src/viewer/view_page.js view_page_script
+  viewer/page_assets.hpp COLLMAP_VIEW_SCRIPT_CPP)
+collmap_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/src/viewer/view_page.css view_page_style
+  viewer/page_assets.hpp COLLMAP_VIEW_STYLE_CPP)
 
 add_library(collmap_cli STATIC
   src/cli/areas_command.cpp
@@ -31,6 +41,8 @@ add_library(collmap_cli STATIC
   src/studies/warehouse_generator.cpp
   src/viewer/view_page.cpp
   ${COLLMAP_DEFAULT_SCENARIO_CPP}
+  ${COLLMAP_VIEW_SCRIPT_CPP}
+  ${COLLMAP_VIEW_STYLE_CPP}
 )
 target_include_directories(collmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(collmap_cli PUBLIC collmap::collmap
