@@ -3,9 +3,9 @@
 
 #include "areas/footprint_projection_internal.hpp"
 #include "areas/polygon_union_internal.hpp"
-#include "areas/ring_internal.hpp"
 
 #include <collmap/core/error.hpp>
+#include <collmap/core/plane_geometry.hpp>
 #include <collmap/paths/trajectory.hpp>
 
 #include <algorithm>
@@ -751,9 +751,9 @@ const char* to_string(PassOrder order) {
   return "undecided";
 }
 
-double AreaPolygon::size() const { return internal::holed_area(outer, holes); }
+double AreaPolygon::size() const { return holed_area(outer, holes); }
 
-bool AreaPolygon::contains(const Vec2& p) const { return internal::holed_contains(outer, holes, p); }
+bool AreaPolygon::contains(const Vec2& p) const { return holed_contains(outer, holes, p); }
 
 bool CollisionArea::contains(const Vec2& delta) const {
   return std::any_of(collision.begin(), collision.end(),

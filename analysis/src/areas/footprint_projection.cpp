@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "areas/footprint_projection_internal.hpp"
-#include "areas/ring_internal.hpp"
+
+#include <collmap/core/plane_geometry.hpp>
 
 #include <algorithm>
 #include <cmath>

@@ -2,7 +2,8 @@
 #include <collmap/analysis/areas/region_outline.hpp>
 
 #include "areas/polygon_union_internal.hpp"
-#include "areas/ring_internal.hpp"
+
+#include <collmap/core/plane_geometry.hpp>
 
 #include <algorithm>
 #include <cstddef>
@@ -44,10 +45,10 @@ void close(Ring& r) {
 
 }  // namespace
 
-double RegionPolygon::size() const { return internal::holed_area(outer, holes); }
+double RegionPolygon::size() const { return holed_area(outer, holes); }
 
 bool RegionPolygon::contains(double t, double s) const {
-  return internal::holed_contains(outer, holes, Vec2(t, s));
+  return holed_contains(outer, holes, Vec2(t, s));
 }
 
 bool RegionOutline::contains(double t, double s) const {

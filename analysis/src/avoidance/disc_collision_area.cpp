@@ -3,6 +3,7 @@
 
 #include <collmap/core/error.hpp>
 #include <collmap/core/interval_set.hpp>
+#include <collmap/core/plane_geometry.hpp>
 
 #include <algorithm>
 #include <cmath>
@@ -16,13 +17,6 @@ constexpr double kPush = 1e-7;  // m, how far results are pushed off the boundar
 using RoundedPolygon = DiscCollisionArea::RoundedPolygon;
 
 double cross(const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); }
-
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (a + t * ab - p).norm();
-}
 
 // Distance from p to a convex counter-clockwise polygon (0 inside; one vertex is a point, two a
 // segment).

@@ -1,22 +1,19 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/pair/chosen_avoidance.hpp>
 
+#include "pair/reason_text_internal.hpp"
+
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/paths/translated_path.hpp>
 
 #include <algorithm>
-#include <sstream>
 
 namespace collmap::analysis {
 
 namespace {
 
-std::string text(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
+using internal::reason_number;
 
 }  // namespace
 
@@ -43,12 +40,12 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
       tried.push_back(outcome("delay", false, 0.0, d.reason));
     } else if (*d.minimal > limits.max_delay) {
       tried.push_back(outcome("delay", false, 0.0,
-                              "needs " + text(*d.minimal) + " s, more than max_delay " +
-                                  text(limits.max_delay) + " s"));
+                              "needs " + reason_number(*d.minimal) + " s, more than max_delay " +
+                                  reason_number(limits.max_delay) + " s"));
     } else if (!d.certificate || !d.certificate->certified) {
       tried.push_back(outcome("delay", false, 0.0, "the minimal delay touches between samples"));
     } else {
-      tried.push_back(outcome("delay", true, *d.minimal, "start " + text(*d.minimal) + " s later"));
+      tried.push_back(outcome("delay", true, *d.minimal, "start " + reason_number(*d.minimal) + " s later"));
     }
   }
   if (all || policy == Policy::Speed) {
@@ -57,14 +54,14 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
       tried.push_back(outcome("speed_reduction", false, 0.0, sr.reason));
     } else if (late(sr.arrival_time) > limits.max_delay) {
       tried.push_back(outcome("speed_reduction", false, 0.0,
-                              "arrives " + text(late(sr.arrival_time)) +
-                                  " s late, more than max_delay " + text(limits.max_delay) + " s"));
+                              "arrives " + reason_number(late(sr.arrival_time)) +
+                                  " s late, more than max_delay " + reason_number(limits.max_delay) + " s"));
     } else if (!pair.speed_reduction_certificate || !pair.speed_reduction_certificate->certified) {
       tried.push_back(outcome("speed_reduction", false, 0.0,
                               "the speed reduction touches between samples"));
     } else {
       tried.push_back(outcome("speed_reduction", true, late(sr.arrival_time),
-                              "slows down along the path, arrives " + text(late(sr.arrival_time)) +
+                              "slows down along the path, arrives " + reason_number(late(sr.arrival_time)) +
                                   " s late"));
     }
   }
@@ -74,16 +71,16 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
     const double d = delta->norm();
     if (d > limits.max_translation) {
       return outcome(method, false, 0.0,
-                     "needs " + text(d) + " m, more than max_translation " +
-                         text(limits.max_translation) + " m");
+                     "needs " + reason_number(d) + " m, more than max_translation " +
+                         reason_number(limits.max_translation) + " m");
     }
     if (workspace) {
       const paths::PathPtr moved = paths::translate(low.path, Vec3(delta->x(), delta->y(), 0.0));
       if (auto why = workspace_violation(low, *moved, *workspace)) return outcome(method, false, 0.0, *why);
     }
     return outcome(method, true, d / vmax,
-                   "path moved by " + text(d) + " m along (" + text(delta->x() / std::max(d, 1e-300)) +
-                       ", " + text(delta->y() / std::max(d, 1e-300)) + ")");
+                   "path moved by " + reason_number(d) + " m along (" + reason_number(delta->x() / std::max(d, 1e-300)) +
+                       ", " + reason_number(delta->y() / std::max(d, 1e-300)) + ")");
   };
   if (all || policy == Policy::Translate) {
     for (const TranslationAvoidance& t : pair.translations) {
@@ -92,7 +89,7 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
       if (t.certified_distance) delta = *t.certified_distance * t.direction;
       tried.push_back(translation(name, delta,
                                   t.exact_distance ? "no certified distance up to " +
-                                                         text(limits.max_translation) + " m"
+                                                         reason_number(limits.max_translation) + " m"
                                                    : t.reason));
     }
   }
@@ -112,7 +109,7 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
   }
   out.method = best->method;
   out.cost = best->cost;
-  out.reason = (all ? "least cost (" + text(best->cost) + " s) of " + std::to_string(tried.size()) +
+  out.reason = (all ? "least cost (" + reason_number(best->cost) + " s) of " + std::to_string(tried.size()) +
                           " methods"
                     : std::string("policy ") + to_string(policy)) +
                ": " + best->reason;

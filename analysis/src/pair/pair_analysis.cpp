@@ -3,6 +3,7 @@
 
 #include "avoidance/convex_polygon_internal.hpp"
 #include "pair/motion_oracle_internal.hpp"
+#include "pair/reason_text_internal.hpp"
 
 #include <collmap/analysis/avoidance/disc_collision_area.hpp>
 #include <collmap/analysis/avoidance/time_delay.hpp>
@@ -13,7 +14,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
 
 namespace collmap::analysis {
 
@@ -167,9 +167,7 @@ std::array<std::optional<double>, 4> exact_distances(const DiscCollisionArea& ar
 namespace {
 
 std::string no_translation_reason(double max_translation) {
-  std::ostringstream os;
-  os << "no collision-free translation up to " << max_translation << " m";
-  return os.str();
+  return "no collision-free translation up to " + internal::reason_number(max_translation) + " m";
 }
 
 Vec3 lift(const Vec2& d) { return Vec3(d.x(), d.y(), 0.0); }

@@ -2,6 +2,7 @@
 #include <collmap/analysis/planning/coordination.hpp>
 
 #include "pair/motion_oracle_internal.hpp"
+#include "pair/reason_text_internal.hpp"
 
 #include <collmap/analysis/avoidance/speed_reduction.hpp>
 #include <collmap/analysis/avoidance/time_delay.hpp>
@@ -14,17 +15,12 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
-#include <sstream>
 
 namespace collmap::analysis {
 
 namespace {
 
-std::string text(double x) {
-  std::ostringstream os;
-  os << x;
-  return os.str();
-}
+using internal::reason_number;
 
 // The region grown by one sample on either side and by `ds` in s: a timing that avoids it at
 // the samples keeps away from the true region between samples too, unless bodies slide past
@@ -97,10 +93,10 @@ class Resolver {
         c.timing = timing;
         c.delay = d;
         c.certificate = cert;
-        return accept(c, d, "start " + text(d) + " s later");
+        return accept(c, d, "start " + reason_number(d) + " s later");
       }
     }
-    return reject(c, "the minimal delay " + text(*md.delay) +
+    return reject(c, "the minimal delay " + reason_number(*md.delay) +
                          " s and the 5 servo periods after it touch between samples");
   }
 
@@ -112,16 +108,16 @@ class Resolver {
     if (!sr.found) return reject(c, sr.reason);
     const double late = lateness(*sr.timing);
     if (late > limits_.max_delay) {
-      return reject(c, "arrives " + text(late) + " s late, more than max_delay " +
-                           text(limits_.max_delay) + " s");
+      return reject(c, "arrives " + reason_number(late) + " s late, more than max_delay " +
+                           reason_number(limits_.max_delay) + " s");
     }
     c.timing = sr.timing;
     c.certificate = certify(c.path, c.timing);
     if (!c.certificate.certified) {
       return reject(c, "not certified between samples (clearance " +
-                           text(c.certificate.min_clearance) + " m)");
+                           reason_number(c.certificate.min_clearance) + " m)");
     }
-    return accept(c, late, "slows down along the path, arrives " + text(late) + " s late");
+    return accept(c, late, "slows down along the path, arrives " + reason_number(late) + " s late");
   }
 
   Candidate translate(const std::string& method, const Vec2& dir, const std::optional<double>& d) {
@@ -129,7 +125,7 @@ class Resolver {
     c.outcome.method = method;
     c.timing = low_.profile;
     if (!d) {
-      return reject(c, "no collision-free translation up to " + text(limits_.max_translation) +
+      return reject(c, "no collision-free translation up to " + reason_number(limits_.max_translation) +
                            " m");
     }
     // Sample-exact exit; pushed on by 1, 2, 4 ... 32 mm until certified, each try looking first
@@ -148,11 +144,11 @@ class Resolver {
         c.translation = delta;
         c.certificate = cert;
         return accept(c, dist / low_.profile->vmax(),
-                      "path moved by " + text(dist) + " m along (" + text(dir.x()) + ", " +
-                          text(dir.y()) + ")");
+                      "path moved by " + reason_number(dist) + " m along (" + reason_number(dir.x()) + ", " +
+                          reason_number(dir.y()) + ")");
       }
     }
-    return reject(c, "the translation of " + text(*d) +
+    return reject(c, "the translation of " + reason_number(*d) +
                          " m and up to 32 mm beyond it touch between samples");
   }
 
@@ -193,18 +189,18 @@ class Resolver {
     }
     const double late = lateness(*c.timing);
     if (late > limits_.max_delay) {
-      return reject(c, "arrives " + text(late) + " s late, more than max_delay " +
-                           text(limits_.max_delay) + " s");
+      return reject(c, "arrives " + reason_number(late) + " s late, more than max_delay " +
+                           reason_number(limits_.max_delay) + " s");
     }
     c.certificate = certify(c.path, c.timing);
     if (!c.certificate.certified) {
       return reject(c, "the planned motion is not certified (clearance " +
-                           text(c.certificate.min_clearance) + " m)");
+                           reason_number(c.certificate.min_clearance) + " m)");
     }
     const double extra = std::max(0.0, c.path->length() - low_.path->length());
     return accept(c, late + extra / low_.profile->vmax(),
-                  m->planner + ": a new path " + text(extra) + " m longer, arrives " +
-                      text(late) + " s late");
+                  m->planner + ": a new path " + reason_number(extra) + " m longer, arrives " +
+                      reason_number(late) + " s late");
   }
 
  private:
@@ -319,7 +315,7 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
   }
   if (best != nullptr) {
     const std::string why =
-        (policy == Policy::Auto ? "least cost (" + text(best->outcome.cost) + " s) of " +
+        (policy == Policy::Auto ? "least cost (" + reason_number(best->outcome.cost) + " s) of " +
                                       std::to_string(tried.size()) + " methods"
                                 : std::string("policy ") + to_string(policy)) +
         ": " + best->outcome.reason;

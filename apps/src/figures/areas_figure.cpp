@@ -4,6 +4,8 @@
 #include "figures/figure_kit.hpp"
 #include "figures/svg_writer.hpp"
 
+#include <collmap/core/plane_geometry.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -17,40 +19,16 @@ namespace {
 const char* const kAreaColour = "#9A9A9A";      // the collision area A
 const char* const kAreaEdge = "#4D4D4D";
 
-// Signed area of a ring (counter-clockwise > 0), m^2.
-double ring_area(const std::vector<Vec2>& ring) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < ring.size(); ++i) {
-    const Vec2& p = ring[i];
-    const Vec2& q = ring[(i + 1) % ring.size()];
-    a += p.x() * q.y() - q.x() * p.y();
-  }
-  return a / 2;
-}
-
 double polygon_size(const ReportPolygon& p) {
   double a = std::abs(ring_area(p.outer));
   for (const auto& h : p.holes) a -= std::abs(ring_area(h));
   return a;
 }
 
-bool in_ring(const std::vector<Vec2>& ring, const Vec2& p) {
-  bool in = false;
-  for (std::size_t i = 0, j = ring.size() - 1; i < ring.size(); j = i++) {
-    const Vec2& a = ring[i];
-    const Vec2& b = ring[j];
-    if ((a.y() > p.y()) != (b.y() > p.y()) &&
-        p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
-      in = !in;
-    }
-  }
-  return in;
-}
-
 bool in_polygon(const ReportPolygon& poly, const Vec2& p) {
-  if (!in_ring(poly.outer, p)) return false;
+  if (!ring_contains(poly.outer, p)) return false;
   for (const auto& h : poly.holes) {
-    if (in_ring(h, p)) return false;
+    if (ring_contains(h, p)) return false;
   }
   return true;
 }
@@ -63,13 +41,6 @@ void for_each_edge(const ReportPolygon& poly, F f) {
   };
   ring(poly.outer);
   for (const auto& h : poly.holes) ring(h);
-}
-
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 ab = b - a;
-  const double len2 = ab.squaredNorm();
-  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
-  return (p - (a + t * ab)).norm();
 }
 
 // True when the segment [a, b] meets the axis-aligned box [lo, hi] (Liang-Barsky clipping).

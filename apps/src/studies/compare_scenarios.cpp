@@ -2,6 +2,7 @@
 #include "studies/compare_scenarios.hpp"
 
 #include <collmap/core/error.hpp>
+#include <collmap/core/plane_geometry.hpp>
 #include <collmap/core/velocity_profile.hpp>
 
 #include <algorithm>
@@ -33,13 +34,6 @@ class Draw {
  private:
   std::mt19937 rng_;
 };
-
-// Distance from p to the segment a-b, m.
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double u = std::clamp((p - a).dot(d) / d.squaredNorm(), 0.0, 1.0);
-  return (a + u * d - p).norm();
-}
 
 RobotSpec disc_robot(const std::string& name, double radius, const Vec2& from, const Vec2& to,
                      double vmax, double accel, double start_delay = 0.0) {

@@ -1,6 +1,7 @@
 // SPDX-License-Identifier: MIT
 #include "studies/compare_study.hpp"
 
+#include "figures/figure_kit.hpp"
 #include "figures/svg_writer.hpp"
 
 #include <collmap/analysis/avoidance/speed_reduction.hpp>
@@ -10,6 +11,7 @@
 #include <collmap/analysis/pair/surroundings.hpp>
 #include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
+#include <collmap/core/plane_geometry.hpp>
 #include <collmap/paths/translated_path.hpp>
 
 #include <algorithm>
@@ -32,14 +34,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds_since(Clock::time_point t) {
   return std::chrono::duration<double>(Clock::now() - t).count();
-}
-
-// Distance from p to the segment a-b (xy), m.
-double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
-  const Vec2 d = b - a;
-  const double n = d.squaredNorm();
-  const double u = n > 0.0 ? std::clamp((p - a).dot(d) / n, 0.0, 1.0) : 0.0;
-  return (a + u * d - p).norm();
 }
 
 // The path as an xy polyline: its vertices when it is piecewise linear, else 513 samples.
@@ -557,14 +551,11 @@ std::string range_figure(const std::vector<MethodResult>& rows, const std::strin
     b = std::pow(10.0, std::ceil(std::log10(vmax)));
     if (b <= a) b = a * 10.0;
   }
-  // Linear: ticks at a round step (1, 2 or 5 times a power of ten), about six of them.
-  double step = 0.0;
+  // Linear: from 0 to the round tick at or after the largest value (nice_range, about six ticks).
   if (!log_scale) {
-    a = 0.0;
-    const double raw = (vmax > 0 ? vmax : 1.0) / 6.0;
-    const double decade = std::pow(10.0, std::floor(std::log10(raw)));
-    step = decade * (raw <= decade ? 1.0 : raw <= 2.0 * decade ? 2.0 : raw <= 5.0 * decade ? 5.0 : 10.0);
-    b = std::ceil((vmax > 0 ? vmax * 1.02 : 1.0) / step) * step;
+    const Range range = nice_range({0.0, vmax > 0 ? vmax * 1.02 : 1.0}, 6);
+    a = range.lo;
+    b = range.hi;
   }
   const double left = 190, right = 30, top = 40, row_h = 22, width = 760;
   const double height = top + row_h * static_cast<double>(methods.size()) + 50;
@@ -591,7 +582,7 @@ std::string range_figure(const std::vector<MethodResult>& rows, const std::strin
   if (log_scale) {
     for (double t = a; t <= b * 1.0001; t *= 10.0) ticks.push_back(t);
   } else {
-    for (int i = 0; a + step * i <= b * (1.0 + 1e-9); ++i) ticks.push_back(a + step * i);
+    ticks = nice_ticks({a, b}, 6);
   }
   for (double t : ticks) {
     const double x = x_of(t);

@@ -1,10 +1,8 @@
 // SPDX-License-Identifier: MIT
-// analysis/areas: exact plane geometry (CGAL): collision areas, mesh footprints, region outlines.
 #pragma once
 
-// Rings in the plane: a polygon's boundary as a vertex list, the last vertex joined to the first;
-// an outer ring is counter-clockwise, a hole clockwise. Shared by the region outline, the
-// collision area and the footprint projection.
+// Points, segments and rings in the plane. A ring is a polygon's boundary as a vertex list, the
+// last vertex joined to the first; an outer ring is counter-clockwise, a hole clockwise.
 
 #include <collmap/core/types.hpp>
 
@@ -12,9 +10,17 @@
 #include <cstddef>
 #include <vector>
 
-namespace collmap::analysis::internal {
+namespace collmap {
 
-/// Signed area: > 0 counter-clockwise, < 0 clockwise, 0 for fewer than 3 vertices.
+/// Distance from p to the segment [a, b] (to a when a == b), in the unit of the coordinates.
+inline double segment_distance(const Vec2& p, const Vec2& a, const Vec2& b) {
+  const Vec2 ab = b - a;
+  const double len2 = ab.squaredNorm();
+  const double t = len2 > 0.0 ? std::clamp((p - a).dot(ab) / len2, 0.0, 1.0) : 0.0;
+  return (p - (a + t * ab)).norm();
+}
+
+/// Signed area of a ring: > 0 counter-clockwise, < 0 clockwise, 0 for fewer than 3 vertices.
 inline double ring_area(const std::vector<Vec2>& r) {
   double a = 0.0;
   for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
@@ -31,12 +37,7 @@ inline bool ring_contains(const std::vector<Vec2>& r, const Vec2& p, bool* on_bo
   for (std::size_t i = 0, j = r.size() - 1; i < r.size(); j = i++) {
     const Vec2& a = r[i];
     const Vec2& b = r[j];
-    if (on_boundary != nullptr) {
-      const Vec2 ab = b - a;
-      const double l2 = ab.squaredNorm();
-      const double u = l2 > 0.0 ? std::clamp((p - a).dot(ab) / l2, 0.0, 1.0) : 0.0;
-      if ((p - (a + u * ab)).norm() <= 1e-12) *on_boundary = true;
-    }
+    if (on_boundary != nullptr && segment_distance(p, a, b) <= 1e-12) *on_boundary = true;
     if ((a.y() > p.y()) != (b.y() > p.y()) &&
         p.x() < (b.x() - a.x()) * (p.y() - a.y()) / (b.y() - a.y()) + a.x()) {
       inside = !inside;
@@ -67,4 +68,4 @@ inline bool holed_contains(const std::vector<Vec2>& outer,
   return true;
 }
 
-}  // namespace collmap::analysis::internal
+}  // namespace collmap
