@@ -1,6 +1,9 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/core/error.hpp>
 
+#include <charconv>
+#include <cmath>
+
 namespace collmap {
 
 std::string SourceRef::describe() const {
@@ -8,6 +11,20 @@ std::string SourceRef::describe() const {
   if (line > 0) out += (out.empty() ? "line " : ":") + std::to_string(line);
   if (!key.empty()) out += (out.empty() ? "" : ": ") + key;
   return out;
+}
+
+SourceRef SourceRef::with_key(const std::string& sub) const {
+  SourceRef out = *this;
+  out.key += (out.key.empty() ? "" : ".") + sub;
+  return out;
+}
+
+std::string number_text(double x) {
+  if (std::isnan(x)) return "nan";
+  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
+  char buffer[64];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
+  return std::string(buffer, result.ptr);
 }
 
 void throw_invalid(const SourceRef& where, const std::string& what) {

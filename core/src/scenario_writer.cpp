@@ -4,10 +4,8 @@
 // parse_scenario(format_scenario(s)) gives back s.
 #include <collmap/core/scenario.hpp>
 
-#include <charconv>
 #include <cmath>
 #include <cstdio>
-#include <limits>
 #include <string>
 #include <system_error>
 
@@ -19,15 +17,7 @@ namespace {
 std::string number(double x) {
   if (std::isnan(x)) return ".nan";
   if (std::isinf(x)) return x > 0 ? ".inf" : "-.inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  std::string out(buffer, result.ptr);
-  if (result.ec != std::errc()) {
-    // Cannot happen with 64 characters; fall back to max_digits10 digits.
-    char fallback[64];
-    std::snprintf(fallback, sizeof fallback, "%.*g", std::numeric_limits<double>::max_digits10, x);
-    out = fallback;
-  }
+  std::string out = number_text(x);
   const auto e = out.find('e');
   if (e != std::string::npos && out.find('.') == std::string::npos) out.insert(e, ".0");
   return out;

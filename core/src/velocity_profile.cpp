@@ -4,25 +4,16 @@
 #include <collmap/core/error.hpp>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string>
 
 namespace collmap {
 namespace {
 
-// Shortest text that reads back as the same double ("1.5", "1e-07", "nan"); std::to_string's
-// fixed six decimals would print an accel of -1e-7 as "-0.000000".
-std::string format(double value) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  return std::string(buffer, result.ptr);
-}
-
 void require(bool ok, const char* name, double value, const char* range) {
   if (!ok) {
     throw InvalidInput(std::string("velocity profile: ") + name + " must be " + range + ", got " +
-                       format(value));
+                       number_text(value));
   }
 }
 
@@ -87,8 +78,8 @@ double VelocityProfile::time_at(double s) const {
 
 double VelocityProfile::distance(double t1, double t2) const {
   if (!(t1 <= t2)) {  // reversed, or NaN
-    throw InvalidInput("velocity profile: distance needs t1 <= t2, got t1 = " + format(t1) +
-                       " s, t2 = " + format(t2) + " s");
+    throw InvalidInput("velocity profile: distance needs t1 <= t2, got t1 = " + number_text(t1) +
+                       " s, t2 = " + number_text(t2) + " s");
   }
   // Local times of the motion, clipped to it.
   const double k1 = std::clamp(t1 - start_delay_, 0.0, duration_);

@@ -16,13 +16,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-/// spec.where with ".key" appended to its key.
-SourceRef sub_key(const PathSpec& spec, const std::string& key) {
-  SourceRef ref = spec.where;
-  ref.key += (ref.key.empty() ? "" : ".") + key;
-  return ref;
-}
-
 /// Checks the point count, that every coordinate is finite and that not all points coincide.
 void check_points(const PathSpec& spec, const char* article_name, std::size_t count, bool exact) {
   const std::size_t n = spec.points.size();
@@ -33,7 +26,7 @@ void check_points(const PathSpec& spec, const char* article_name, std::size_t co
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!spec.points[i].allFinite()) {
-      throw_invalid(sub_key(spec, "points[" + std::to_string(i) + "]"),
+      throw_invalid(spec.where.with_key("points[" + std::to_string(i) + "]"),
                     "coordinates must be finite numbers");
     }
   }
@@ -44,17 +37,17 @@ void check_points(const PathSpec& spec, const char* article_name, std::size_t co
 
 void check_arc(const PathSpec& spec) {
   if (!spec.center.allFinite()) {
-    throw_invalid(sub_key(spec, "center"), "coordinates must be finite numbers");
+    throw_invalid(spec.where.with_key("center"), "coordinates must be finite numbers");
   }
   if (!(std::isfinite(spec.radius) && spec.radius > 0.0)) {
-    throw_invalid(sub_key(spec, "radius"),
+    throw_invalid(spec.where.with_key("radius"),
                   "must be a number > 0 m, got " + std::to_string(spec.radius));
   }
   if (!std::isfinite(spec.start_deg)) {
-    throw_invalid(sub_key(spec, "start_deg"), "must be a finite number of degrees");
+    throw_invalid(spec.where.with_key("start_deg"), "must be a finite number of degrees");
   }
   if (!std::isfinite(spec.end_deg)) {
-    throw_invalid(sub_key(spec, "end_deg"), "must be a finite number of degrees");
+    throw_invalid(spec.where.with_key("end_deg"), "must be a finite number of degrees");
   }
   if (spec.start_deg == spec.end_deg) {
     throw_invalid(spec.where, "path has zero length: start_deg equals end_deg");

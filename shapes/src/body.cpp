@@ -14,7 +14,6 @@
 #include <fcl/math/bv/OBBRSS.h>
 
 #include <algorithm>
-#include <charconv>
 #include <cmath>
 #include <string>
 #include <utility>
@@ -26,24 +25,10 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kRoundSides = 64;
 
-SourceRef key_ref(const ShapeSpec& spec, const std::string& key) {
-  SourceRef ref = spec.where;
-  ref.key += (ref.key.empty() ? "" : ".") + key;
-  return ref;
-}
-
-std::string number_text(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
-
 /// spec.<key> as a length: a finite number > 0.
 double positive_length(const ShapeSpec& spec, const std::string& key, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
-    throw_invalid(key_ref(spec, key), "must be a number > 0 m, got " + number_text(value));
+    throw_invalid(spec.where.with_key(key), "must be a number > 0 m, got " + number_text(value));
   }
   return value;
 }
@@ -86,12 +71,13 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   const double height = positive_length(spec, "height", spec.height);
   const std::size_t n = spec.points.size();
   if (n < 3) {
-    throw_invalid(key_ref(spec, "points"),
+    throw_invalid(spec.where.with_key("points"),
                   "a polygon needs at least 3 points, got " + std::to_string(n));
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!spec.points[i].allFinite()) {
-      throw_invalid(key_ref(spec, "points[" + std::to_string(i) + "]"), "must be finite numbers");
+      throw_invalid(spec.where.with_key("points[" + std::to_string(i) + "]"),
+                    "must be finite numbers");
     }
   }
   double area2 = 0.0;
@@ -104,7 +90,7 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   }
   const double eps = 1e-12 * extent * extent;
   if (!(area2 > eps)) {
-    throw_invalid(key_ref(spec, "points"),
+    throw_invalid(spec.where.with_key("points"),
                   area2 < -eps ? "polygon points are clockwise; list them counter-clockwise"
                                : "polygon has zero area");
   }
@@ -115,13 +101,13 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
     const Vec2 e2 = spec.points[(i + 2) % n] - spec.points[(i + 1) % n];
     const double turn = e1.x() * e2.y() - e1.y() * e2.x();
     if (turn < -eps) {
-      throw_invalid(key_ref(spec, "points"),
+      throw_invalid(spec.where.with_key("points"),
                     "polygon is not convex at points[" + std::to_string((i + 1) % n) + "]");
     }
     turning += std::atan2(turn, e1.dot(e2));
   }
   if (turning > 3.0 * kPi) {
-    throw_invalid(key_ref(spec, "points"), "polygon is not simple: its edges cross");
+    throw_invalid(spec.where.with_key("points"), "polygon is not simple: its edges cross");
   }
   // The hull drops repeated and collinear points; the polygon is convex, so nothing else.
   const std::vector<Vec2> outline = internal::convex_hull_2d(spec.points);
@@ -345,7 +331,7 @@ void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
   if (spec.convex_hull_model) {
     impl.hull = internal::convex_hull_3d(vertices);
     if (impl.hull.triangles.empty()) {
-      throw_invalid(key_ref(spec, "file"),
+      throw_invalid(spec.where.with_key("file"),
                     "mesh file '" + spec.file +
                         "' is flat: its convex hull has no volume (collision: convex_hull needs "
                         "a solid)");
@@ -386,7 +372,7 @@ Body Body::from_spec(const ShapeSpec& spec) {
       const double r = positive_length(spec, "radius", spec.radius);
       const double h = positive_length(spec, "height", spec.height);
       if (h < 2.0 * r) {
-        throw_invalid(key_ref(spec, "height"),
+        throw_invalid(spec.where.with_key("height"),
                       "a capsule's height includes both caps and must be at least 2 * radius = " +
                           number_text(2.0 * r) + " m, got " + number_text(h));
       }

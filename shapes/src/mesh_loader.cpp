@@ -12,7 +12,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <cmath>
 #include <cstdint>
 #include <filesystem>
@@ -30,26 +29,11 @@ namespace {
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxReason = 200;  // characters of assimp's error kept in messages
 
-SourceRef key_ref(const ShapeSpec& spec, const char* key) {
-  SourceRef ref = spec.where;
-  ref.key += std::string(ref.key.empty() ? "" : ".") + key;
-  return ref;
-}
-
-/// Shortest text that reads back to x ("nan", "inf" for those).
-std::string number_text(double x) {
-  if (std::isnan(x)) return "nan";
-  if (std::isinf(x)) return x > 0 ? "inf" : "-inf";
-  char buffer[64];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
-  return std::string(buffer, result.ptr);
-}
-
 void check_finite(const ShapeSpec& spec, const char* key, const Vec3& v) {
   for (Eigen::Index i = 0; i < 3; ++i) {
     if (!std::isfinite(v[i])) {
       const std::string indexed = std::string(key) + "[" + std::to_string(i) + "]";
-      throw_invalid(key_ref(spec, indexed.c_str()),
+      throw_invalid(spec.where.with_key(indexed),
                     "must be a finite number, got " + number_text(v[i]));
     }
   }
@@ -237,12 +221,13 @@ void check_faces(const aiScene& scene, const Fail& fail) {
 
 TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   if (!(std::isfinite(spec.scale) && spec.scale > 0.0)) {
-    throw_invalid(key_ref(spec, "scale"), "must be a number > 0, got " + number_text(spec.scale));
+    throw_invalid(spec.where.with_key("scale"),
+                  "must be a number > 0, got " + number_text(spec.scale));
   }
   check_finite(spec, "offset", spec.offset);
   check_finite(spec, "rpy_deg", spec.rpy_deg);
 
-  const SourceRef file_ref = key_ref(spec, "file");
+  const SourceRef file_ref = spec.where.with_key("file");
   const std::string named = "mesh file '" + spec.file + "'";
   namespace fs = std::filesystem;
   std::error_code error;

@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 collmap_add_test_suite(collmap_core_tests
   SOURCES
+    error_test.cpp
     interval_set_test.cpp
     time_grid_test.cpp
     velocity_profile_test.cpp

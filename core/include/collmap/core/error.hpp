@@ -33,7 +33,14 @@ struct SourceRef {
 
   /// "file:line: key" (parts that are unknown are left out).
   std::string describe() const;
+  /// This reference with ".sub" appended to its key (sub alone when the key is empty), e.g.
+  /// "robots[1].shape" + "radius".
+  SourceRef with_key(const std::string& sub) const;
 };
+
+/// The shortest text that reads back to x exactly ("0.01", "1e-09"), and "nan", "inf", "-inf"
+/// for those: numbers in messages.
+std::string number_text(double x);
 
 /// Throws InvalidInput with "<where>: <what>".
 [[noreturn]] void throw_invalid(const SourceRef& where, const std::string& what);
