@@ -2,7 +2,13 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# One test executable per library folder.
+# The slow tier: tests whose suite name starts with "Slow" (CTest label `slow`). They skip unless
+# the environment says COLLMAP_SLOW_TESTS=1, e.g.
+#   COLLMAP_SLOW_TESTS=1 ctest --test-dir build -L slow -j2 --output-on-failure
+# With this option ON, CTest sets that variable for them and every `ctest` runs them.
+option(COLLMAP_SLOW_TESTS "Run the slow test tier (label slow) with every ctest" OFF)
+
+# One test executable per library folder; its Slow* tests form the slow tier.
 function(collmap_add_test_suite name)
   cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${ARG_SOURCES})
@@ -11,7 +17,13 @@ function(collmap_add_test_suite name)
   target_compile_definitions(${name} PRIVATE
     COLLMAP_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
     COLLMAP_DATA_DIR="${PROJECT_SOURCE_DIR}/data")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "-Slow*")
+  set(slow_properties LABELS slow TIMEOUT 7200)
+  if(COLLMAP_SLOW_TESTS)
+    list(APPEND slow_properties ENVIRONMENT COLLMAP_SLOW_TESTS=1)
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 TEST_FILTER "Slow*"
+    PROPERTIES ${slow_properties})
 endfunction()
 
 add_subdirectory(core)
