@@ -80,7 +80,7 @@ using test_support::Prism;
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kSubsteps = 10;  // oracle samples per servo period
 
-// --- Generated scenarios: every shape and path type -------------------------------------------
+// --- Generated scenarios: every shape and path type ----------------------------------------------
 
 /// Writes an ASCII STL of the closed triangle mesh (v, f) and returns its path.
 std::string write_stl(const test_support::TempFolder& dir, const std::string& name,
@@ -322,7 +322,7 @@ class ScenarioGenerator {
   std::string box_mesh_, ell_mesh_;
 };
 
-// --- Generated scenarios: thin bodies, servo profiles, lifted bodies ---------------------------
+// --- Generated scenarios: thin bodies, servo profiles, lifted bodies -----------------------------
 
 /// The families that found region misses under tangent heading and ignored servo timings.
 enum class Family { ThinBox, ThinPolygon, Servo, Lifted };
@@ -480,7 +480,8 @@ class CrossingGenerator {
     p.type = corners == 0 ? PathSpec::Type::Line : PathSpec::Type::Polyline;
     for (int i = 0; i <= corners + 1; ++i) {
       const bool inner = i > 0 && i <= corners;
-      const double along = -before + spacing * i + (inner ? uniform(rng, -0.35, 0.35) * spacing : 0.0);
+      const double shift = inner ? uniform(rng, -0.35, 0.35) * spacing : 0.0;
+      const double along = -before + spacing * i + shift;
       const double side = inner ? uniform(rng, -0.35, 0.35) : uniform(rng, -0.1, 0.1);
       const Vec2 q = crossing + along * u + side * n;
       p.points.emplace_back(rounded(q.x(), 1e4), rounded(q.y(), 1e4), lift.z(rng));
@@ -582,7 +583,21 @@ Scenario family_scenario(Family family, int i) {
   return CrossingGenerator(family).make(rng);
 }
 
-// --- The answer oracle ----------------------------------------------------------------------------
+/// A length in millimetres, for messages.
+std::string mm(double metres) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f mm", metres * 1e3);
+  return text;
+}
+
+/// x with `digits` decimals, for messages.
+std::string fixed(double x, int digits) {
+  char text[48];
+  std::snprintf(text, sizeof text, "%.*f", digits, x);
+  return text;
+}
+
+// --- The answer oracle ---------------------------------------------------------------------------
 
 /// A timing run `delay` s later: what a start delay does to any timing.
 class ShiftedTiming final : public Timing {
@@ -648,7 +663,8 @@ struct OracleObstacle {
 std::vector<OracleObstacle> rebuild_obstacles(const Scenario& s) {
   std::vector<OracleObstacle> out;
   for (const ObstacleSpec& o : s.obstacles) {
-    out.push_back({shapes::Body::from_spec(o.shape), shapes::placement(o.position, o.yaw_deg * kPi / 180.0)});
+    out.push_back({shapes::Body::from_spec(o.shape),
+                   shapes::placement(o.position, o.yaw_deg * kPi / 180.0)});
   }
   return out;
 }
@@ -728,8 +744,9 @@ std::vector<FreeClaim> free_claims(const PairAnalysis& pair, const OracleRobot& 
   if (!pair.collides) out.push_back({"original", original, pair.certificate.certified});
   if (pair.delay.minimal && *pair.delay.minimal > 0.0) {
     // A delay postpones the robot's own motion, whatever its timing.
-    out.push_back({"minimal delay " + std::to_string(*pair.delay.minimal) + " s",
-                   original.with_timing(std::make_shared<ShiftedTiming>(low.timing, *pair.delay.minimal)),
+    const double d = *pair.delay.minimal;
+    out.push_back({"minimal delay " + fixed(d, 3) + " s",
+                   original.with_timing(std::make_shared<ShiftedTiming>(low.timing, d)),
                    is_certified(pair.delay.certificate)});
   }
   if (pair.collides && pair.speed_reduction.found && pair.speed_reduction.timing) {
@@ -756,7 +773,7 @@ std::vector<FreeClaim> free_claims(const PairAnalysis& pair, const OracleRobot& 
   return out;
 }
 
-// --- The region oracle ----------------------------------------------------------------------------
+// --- The region oracle ---------------------------------------------------------------------------
 
 /// How the low body's placement changes along its path, which bounds how far in s the sign of a
 /// separating-axes evaluation provably holds: per unit s, how fast its frame origin and its
@@ -961,10 +978,12 @@ void compare_sample(SampleScanner& scanner, const IntervalSet& region, double t,
     if (sign > 0) out.overlap_points += count;
     if (sign > 0 && !inside) {
       out.missed_points += count;
-      misses.add(j, end, t, s, scanner.s_of(end - 1), std::isnan(value) ? scanner.exact(s) : value);
+      const double depth = std::isnan(value) ? scanner.exact(s) : value;
+      misses.add(j, end, t, s, scanner.s_of(end - 1), depth);
     } else if (sign < 0 && inside) {
       out.false_points += count;
-      wrong.add(j, end, t, s, scanner.s_of(end - 1), std::isnan(value) ? -scanner.exact(s) : -value);
+      const double gap = std::isnan(value) ? -scanner.exact(s) : -value;
+      wrong.add(j, end, t, s, scanner.s_of(end - 1), gap);
     }
     j = end;
   }
@@ -1000,7 +1019,7 @@ RegionCheck check_region(const CollisionRegion& region, const OracleRobot& high,
   return out;
 }
 
-// --- Running and tallying -------------------------------------------------------------------------
+// --- Running and tallying ------------------------------------------------------------------------
 
 struct Tally {
   long scenarios = 0;
@@ -1012,24 +1031,12 @@ struct Tally {
   long regions = 0, region_samples = 0, region_points = 0, region_evaluations = 0;
   long region_overlap_points = 0, missed_points = 0, false_points = 0;
   long regions_missing = 0;       // regions with a missed stretch longer than allowed: must stay 0
-  long regions_overcovering = 0;  // regions covering a free stretch longer than allowed: must stay 0
+  long regions_overcovering = 0;  // ... covering a free stretch longer than allowed: must stay 0
   double longest_miss = 0.0, longest_false = 0.0;  // m
   double cpu_seconds = 0.0;
   std::map<std::string, long> per_combination;
   std::vector<std::string> failures;
 };
-
-std::string mm(double metres) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.1f mm", metres * 1e3);
-  return text;
-}
-
-std::string fixed(double x, int digits) {
-  char text[48];
-  std::snprintf(text, sizeof text, "%.*f", digits, x);
-  return text;
-}
 
 /// Checks every free answer of one analysed pair; returns what is wrong.
 std::vector<std::string> check_answers(const PairAnalysis& pair, const OracleRobot& high,
@@ -1081,7 +1088,8 @@ std::vector<std::string> check_pair_region(const PairAnalysis& pair, const Oracl
   if (!high.prism || !low.prism || !scenario.obstacles.empty()) return {};
   GeneralRegionOptions region_options = options.region;
   region_options.tolerance = scenario.tolerance;
-  const RegionCheck r = check_region(pair.region, high, low, scenario.robots[1].path, region_options);
+  const RegionCheck r =
+      check_region(pair.region, high, low, scenario.robots[1].path, region_options);
   ++tally.regions;
   tally.region_samples += r.samples;
   tally.region_points += r.points;
@@ -1198,7 +1206,8 @@ void expect_clean(const Tally& tally, const std::string& what) {
 /// The first `count` scenarios of the all-shapes family (one random sequence from its seed; shape
 /// and path types cycle with the index), optionally with static obstacles.
 Tally run_all_shapes(int count, bool obstacles) {
-  const test_support::TempFolder dir(obstacles ? "independent_check_obstacles" : "independent_check");
+  const test_support::TempFolder dir(obstacles ? "independent_check_obstacles"
+                                               : "independent_check");
   ScenarioGenerator generator(dir);
   std::mt19937 rng(obstacles ? 20261217 : 20260812);
   const AnalysisOptions options;
@@ -1254,7 +1263,7 @@ bool slow_tier() {
     if (!slow_tier()) GTEST_SKIP() << "slow tier: run with COLLMAP_SLOW_TESTS=1";          \
   } while (false)
 
-// --- The oracles' own checks ----------------------------------------------------------------------
+// --- The oracles' own checks ---------------------------------------------------------------------
 
 Prism square(double half, const Vec2& centre = Vec2::Zero()) {
   Prism p;
@@ -1391,8 +1400,9 @@ TEST(RegionOracleTest, FindsAStretchTakenFromOrAddedToARegion) {
 
     std::vector<IntervalSet> samples = region.samples();
     samples[k] = IntervalSet();
-    const RegionCheck taken = check_region(CollisionRegion(region.grid(), region.low_length(), samples),
-                                           c.high, c.low, c.scenario.robots[1].path, options);
+    const RegionCheck taken =
+        check_region(CollisionRegion(region.grid(), region.low_length(), samples), c.high, c.low,
+                     c.scenario.robots[1].path, options);
     double widest = 0.0;
     for (const Interval& iv : region.at(k).intervals()) widest = std::max(widest, iv.width());
     EXPECT_TRUE(taken.misses());
@@ -1401,15 +1411,16 @@ TEST(RegionOracleTest, FindsAStretchTakenFromOrAddedToARegion) {
 
     samples = region.samples();
     samples[0].add(gap.lo, gap.hi);
-    const RegionCheck added = check_region(CollisionRegion(region.grid(), region.low_length(), samples),
-                                           c.high, c.low, c.scenario.robots[1].path, options);
+    const RegionCheck added =
+        check_region(CollisionRegion(region.grid(), region.low_length(), samples), c.high, c.low,
+                     c.scenario.robots[1].path, options);
     EXPECT_TRUE(added.overcovers());
     EXPECT_NEAR(added.longest_false.length(), 0.03, 0.002);
     return;
   }
 }
 
-// --- The default tier -----------------------------------------------------------------------------
+// --- The default tier ----------------------------------------------------------------------------
 
 // Scenarios of each tier. The slow tier runs the all-shapes sequences three times as far (their
 // first scenarios are the default tier's) and 800 scenarios of each other family beyond the
@@ -1508,7 +1519,7 @@ robots:
   EXPECT_GT(tally.region_overlap_points, 0);
 }
 
-// --- The slow tier (COLLMAP_SLOW_TESTS=1) ---------------------------------------------------------
+// --- The slow tier (COLLMAP_SLOW_TESTS=1) --------------------------------------------------------
 
 TEST(SlowIndependentCheckTest, EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
   COLLMAP_SLOW_TIER_ONLY();
