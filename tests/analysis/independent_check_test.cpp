@@ -34,10 +34,11 @@
 // with waits before and between their moves); "lifted" (paths above the floor, climbing or level,
 // low bodies, so that heights decide).
 //
-// Tiers. The default tier (suite IndependentCheckTest) runs 1000 all-shapes scenarios, 250 with
-// obstacles and 75 of each other family (about 100 s of CPU here). The slow tier (suite
-// SlowIndependentCheckTest, CTest label `slow`) runs 3000 all-shapes scenarios, 750 with
-// obstacles and 800 more of each other family; its tests skip unless COLLMAP_SLOW_TESTS=1:
+// Tiers. The default tier (suite IndependentCheckTest) runs 625 all-shapes scenarios (every
+// combination of shape and path types once), 200 with obstacles and 75 of each other family
+// (under 2 minutes of CPU). The slow tier (suite SlowIndependentCheckTest, CTest label `slow`)
+// runs 3000 all-shapes scenarios, 750 with obstacles and 800 more of each other family; its
+// tests skip unless COLLMAP_SLOW_TESTS=1:
 //     COLLMAP_SLOW_TESTS=1 ctest --test-dir build -L slow -j2 --output-on-failure
 // (or configure with -DCOLLMAP_SLOW_TESTS=ON and every `ctest` runs them). Scenario i of a family
 // is drawn from its own seed (the family's seed and i), so any one can be rebuilt alone.
@@ -1422,11 +1423,11 @@ TEST(RegionOracleTest, FindsAStretchTakenFromOrAddedToARegion) {
 
 // --- The default tier ----------------------------------------------------------------------------
 
-// Scenarios of each tier. The slow tier runs the all-shapes sequences three times as far (their
-// first scenarios are the default tier's) and 800 scenarios of each other family beyond the
-// default tier's.
-constexpr int kDefaultAllShapes = 1000;
-constexpr int kDefaultObstacles = 250;
+// Scenarios of each tier. The slow tier runs the all-shapes sequences further (their first
+// scenarios are the default tier's) and 800 scenarios of each other family beyond the default
+// tier's.
+constexpr int kDefaultAllShapes = 625;  // every combination of shape and path types once
+constexpr int kDefaultObstacles = 200;
 constexpr int kDefaultFamily = 75;
 constexpr int kSlowAllShapes = 3000;
 constexpr int kSlowObstacles = 750;
