@@ -914,7 +914,9 @@ class SampleScanner {
     value = exact(s, pose);
     ++evaluations;
     if (std::abs(value) <= kTie) return carry(0, s, 0.0, s);
-    return carry(value > 0.0 ? 1 : -1, s, std::abs(value) / motion_.point_speed, next_jump(s));
+    // Within rounding of a corner the path may give either segment's heading: carry nothing.
+    const double radius = near_jump(s) ? 0.0 : std::abs(value) / motion_.point_speed;
+    return carry(value > 0.0 ? 1 : -1, s, radius, next_jump(s));
   }
   /// The signed overlap at s, evaluated.
   double exact(double s) const { return exact(s, pose_at(low_, s)); }
@@ -927,6 +929,10 @@ class SampleScanner {
   double exact(double, const paths::Pose& pose) const {
     return test_support::signed_overlap(
         high_, test_support::placed(*low_.prism, pose.position, pose.yaw));
+  }
+  bool near_jump(double s) const {
+    const auto it = std::lower_bound(motion_.jumps.begin(), motion_.jumps.end(), s - 1e-9);
+    return it != motion_.jumps.end() && *it <= s + 1e-9;
   }
   double next_jump(double s) const {
     const auto it = std::upper_bound(motion_.jumps.begin(), motion_.jumps.end(), s);
