@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// collmap_bench: the figures the README quotes. Names follow DESIGN.md's Benchmarks section.
+// collmap_bench: the figures of docs/performance.md, which names the command of each row.
 #include <collmap/analysis/collision_area.hpp>
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>

@@ -73,7 +73,7 @@ std::vector<MethodResult> run_study(const std::vector<StudyScenario>& scenarios,
                                     const CompareOptions& options,
                                     const std::function<void(std::size_t, std::size_t)>& progress = {});
 
-/// The results.csv columns of DESIGN.md, comma separated.
+/// The results.csv columns (docs/report-format.md), comma separated.
 const char* results_csv_header();
 /// Rows of results.csv (with the header line first when header is true). Numbers with up to 9
 /// significant digits, booleans as true/false, missing values empty.

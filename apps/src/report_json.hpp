@@ -12,7 +12,8 @@
 
 namespace collmap::cli {
 
-/// The report of a scenario analysis as JSON text, schema "collmap.report/1" (DESIGN.md).
+/// The report of a scenario analysis as JSON text, schema "collmap.report/1"
+/// (data/schema/report.schema.json, docs/report-format.md).
 std::string report_json(const Scenario& scenario, const analysis::ScenarioAnalysis& result);
 
 /// The same report with pairs[i].areas from areas[i] (same order as result.pairs; an area of

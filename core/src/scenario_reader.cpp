@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// Reads scenario files (version 1, see DESIGN.md "Scenario file"). Every value is checked here, so
+// Reads scenario files (version 1, see docs/scenario-format.md). Every value is checked here, so
 // later code can trust a Scenario; every error names the file, line, dotted key and bad value.
 #include <collmap/core/scenario.hpp>
 

@@ -1,5 +1,5 @@
 # A MiR100 AGV (higher priority) and a Clearpath Jackal cross at right angles; both are the
-# robots' real meshes (data/meshes, see PROVENANCE.md), checked with FCL distance queries.
+# robots' real meshes (data/meshes/PROVENANCE.md), checked with FCL distance queries.
 collmap: 1
 servo_period: 0.01
 robots:

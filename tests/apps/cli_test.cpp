@@ -144,7 +144,7 @@ TEST(CliTest, AnalyzeFindsEveryPaperTranslationCollisionFree) {
     const json& pair = report["pairs"][0];
     EXPECT_EQ(pair.at("collides"), false);
 
-    // DESIGN "Avoidance": a pair that does not collide needs no delay, no distance and the
+    // docs/algorithms.md: a pair that does not collide needs no delay, no distance and the
     // translation [0, 0]; its speed reduction is the original timing.
     const json& avoidance = pair.at("avoidance");
     EXPECT_EQ(avoidance["time_delay"]["paper"], 0.0);

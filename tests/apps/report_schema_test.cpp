@@ -1,6 +1,6 @@
 // SPDX-License-Identifier: MIT
 // The report schema (data/schema/report.schema.json) against what report_json writes, and the
-// invariants DESIGN.md guarantees for the demo's report.
+// invariants docs/algorithms.md and docs/report-format.md state for the demo's report.
 #include "report_json.hpp"
 
 #include "apps/cli_run.hpp"
@@ -368,7 +368,8 @@ TEST(ReportInvariantsTest, RegionSamplesAreSortedIntervalsThatSpanTheBox) {
       s_max = std::max(s_max, hi);
     }
   }
-  // DESIGN "box": first and last non-empty sample, min and max of all interval ends.
+  // The box (docs/algorithms.md): first and last non-empty sample, min and max of all interval
+  // ends.
   const json& box = pair.at("box");
   EXPECT_EQ(box.at("t_start"), samples.front().at("t"));
   EXPECT_EQ(box.at("t_end"), samples.back().at("t"));
