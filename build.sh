@@ -78,7 +78,7 @@ fuzz() {
     echo "build.sh: fuzzing $h: ${runs[$h]} inputs from seed 1" >&2
     # A fixed number of inputs from a fixed seed (a time limit alone would stop at load-dependent
     # points; it only bounds a slow machine). That is nearly, not exactly, the same run on every
-    # clone: CI's run met an assimp leak at input 170 that the same command here had not.
+    # machine, so a finding may show on one and not on another.
     # LeakSanitizer reads the suppressions of the sanitize stage: leaks inside assimp and OMPL
     # themselves (see the file) are theirs; every other leak is a finding.
     LSAN_OPTIONS="suppressions=$PWD/tests/lsan_suppressions.txt" \

@@ -1,6 +1,6 @@
 collmap: 1
-# Found by tests/analysis/independent_check_test.cpp (its scenario 11): `collmap analyze` on this
-# file does not finish within minutes (build_general_region, box vs polygon prism, tangent heading).
+# Scenario 11 of tests/analysis/independent_check_test.cpp (box vs polygon prism, tangent heading):
+# build_general_region must not apply a proof of freedom across a polyline corner here.
 servo_period: 0.05
 tolerance: 1.0e-06
 robots:  # priority order: first = highest

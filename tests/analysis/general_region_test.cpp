@@ -620,10 +620,11 @@ TEST(GeneralRegionTest, CertificateCatchesAContactBetweenTwoSamples) {
 
 }  // namespace
 
-// Regression (found by the independent check): under tangent heading a proof of freedom taken
-// just past a polyline corner was applied across it (the body turns on the spot there), so an
-// interval end collapsed onto an overlapping point and the builder looped for ever. The region
-// must now finish and agree with direct overlap queries every 2 mm, away from its ends.
+// Regression case from the independent check: under tangent heading the body turns on the spot
+// at a polyline corner, so a proof of freedom taken just past the corner must not be applied
+// across it (an interval end would collapse onto an overlapping point and the builder would not
+// finish). The region must finish and agree with direct overlap queries every 2 mm, away from
+// its ends.
 TEST(GeneralRegionTest, ProofsDoNotCrossATangentCorner) {
   const Scenario s = read_scenario(COLLMAP_SOURCE_DIR "/tests/analysis/general_region_slow_box_polygon.yaml");
   const std::vector<Robot> robots = make_robots(s);

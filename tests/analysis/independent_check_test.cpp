@@ -452,11 +452,11 @@ void check_scenario(const Scenario& scenario, const std::string& label, Tally& t
   }
 }
 
-// What it found and was fixed: analyze_scenario did not return on its scenario 11 (see
-// GeneralRegionTest.ProofsDoNotCrossATangentCorner), and its scenario 96 (a box turning along a
-// Bezier path against a box mesh) was certified although it overlaps between samples, because
-// FCL's GJK once returned 0.118 m for a 0.004 m hull distance (ProximityQuery::clearance_bound
-// now asks twice).
+// Two of its scenarios are hard cases kept as regressions: scenario 11, on which the region
+// builder must not apply a proof of freedom across a tangent corner (see
+// GeneralRegionTest.ProofsDoNotCrossATangentCorner), and scenario 96, a box turning along a
+// Bezier path against a box mesh, where FCL's GJK returns 0.118 m for a 0.004 m hull distance
+// (ProximityQuery::clearance_bound asks twice, objects swapped, and keeps the smaller).
 TEST(IndependentCheckTest, EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
   const test_support::TempFolder dir("independent_check");
   ScenarioGenerator generator(dir);

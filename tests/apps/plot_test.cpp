@@ -424,8 +424,8 @@ TEST(PlotTest, TextThatIsNotJsonNamesLineAndColumn) {
 }
 
 TEST(PlotTest, NumberTooLargeForADoubleNamesLineColumnAndNumber) {
-  // Found by the report fuzzer (tests/fuzz/regressions/report/number_overflow.json): nlohmann's
-  // out_of_range for such a number escaped the reader, and the command crashed.
+  // A report-fuzzer finding (tests/fuzz/regressions/report/number_overflow.json): nlohmann throws
+  // out_of_range for such a number, which the reader must turn into InvalidInput.
   expect_bad_text(read_text_file(COLLMAP_SOURCE_DIR
                                  "/tests/fuzz/regressions/report/number_overflow.json"),
                   ":1:1: not valid JSON: the number 8E0505 is out of the range of a double");

@@ -582,8 +582,8 @@ TEST(ScenarioTest, RefusesYamlSyntaxErrorWithItsLine) {
 }
 
 TEST(ScenarioTest, RefusesTextsWithEndlessDocumentsInsteadOfHanging) {
-  // Found by the scenario fuzzer: yaml-cpp's parser yields empty documents without end after
-  // this text, and LoadAll never returned.
+  // A scenario-fuzzer finding: yaml-cpp's parser yields empty documents without end after this
+  // text, so LoadAll would never return; the reader counts the documents first.
   EXPECT_EQ(invalid_message(read_text(COLLMAP_SOURCE_DIR
                                       "/tests/fuzz/regressions/scenario/endless_documents.yaml")),
             "tests/x.yaml:4: the file holds more than 100 YAML documents; a scenario is one "
