@@ -20,6 +20,7 @@ add_subdirectory(shapes)
 add_subdirectory(analysis)
 add_subdirectory(apps)
 add_subdirectory(fuzz)
+add_subdirectory(docs)
 
 # The installed package as a consumer sees it: at test time, install this build into a prefix
 # under the build folder, build tests/install against it and run its app
