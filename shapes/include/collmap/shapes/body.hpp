@@ -47,10 +47,10 @@ struct TriangleMesh {
 /// - polygon {points, height}: the convex polygon (counter-clockwise points in the xy plane)
 ///   extruded from z = 0 to height.
 /// - mesh {file, scale, offset, rpy_deg}: the triangles of the file as assimp reads it (STL, OBJ,
-///   PLY, COLLADA, glTF 2.0 and the other formats assimp knows), with the transforms of the file's
-///   node tree applied, in the file's own axes (a COLLADA up axis is ignored; glTF files are Y-up
-///   by convention and are not turned). A file point p becomes offset + R * (scale * p) with
-///   R = Rz(yaw) * Ry(pitch) * Rx(roll) from rpy_deg = [roll, pitch, yaw] in degrees.
+///   PLY, COLLADA, glTF 2.0: .stl, .obj, .ply, .dae, .gltf, .glb), with the transforms of the
+///   file's node tree applied, in the file's own axes (a COLLADA up axis is ignored; glTF files
+///   are Y-up by convention and are not turned). A file point p becomes offset + R * (scale * p)
+///   with R = Rz(yaw) * Ry(pitch) * Rx(roll) from rpy_deg = [roll, pitch, yaw] in degrees.
 ///   With `collision: convex_hull` (ShapeSpec::convex_hull_model) the collision model is the
 ///   mesh's convex hull, a solid: unlike a surface mesh it also overlaps a body fully inside it.
 /// Its FCL collision object is built at construction and kept behind a private implementation;
