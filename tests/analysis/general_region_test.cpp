@@ -656,12 +656,12 @@ TEST(GeneralRegionTest, ProofsDoNotCrossATangentCorner) {
   EXPECT_GT(inside, 10u);  // the pair's region is not empty
 }
 
-// Regressions (found by an adversarial separating-axis check): long thin boxes under tangent
-// heading whose regions missed decimetres of collision. On the polyline, a proof of freedom was
-// made at a corner with the heading of the segment before it (s -> lambda -> s rounding put the
-// corner there) and then covered the segment after it; on the straight lines, FCL's GJK called
-// overlapping boxes 6 cm apart and the builder took that as a proof. Every sample's intervals are
-// compared with the prisms' exact distance (separating axes) every millimetre.
+// Regression cases from an adversarial separating-axis check: long thin boxes under tangent
+// heading, where a region can miss decimetres of collision. On the polyline, s -> lambda -> s
+// rounding can put a corner on the segment before it, and a proof of freedom made there with
+// that segment's heading must not cover the segment after it; on the straight lines, FCL's GJK
+// calls overlapping boxes 6 cm apart, which must not count as a proof. Every sample's intervals
+// are compared with the prisms' exact distance (separating axes) every millimetre.
 namespace {
 
 struct BruteForceMisses {

@@ -456,7 +456,7 @@ void check_scenario(const Scenario& scenario, const std::string& label, Tally& t
 // builder must not apply a proof of freedom across a tangent corner (see
 // GeneralRegionTest.ProofsDoNotCrossATangentCorner), and scenario 96, a box turning along a
 // Bezier path against a box mesh, where FCL's GJK returns 0.118 m for a 0.004 m hull distance
-// (ProximityQuery::clearance_bound asks twice, objects swapped, and keeps the smaller).
+// (ProximityQuery checks every hull distance by the bodies' separation along a direction).
 TEST(IndependentCheckTest, EveryCollisionFreeAnswerIsFreeUnderDenseSampling) {
   const test_support::TempFolder dir("independent_check");
   ScenarioGenerator generator(dir);

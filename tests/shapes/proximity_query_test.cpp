@@ -65,9 +65,9 @@ TEST(ProximityQueryTest, SphereSphereMatchesTheClosedForm) {
   EXPECT_GE(q.collision_queries(), 490);
 }
 
-// Two boxes crossing on straight lines under tangent heading, where the region builder missed
-// decimetres of collision: FCL 0.7's GJK (GST_INDEP) calls some of their overlapping placements
-// up to 0.1 m apart. On a 1 cm grid of both robots' positions every clearance must be at most
+// Two boxes crossing on straight lines under tangent heading, where a region built on FCL's
+// distances alone misses decimetres of collision: FCL 0.7's GJK (GST_INDEP) calls some of their
+// overlapping placements up to 0.1 m apart. On a 1 cm grid of both robots' positions every clearance must be at most
 // the separating-axis distance, 0 where they overlap.
 TEST(ProximityQueryTest, BoxesThatGjkCallsApartOverlap) {
   const Vec3 a0(2.7207, -1.2643, 0.0), a1(-2.2228, 0.8448, 0.0);
