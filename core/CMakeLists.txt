@@ -6,6 +6,7 @@ add_library(collmap_core
   src/velocity_profile.cpp
   src/servo_timing.cpp
   src/piecewise_linear_timing.cpp
+  src/delayed_timing.cpp
   src/scenario_reader.cpp
   src/scenario_writer.cpp
 )

@@ -561,14 +561,12 @@ ProfileSpec Reader::profile(const Value& v) const {
   if (p.type == ProfileSpec::Type::Trapezoidal) {
     check_keys(v, found, {"type", "vmax", "accel", "start_delay"});
   } else {
-    check_keys(v, found, {"type", "vmax", "accel", "period", "s", "v"});
+    check_keys(v, found, {"type", "vmax", "accel", "start_delay", "period", "s", "v"});
   }
   p.vmax = positive(require(v, found, "vmax"), "m/s");
   p.accel = positive(require(v, found, "accel"), "m/s^2");
-  if (p.type == ProfileSpec::Type::Trapezoidal) {
-    if (const Entry* e = find(found, "start_delay")) p.start_delay = non_negative(e->value, "s");
-    return p;
-  }
+  if (const Entry* e = find(found, "start_delay")) p.start_delay = non_negative(e->value, "s");
+  if (p.type == ProfileSpec::Type::Trapezoidal) return p;
   p.period = positive(require(v, found, "period"), "s");
   const Value& s_value = require(v, found, "s");
   const Value& v_value = require(v, found, "v");

@@ -148,7 +148,9 @@ std::string numbers(const std::vector<double>& xs) {
 
 std::string profile(const ProfileSpec& p) {
   if (p.type == ProfileSpec::Type::Servo) {
-    return "{type: servo, vmax: " + number(p.vmax) + ", accel: " + number(p.accel) +
+    const std::string delay =
+        p.start_delay != 0.0 ? ", start_delay: " + number(p.start_delay) : std::string();
+    return "{type: servo, vmax: " + number(p.vmax) + ", accel: " + number(p.accel) + delay +
            ", period: " + number(p.period) + ",\n      s: " + numbers(p.s) + ",\n      v: " +
            numbers(p.v) + "}";
   }

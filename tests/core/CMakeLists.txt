@@ -5,5 +5,6 @@ collmap_add_test_suite(collmap_core_tests
     time_grid_test.cpp
     velocity_profile_test.cpp
     piecewise_linear_timing_test.cpp
+    delayed_timing_test.cpp
     scenario_test.cpp
   LIBS collmap::core)

@@ -494,9 +494,32 @@ TEST(ScenarioTest, RefusesBadPlanningKeys) {
   EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, period: 0.1, "
                                          "s: [0, 1, 0.5], v: [0, 0, 0]}")),
             "tests/x.yaml:6: robots[0].profile.s[2]: must not be smaller than the sample before");
-  EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, start_delay: 1, "
+  EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, duration: 1, "
                                          "period: 0.1, s: [0], v: [0]}")),
-            "tests/x.yaml:6: robots[0].profile: unknown key 'start_delay'");
+            "tests/x.yaml:6: robots[0].profile: unknown key 'duration'");
+  EXPECT_EQ(invalid_message(with_profile("{type: servo, vmax: 1, accel: 1, start_delay: -1, "
+                                         "period: 0.1, s: [0], v: [0]}")),
+            "tests/x.yaml:6: robots[0].profile.start_delay: must be a number >= 0 s, got -1");
+}
+
+TEST(ScenarioTest, ReadsAndWritesAServoProfileWithAStartDelay) {
+  // The samples are at start_delay + k * period; written back only when it is not 0.
+  const std::string text =
+      "collmap: 1\nrobots:\n" +
+      robot_lines("{type: disc, radius: 0.3}", "{type: line, points: [[0, 0], [1, 0]]}",
+                  "{type: servo, vmax: 1, accel: 1, start_delay: 0.7, period: 0.5, "
+                  "s: [0, 0.25, 0.75, 1], v: [0, 1, 1, 0]}");
+  const Scenario s = parse_scenario(text, "tests/x.yaml");
+  EXPECT_EQ(s.robots[0].profile.type, ProfileSpec::Type::Servo);
+  EXPECT_EQ(s.robots[0].profile.start_delay, 0.7);
+  const std::string written = format_scenario(s);
+  EXPECT_NE(written.find("{type: servo, vmax: 1, accel: 1, start_delay: 0.7, period: 0.5,"),
+            std::string::npos)
+      << written;
+  expect_same(s, parse_scenario(written, "again.yaml"));
+  Scenario none = s;
+  none.robots[0].profile.start_delay = 0.0;
+  EXPECT_EQ(format_scenario(none).find("start_delay"), std::string::npos);
 }
 
 TEST(ScenarioTest, RefusesZeroLengthPath) {

@@ -54,15 +54,16 @@ struct PathSpec {
 };
 
 /// A velocity profile as written in a scenario file: trapezoidal (rest to rest with vmax, accel
-/// and a start delay), or `servo`: the state (s, v) given at every servo sample t_k = k * period
-/// (as `collmap plan` writes a speed reduction), with vmax and accel kept as the robot's limits.
+/// and a start delay), or `servo`: the state (s, v) given at every servo sample
+/// t_k = start_delay + k * period (as `collmap plan` writes a speed reduction), with vmax and
+/// accel kept as the robot's limits.
 struct ProfileSpec {
   /// Kind of profile.
   enum class Type { Trapezoidal, Servo };
   Type type = Type::Trapezoidal;  //!< kind of profile
   double vmax = 1.0;         //!< m/s, > 0
   double accel = 1.0;        //!< m/s^2, > 0
-  double start_delay = 0.0;  //!< s, >= 0 (trapezoidal)
+  double start_delay = 0.0;  //!< s, >= 0: when motion starts (trapezoidal), or sample 0 (servo)
   double period = 0.0;       //!< s, > 0 (servo)
   std::vector<double> s;     //!< m, traveled length at every sample (servo)
   std::vector<double> v;     //!< m/s, speed at every sample (servo)
