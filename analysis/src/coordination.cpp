@@ -8,6 +8,7 @@
 #include <collmap/analysis/time_delay.hpp>
 #include <collmap/analysis/tlvstc.hpp>
 #include <collmap/analysis/translation.hpp>
+#include <collmap/core/delayed_timing.hpp>
 #include <collmap/paths/translated_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
@@ -41,6 +42,14 @@ CollisionRegion dilated(const CollisionRegion& region, double ds) {
   return CollisionRegion(region.grid(), region.low_length(), std::move(out));
 }
 
+// Why a scenario cannot hold `timing` (collmap plan writes every accepted timing into
+// resolved.yaml), or nullopt when it can.
+std::optional<std::string> unwritable(const Timing& timing) {
+  if (profile_spec(timing, ProfileSpec{})) return std::nullopt;
+  return std::string("a scenario cannot hold its timing: only a trapezoidal or a servo profile, "
+                     "each with a start delay");
+}
+
 // A candidate motion for the low robot, before acceptance.
 struct Candidate {
   MethodOutcome outcome;
@@ -55,8 +64,11 @@ class Resolver {
  public:
   Resolver(const Robot& low, const Surroundings& around, double period, const LimitsSpec& limits,
            const AnalysisOptions& options)
-      : low_(low), around_(around), period_(period), limits_(limits), options_(options),
-        grid_(period, end_time()) {}
+      : low_(low), own_(low.motion_timing()), around_(around), period_(period), limits_(limits),
+        options_(options), grid_(period, end_time()) {}
+
+  // The low robot's own timing: every method starts from it.
+  const std::shared_ptr<const Timing>& own() const { return own_; }
 
   const TimeGrid& grid() const { return grid_; }
 
@@ -66,17 +78,19 @@ class Resolver {
                          options_, look_first);
   }
 
-  double lateness(const Timing& t) const { return t.arrival_time() - low_.profile->arrival_time(); }
+  double lateness(const Timing& t) const { return t.arrival_time() - own_->arrival_time(); }
 
   const CollisionRegion& region() {
     if (!region_) region_ = region_among(low_, *low_.path, around_, grid_, options_);
     return *region_;
   }
 
-  // The region grown by one sample and by vmax * period in s: timings that avoid it keep away
-  // from the true region between samples too, so they usually certify at once.
+  // The region grown by one sample and by the top speed (the limit, or the own timing's when it
+  // is faster) times the period in s: timings that avoid it keep away from the true region
+  // between samples too, so they usually certify at once.
   const CollisionRegion& safe_region() {
-    if (!safe_region_) safe_region_ = dilated(region(), low_.profile->vmax() * period_);
+    const double speed = std::max(low_.profile->vmax(), own_->max_speed());
+    if (!safe_region_) safe_region_ = dilated(region(), speed * period_);
     return *safe_region_;
   }
 
@@ -86,12 +100,13 @@ class Resolver {
     c.path = low_.path;
     // On the region grown by a sample and vmax * period (see dilated), so that it usually
     // certifies at once; then the next few servo multiples.
-    const MinimalDelay md = minimal_delay(safe_region(), *low_.profile, limits_.max_delay);
+    const MinimalDelay md = minimal_delay(safe_region(), *own_, limits_.max_delay);
     if (!md.delay) return reject(c, md.reason);
     for (int extra = 0; extra <= 5; ++extra) {
       const double d = *md.delay + extra * period_;
       if (d > limits_.max_delay + 1e-12) break;
-      auto timing = std::make_shared<VelocityProfile>(low_.profile->delayed(d));
+      const std::shared_ptr<const Timing> timing = delayed(own_, d);
+      if (auto why = unwritable(*timing)) return reject(c, *why);
       const Certificate cert = certify(c.path, timing);
       if (cert.certified) {
         c.timing = timing;
@@ -108,8 +123,9 @@ class Resolver {
     Candidate c;
     c.outcome.method = "speed_reduction";
     c.path = low_.path;
-    const SpeedReduction sr = reduce_speed(safe_region(), *low_.profile, nullptr);
+    const SpeedReduction sr = reduce_speed(safe_region(), own_, *low_.profile, nullptr);
     if (!sr.found) return reject(c, sr.reason);
+    if (auto why = unwritable(*sr.timing)) return reject(c, *why);
     const double late = lateness(*sr.timing);
     if (late > limits_.max_delay) {
       return reject(c, "arrives " + text(late) + " s late, more than max_delay " +
@@ -127,7 +143,8 @@ class Resolver {
   Candidate translate(const std::string& method, const Vec2& dir, const std::optional<double>& d) {
     Candidate c;
     c.outcome.method = method;
-    c.timing = low_.profile;
+    c.timing = own_;
+    if (auto why = unwritable(*c.timing)) return reject(c, *why);
     if (!d) {
       return reject(c, "no collision-free translation up to " + text(limits_.max_translation) +
                            " m");
@@ -157,7 +174,7 @@ class Resolver {
   }
 
   std::vector<Candidate> translations() {
-    internal::MotionOracle oracle(low_, around_, grid_, low_.profile);
+    internal::MotionOracle oracle(low_, around_, grid_, own_);
     const double step = options_.translation_step;
     const double limit = limits_.max_translation;
     std::vector<Candidate> out;
@@ -183,11 +200,17 @@ class Resolver {
     c.outcome.method = "space_time_plan";
     if (!fallback) return reject(c, "no fallback planner configured");
     std::string why;
-    const double latest = low_.profile->arrival_time() + limits_.max_delay;
+    const double latest = own_->arrival_time() + limits_.max_delay;
     std::optional<FallbackMotion> m = fallback(low_, around_, period_, latest, why);
     if (!m) return reject(c, why.empty() ? "the planner found no motion" : why);
     c.path = m->path;
     c.timing = m->timing;
+    if (auto w = unwritable(*c.timing)) return reject(c, *w);
+    if (c.timing->start_time() < own_->start_time() - 1e-9) {
+      return reject(c, "the planned motion starts at " + text(c.timing->start_time()) +
+                           " s, before the robot's own timing starts (" +
+                           text(own_->start_time()) + " s)");
+    }
     if (around_.workspace) {
       if (auto w = workspace_violation(low_, *c.path, *around_.workspace)) return reject(c, *w);
     }
@@ -209,7 +232,7 @@ class Resolver {
 
  private:
   double end_time() const {
-    double t = low_.profile->arrival_time();
+    double t = low_.motion_timing()->arrival_time();
     for (const Robot* h : around_.higher) t = std::max(t, h->motion_timing()->arrival_time());
     return t;
   }
@@ -221,7 +244,7 @@ class Resolver {
     for (std::size_t i = 0; i < around_.higher.size(); ++i) {
       Surroundings one{{around_.higher[i]}, nullptr, std::nullopt};
       const CollisionRegion r = region_among(low_, *low_.path, one, grid_, options_);
-      const auto k = first_collision(r, *low_.profile);
+      const auto k = first_collision(r, *own_);
       if (k && *k < best_k) {
         best_k = *k;
         best = i;
@@ -243,6 +266,7 @@ class Resolver {
   }
 
   const Robot& low_;
+  const std::shared_ptr<const Timing> own_;
   const Surroundings& around_;
   double period_;
   const LimitsSpec& limits_;
@@ -271,12 +295,12 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
   Resolver resolver(low, around, period, limits, options);
   Resolution out;
   out.path = low.path;
-  out.timing = low.profile;
-  out.collided = collides(resolver.region(), *low.profile);
+  out.timing = resolver.own();
+  out.collided = collides(resolver.region(), *out.timing);
   if (around.workspace) {
     if (auto why = workspace_violation(low, *low.path, *around.workspace)) {
       out.reason = "the original path leaves the workspace: " + *why;
-      out.certificate = resolver.certify(low.path, low.profile);
+      out.certificate = resolver.certify(low.path, out.timing);
       // Only a new path can help.
       const Candidate c = resolver.plan(fallback);
       out.outcomes.push_back(c.outcome);
@@ -285,7 +309,7 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
     }
   }
   if (!out.collided) {
-    out.certificate = resolver.certify(low.path, low.profile);
+    out.certificate = resolver.certify(low.path, out.timing);
     if (out.certificate.certified) {
       out.resolved = true;
       out.method = "none";
@@ -332,7 +356,7 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
     adopt(out, c, "no collision-map method was accepted: " + c.outcome.reason);
   } else {
     out.reason = "no method was accepted";
-    out.certificate = resolver.certify(low.path, low.profile);
+    out.certificate = resolver.certify(low.path, out.timing);
   }
   return out;
 }

@@ -9,6 +9,7 @@
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>
 #include <collmap/analysis/time_delay.hpp>
+#include <collmap/core/delayed_timing.hpp>
 #include <collmap/paths/translated_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
@@ -113,7 +114,7 @@ DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const
                              high.heading);
   const paths::Trajectory tl = low.trajectory();
   // Between two centers the relative position moves at most (v_H + v_L) h.
-  const double speed = high_timing.max_speed() + low.profile->max_speed();
+  const double speed = high_timing.max_speed() + low.motion_timing()->max_speed();
   const double grow = substeps > 1 ? 0.5 * h * speed : 0.0;
   const double radius = high.disc->radius + low.disc->radius + grow;
   auto center_at = [&](double t, bool any_height) -> std::optional<Vec2> {
@@ -378,13 +379,15 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
                           const AnalysisOptions& options) {
   const PairContext c(robots.at(high), robots.at(low), obstacles, grid, options);
   const Robot& l = c.l;
+  // Every method starts from the low robot's own timing (trapezoidal or servo, delayed or not).
+  const std::shared_ptr<const Timing> own = l.motion_timing();
 
   RegionStats stats;
   PairAnalysis out{high,        low, c.h.name, l.name, c.region(*l.path, &stats), {}, false,
                    std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, {}, {}};
   out.region_stats = stats;
-  out.tlvstc = tlvstc(*l.motion_timing(), grid);
-  out.collides = collides(out.region, *l.motion_timing());
+  out.tlvstc = tlvstc(*own, grid);
+  out.collides = collides(out.region, *own);
   out.box = collision_box(out.region);
   out.certificate = c.certify(c.tl);
 
@@ -398,9 +401,9 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
 
   if (!out.collides) {
     out.delay.minimal = 0.0;
-    out.delay.arrival_time = l.motion_timing()->arrival_time();
+    out.delay.arrival_time = own->arrival_time();
     out.delay.certificate = out.certificate;
-    out.speed_reduction = reduce_speed(out.region, *l.profile, nullptr);
+    out.speed_reduction = reduce_speed(out.region, own, *l.profile, nullptr);
     out.speed_reduction_certificate = out.certificate;
     for (auto& t : out.translations) {
       t.exact_distance = 0.0;
@@ -412,28 +415,30 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
   }
 
   // Time delay.
-  out.delay.paper = paper_delay(*out.box, *l.profile);
-  const MinimalDelay md = minimal_delay(out.region, *l.profile, options.max_delay);
-  std::shared_ptr<const VelocityProfile> delayed;
+  out.delay.paper = paper_delay(*out.box, *own);
+  const MinimalDelay md = minimal_delay(out.region, *own, options.max_delay);
+  std::shared_ptr<const Timing> later;
   if (md.delay) {
-    delayed = std::make_shared<VelocityProfile>(l.profile->delayed(*md.delay));
+    later = delayed(own, *md.delay);
     out.delay.minimal = md.delay;
-    out.delay.arrival_time = delayed->arrival_time();
-    out.delay.certificate = c.certify(c.tl.with_timing(delayed));
+    out.delay.arrival_time = later->arrival_time();
+    out.delay.certificate = c.certify(c.tl.with_timing(later));
   } else {
     out.delay.reason = md.reason;
   }
 
   // Speed reduction.
-  out.speed_reduction = reduce_speed(out.region, *l.profile, delayed.get());
+  out.speed_reduction = reduce_speed(out.region, own, *l.profile, later);
   if (out.speed_reduction.found) {
     out.speed_reduction_certificate = c.certify(c.tl.with_timing(out.speed_reduction.timing));
   }
 
   // Translations.
-  const std::array<double, 4> paper =
-      c.h.timing ? paper_distances(*out.box, *c.h.timing, *l.profile)
-                 : paper_distances(*out.box, *c.h.profile, *l.profile);
+  const Timing& high_own = *c.h.motion_timing();
+  const auto* high_profile = dynamic_cast<const VelocityProfile*>(&high_own);
+  const std::array<double, 4> paper = high_profile
+                                          ? paper_distances(*out.box, *high_profile, *own)
+                                          : paper_distances(*out.box, high_own, *own);
   for (std::size_t i = 0; i < 4; ++i) out.translations[i].paper_distance = paper[i];
   if (c.closed_form_translations()) {
     // Exact, from the union of discs (and the obstacles' rounded polygons) in the translation
@@ -513,8 +518,9 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
   out.servo_period = scenario.servo_period;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Robot& r = robots[i];
-    RobotSummary summary{r.name, r.path->length(), r.profile->duration(),
-                         r.profile->arrival_time(), to_string(scenario.robots[i].shape.type),
+    const std::shared_ptr<const Timing> own = r.motion_timing();
+    RobotSummary summary{r.name, r.path->length(), own->arrival_time() - own->start_time(),
+                         own->arrival_time(), to_string(scenario.robots[i].shape.type),
                          {}, r.body.footprint_hull(), {}};
     const std::vector<Vec3> vertices = r.path->linear_vertices();
     if (!vertices.empty()) {

@@ -1,8 +1,6 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/plan.hpp>
 
-#include <collmap/core/servo_timing.hpp>
-#include <collmap/core/velocity_profile.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -123,19 +121,11 @@ void write_back(RobotSpec& spec, const Robot& original, const Resolution& r) {
       spec.path.center += d;
     }
   }
-  if (const auto* vp = dynamic_cast<const VelocityProfile*>(r.timing.get())) {
-    spec.profile.type = ProfileSpec::Type::Trapezoidal;
-    spec.profile.start_delay = vp->start_time();
-    spec.profile.s.clear();
-    spec.profile.v.clear();
-  } else if (const auto* st = dynamic_cast<const ServoTiming*>(r.timing.get())) {
-    spec.profile.type = ProfileSpec::Type::Servo;
-    spec.profile.period = st->period();
-    spec.profile.s = st->positions();
-    spec.profile.v = st->velocities();
-    spec.profile.start_delay = 0.0;
-  } else if (r.timing) {
-    throw Error("plan: robot '" + spec.name + "' got a timing that a scenario cannot hold");
+  if (r.timing) {
+    // resolve_robot accepts only timings a scenario can hold.
+    std::optional<ProfileSpec> p = profile_spec(*r.timing, spec.profile);
+    if (!p) throw Error("plan: robot '" + spec.name + "' got a timing that a scenario cannot hold");
+    spec.profile = std::move(*p);
   }
 }
 

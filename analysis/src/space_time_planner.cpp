@@ -707,7 +707,9 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
   SpaceTimePlan out;
   out.planner = options.planner;
   SpaceTimeChecker checker(low, around, options.check);
+  // The limits, and the robot's own timing: the plan starts when it starts.
   const VelocityProfile& profile = *low.profile;
+  const std::shared_ptr<const Timing> own = low.motion_timing();
 
   Problem pb;
   pb.checker = &checker;
@@ -716,7 +718,7 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
   if (options.bounds_min) pb.lo = *options.bounds_min;
   if (options.bounds_max) pb.hi = *options.bounds_max;
   const Vec3 start3 = low.path->start(), goal3 = low.path->goal();
-  pb.start = {start3.x(), start3.y(), profile.start_time()};
+  pb.start = {start3.x(), start3.y(), own->start_time()};
   pb.goal = Vec2(goal3.x(), goal3.y());
   auto finish = [&](std::string reason) {
     out.reason = std::move(reason);
@@ -745,7 +747,8 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
   pb.goal_from = out.earliest_arrival;
   pb.bound = options.time_bound > 0.0
                  ? options.time_bound
-                 : std::max(out.earliest_arrival, checker.horizon()) + profile.duration() + 1.0;
+                 : std::max(out.earliest_arrival, checker.horizon()) +
+                       (own->arrival_time() - own->start_time()) + 1.0;
   out.time_bound = pb.bound;
   if (pb.bound < pb.goal_from) {
     std::ostringstream os;
@@ -795,7 +798,7 @@ SpaceTimePlan plan_space_time(const Robot& low, const Surroundings& around,
       }
     }
     // Re-timed with the collision map along the new path.
-    const VelocityProfile moved(path->length(), profile.vmax(), profile.accel(), profile.start_time());
+    const VelocityProfile moved(path->length(), profile.vmax(), profile.accel(), own->start_time());
     const TimeGrid grid(options.period, std::max(checker.horizon(), options.period));
     const CollisionRegion region = region_among(low, *path, around, grid, options.analysis);
     const MinimalDelay md = minimal_delay(region, moved, options.analysis.max_delay);

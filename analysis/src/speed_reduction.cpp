@@ -8,9 +8,10 @@
 #include <collmap/core/servo_timing.hpp>
 
 #include <algorithm>
-#include <future>
 #include <cmath>
+#include <future>
 #include <limits>
+#include <string>
 #include <vector>
 
 namespace collmap::analysis {
@@ -211,16 +212,34 @@ double deepest(const Polygon& p, const Vec2& x0, const Vec2& w, double lo, doubl
 SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile& low,
                             const VelocityProfile* delay_candidate,
                             const SpeedReductionOptions& options) {
+  return reduce_speed(region, std::make_shared<VelocityProfile>(low), low,
+                      delay_candidate ? std::make_shared<VelocityProfile>(*delay_candidate)
+                                      : nullptr,
+                      options);
+}
+
+SpeedReduction reduce_speed(const CollisionRegion& region, const std::shared_ptr<const Timing>& own,
+                            const VelocityProfile& limits,
+                            const std::shared_ptr<const Timing>& delay_candidate,
+                            const SpeedReductionOptions& options) {
+  if (!own) throw InvalidInput("speed reduction: no timing");
+  if (std::abs(own->length() - limits.length()) > 1e-9 * std::max(1.0, limits.length())) {
+    throw InvalidInput("speed reduction: the timing covers " + std::to_string(own->length()) +
+                       " m but the limits' profile " + std::to_string(limits.length()) + " m");
+  }
   SpeedReduction out;
   const TimeGrid& grid = region.grid();
   const double dt = grid.period();
-  const double length = low.length();
+  const double length = own->length();
+  // The fastest motion within the limits from the own timing's start.
+  const VelocityProfile low(length, limits.vmax(), limits.accel(), own->start_time());
   out.lower_bound = low.arrival_time();
-  if (!collides(region, low)) {
+  if (!collides(region, *own)) {
     out.found = true;
     out.method = SpeedReductionMethod::Original;
-    out.arrival_time = low.arrival_time();
-    out.timing = std::make_shared<VelocityProfile>(low);
+    out.arrival_time = own->arrival_time();
+    out.lower_bound = std::min(out.lower_bound, out.arrival_time);
+    out.timing = own;
     return out;
   }
   // Samples from which the goal stays free of the region.
@@ -373,7 +392,7 @@ SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile
   if (delay_arrival <= servo_arrival) {
     out.method = SpeedReductionMethod::MinimalDelay;
     out.arrival_time = delay_arrival;
-    out.timing = std::make_shared<VelocityProfile>(*delay_candidate);
+    out.timing = delay_candidate;
   } else {
     out.method = SpeedReductionMethod::ServoOptimal;
     out.arrival_time = servo_arrival;

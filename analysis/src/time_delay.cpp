@@ -2,10 +2,12 @@
 #include <collmap/analysis/time_delay.hpp>
 
 #include <collmap/analysis/tlvstc.hpp>
+#include <collmap/core/delayed_timing.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <memory>
 #include <sstream>
 #include <utility>
 #include <vector>
@@ -34,8 +36,7 @@ long long ceil_ll(double x) {
 
 }  // namespace
 
-MinimalDelay minimal_delay(const CollisionRegion& region, const VelocityProfile& low,
-                           double max_delay) {
+MinimalDelay minimal_delay(const CollisionRegion& region, const Timing& low, double max_delay) {
   const TimeGrid& grid = region.grid();
   const double dt = grid.period();
   const double inf = std::numeric_limits<double>::infinity();
@@ -77,7 +78,9 @@ MinimalDelay minimal_delay(const CollisionRegion& region, const VelocityProfile&
     }
     if (m > m_limit) break;
     // Confirm at the samples (guards the rounding above); a rare miss forbids just this m.
-    const VelocityProfile delayed = low.delayed(static_cast<double>(m) * dt);
+    // A view of `low` (not owned: the aliasing constructor with an empty owner) started later.
+    const std::shared_ptr<const Timing> view(std::shared_ptr<const Timing>(), &low);
+    const DelayedTiming delayed(view, static_cast<double>(m) * dt);
     if (!collides(region, delayed)) {
       out.delay = static_cast<double>(m) * dt;
       return out;

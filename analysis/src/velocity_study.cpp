@@ -2,12 +2,39 @@
 #include <collmap/analysis/velocity_study.hpp>
 
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/core/delayed_timing.hpp>
+#include <collmap/core/servo_timing.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <memory>
 #include <string>
+#include <vector>
 
 namespace collmap::analysis {
+
+namespace {
+
+// `timing` run f times as fast: position_f(t) = position(f t), so that a start delay shrinks by f
+// as VelocityProfile::scaled's does.
+std::shared_ptr<const Timing> faster(const Timing& timing, double f) {
+  const DelayedForm form = delayed_form(timing);
+  std::shared_ptr<const Timing> base;
+  if (const auto* vp = dynamic_cast<const VelocityProfile*>(form.base)) {
+    base = std::make_shared<VelocityProfile>(vp->scaled(f));
+  } else if (const auto* st = dynamic_cast<const ServoTiming*>(form.base)) {
+    std::vector<double> v = st->velocities();
+    for (double& x : v) x *= f;
+    base = std::make_shared<ServoTiming>(st->period() / f, st->positions(), std::move(v),
+                                         st->length());
+  } else {
+    throw InvalidInput("velocity study: the high robot's timing is neither trapezoidal nor servo "
+                       "and cannot be scaled");
+  }
+  return delayed(base, form.delay / f);
+}
+
+}  // namespace
 
 std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, std::size_t high,
                                              std::size_t low, double servo_period,
@@ -20,9 +47,11 @@ std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, s
       throw InvalidInput("velocity study: factor must be a number > 0, got " + std::to_string(f));
     }
     std::vector<Robot> scaled = robots;
-    scaled.at(high).profile = std::make_shared<VelocityProfile>(robots.at(high).profile->scaled(f));
-    const TimeGrid grid(servo_period, std::max(scaled[high].profile->arrival_time(),
-                                               scaled.at(low).profile->arrival_time()));
+    Robot& h = scaled.at(high);
+    h.profile = std::make_shared<VelocityProfile>(robots.at(high).profile->scaled(f));
+    if (h.timing) h.timing = faster(*h.timing, f);
+    const TimeGrid grid(servo_period, std::max(h.motion_timing()->arrival_time(),
+                                               scaled.at(low).motion_timing()->arrival_time()));
     AnalysisOptions options;
     options.max_translation = max_translation;
     const PairAnalysis pair = analyze_pair(scaled, obstacles, high, low, grid, options);

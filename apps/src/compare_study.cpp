@@ -9,6 +9,7 @@
 #include <collmap/analysis/speed_reduction.hpp>
 #include <collmap/analysis/time_delay.hpp>
 #include <collmap/analysis/tlvstc.hpp>
+#include <collmap/core/delayed_timing.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/paths/translated_path.hpp>
 
@@ -105,12 +106,12 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   const analysis::CollisionRegion region = analysis::region_among(low, *low.path, around, grid, aopt);
   const double t_region = seconds_since(t0);
   t0 = Clock::now();
-  const analysis::MinimalDelay md = analysis::minimal_delay(region, *low.profile, aopt.max_delay);
+  const std::shared_ptr<const Timing> own = low.motion_timing();
+  const analysis::MinimalDelay md = analysis::minimal_delay(region, *own, aopt.max_delay);
   const double t_delay = seconds_since(t0);
   t0 = Clock::now();
-  std::shared_ptr<const VelocityProfile> delayed;
-  if (md.delay) delayed = std::make_shared<VelocityProfile>(low.profile->delayed(*md.delay));
-  (void)analysis::reduce_speed(region, *low.profile, delayed.get());
+  const std::shared_ptr<const Timing> later = md.delay ? delayed(own, *md.delay) : nullptr;
+  (void)analysis::reduce_speed(region, own, *low.profile, later);
   const double t_speed = seconds_since(t0);
   // The optimal translation timed on its own (the same computation as in the pair analysis).
   t0 = Clock::now();
@@ -119,7 +120,7 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   const double t_optimal = seconds_since(t0);
 
   const double length = low.path->length();
-  const double original_arrival = low.profile->arrival_time();
+  const double original_arrival = own->arrival_time();
   std::vector<MethodResult> rows;
   auto row = [&](const std::string& method) {
     MethodResult r;
@@ -135,7 +136,7 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   {  // Paper delay: checked at the samples and in continuous time.
     MethodResult r = row("paper_delay");
     const double d = pa.collides ? pa.delay.paper : 0.0;
-    const auto profile = std::make_shared<VelocityProfile>(low.profile->delayed(d));
+    const std::shared_ptr<const Timing> profile = delayed(own, d);
     r.success = !analysis::collides(region, *profile);
     r.certified = r.success && certify(low.trajectory().with_timing(profile)).certified;
     r.compute_time = t_region;

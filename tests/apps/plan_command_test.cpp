@@ -101,6 +101,46 @@ TEST(PlanCommandTest, UnresolvableRobotsExitOneWithTheReasons) {
   EXPECT_THAT(r.out, HasSubstr("NOT all certified"));
 }
 
+TEST(PlanCommandTest, AServoProfileIsAnalysedPlannedAndWrittenFromItsOwnTiming) {
+  // The low robot waits 2 s on its servo profile, then crosses the high robot at t = 3.5 s.
+  const TempFolder dir("apps_plan_servo");
+  const std::string scenario = scenario_file("servo_waits_then_crosses.yaml");
+  const CliRun a = run_collmap({"analyze", scenario, "--out", dir.file("analysis")});
+  ASSERT_EQ(a.code, kExitDone) << a.err;
+  EXPECT_THAT(a.out, HasSubstr("  low: path 2.500 m, travel time 3.00 s, arrival 5.00 s\n"));
+  EXPECT_THAT(a.out, HasSubstr("COLLIDES"));
+  EXPECT_THAT(a.out, HasSubstr("time delay           paper 0.85 s, minimal 0.70 s -> arrival "
+                               "5.70 s, certified"));
+  const json report = read_json_file(dir.file("analysis") + "/report.json");
+  EXPECT_EQ(schema_errors(report, read_json_file(report_schema_file())),
+            std::vector<std::string>{});
+  EXPECT_NEAR(report["robots"][1]["arrival_time"].get<double>(), 5.0, 1e-12);
+  EXPECT_NE(report["pairs"][0]["avoidance"]["speed_reduction"]["method"], "original");
+  EXPECT_NEAR(report["pairs"][0]["avoidance"]["time_delay"]["minimal"].get<double>(), 0.7, 1e-9);
+
+  // plan: the robot keeps a servo profile (delayed, or on a moved path, or a servo speed
+  // reduction) and arrives no earlier than its own timing does.
+  const std::string out = dir.file("out");
+  const CliRun p = run_collmap({"plan", scenario, "--out", out});
+  ASSERT_EQ(p.code, kExitDone) << p.err << p.out;
+  EXPECT_THAT(p.out, ::testing::Not(HasSubstr("low: none")));
+  const std::string resolved_file = (fs::path(out) / "resolved.yaml").string();
+  const Scenario resolved = read_scenario(resolved_file);
+  EXPECT_EQ(resolved.robots[1].profile.type, ProfileSpec::Type::Servo);
+  const json plan = read_json_file((fs::path(out) / "report.json").string());
+  EXPECT_GE(plan["robots"][1]["arrival_time"].get<double>(), 5.0);
+  EXPECT_EQ(plan["pairs"][0]["collides"], false);
+
+  // Planned again, the resolved scenario changes nothing: the same resolved.yaml.
+  const std::string again = dir.file("again");
+  const CliRun q = run_collmap({"plan", resolved_file, "--out", again});
+  ASSERT_EQ(q.code, kExitDone) << q.err << q.out;
+  EXPECT_THAT(q.out, HasSubstr("  low: none ("));
+  EXPECT_THAT(q.out, HasSubstr(": 0 changed, 0 unresolved\n"));
+  EXPECT_EQ(read_text_file((fs::path(again) / "resolved.yaml").string()),
+            read_text_file(resolved_file));
+}
+
 TEST(PlanCommandTest, BadValuesExitTwo) {
   const CliRun r = run_collmap({"generate", "warehouse", "--robots", "0"});
   EXPECT_EQ(r.code, kExitBadInput);

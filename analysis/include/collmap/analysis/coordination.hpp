@@ -55,10 +55,14 @@ struct Resolution {
 };
 
 /// Resolves the low robot against `around` (higher robots on their final trajectories,
-/// obstacles, workspace) with its rest-to-rest profile as the starting point. Methods whose
-/// result exceeds `limits` (delay or lateness > max_delay, |delta| > max_translation, footprint
-/// outside the workspace) or that cannot be certified between samples are rejected with the
-/// reason. `fallback` may be empty (then no space-time plan is tried).
+/// obstacles, workspace) with its own timing (Robot::motion_timing(): trapezoidal or servo) as
+/// the starting point: a delay shifts that timing, a translation keeps it, a speed reduction or
+/// a planned path replaces it within the limits and starts no earlier; lateness is measured from
+/// its arrival. Methods whose result exceeds `limits` (delay or lateness > max_delay, |delta| >
+/// max_translation, footprint outside the workspace), that cannot be certified between samples,
+/// whose timing a scenario cannot hold (see profile_spec) or, for the fallback, that start before
+/// the own timing are rejected with the reason. `fallback` may be empty (then no space-time plan
+/// is tried).
 Resolution resolve_robot(const Robot& low, const Surroundings& around, double period,
                          Policy policy, const LimitsSpec& limits,
                          const AnalysisOptions& options = {}, const Fallback& fallback = {});

@@ -115,7 +115,9 @@ struct PairAnalysis {
 };
 
 /// Analyses the pair (high, low) of built robots on grid; the low robot must also avoid the
-/// static obstacles (their intervals join the region).
+/// static obstacles (their intervals join the region). Both robots follow their own timings
+/// (Robot::motion_timing(), trapezoidal or servo): the delays shift the low robot's, the
+/// translations keep it, the speed reduction replaces it within its limits from its start.
 PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Obstacle>& obstacles,
                           std::size_t high, std::size_t low, const TimeGrid& grid,
                           const AnalysisOptions& options = {});

@@ -17,25 +17,37 @@
 
 namespace collmap::analysis {
 
-/// A robot of a scenario, built: its body, path, rest-to-rest profile and heading.
+/// A robot of a scenario, built: its body, path, limits, timing and heading.
+///
+/// Its own timing is motion_timing(): every avoidance method starts from it (a delay shifts it,
+/// a translation keeps it on the moved path, a speed reduction or a planned path replaces it
+/// within the limits of `profile`, starting no earlier than it starts).
 struct Robot {
   std::string name;                                //!< unique name
   std::optional<shapes::Disc> disc;                //!< the body as a disc, when it is one
   shapes::Body body;                               //!< the collision body (any shape)
   paths::PathPtr path;                             //!< path
-  std::shared_ptr<const VelocityProfile> profile;  //!< rest-to-rest profile: the speed limits
+  /// The speed limits (vmax, accel) as the fastest rest-to-rest profile from the start time of
+  /// the robot's timing; also its timing when `timing` is null (a trapezoidal profile).
+  std::shared_ptr<const VelocityProfile> profile;
   paths::Heading heading;                          //!< heading
-  /// The timing the robot actually follows when it is not `profile` (e.g. a speed reduction
-  /// chosen by prioritized planning); null means `profile`.
+  /// The timing the robot actually follows when it is not `profile`: a servo profile of the
+  /// scenario (a ServoTiming, delayed by its start delay), or one chosen by prioritized planning.
   std::shared_ptr<const Timing> timing;
 
-  /// The timing the robot follows: `timing` when set, else `profile`.
+  /// The timing the robot follows (its own timing): `timing` when set, else `profile`.
   std::shared_ptr<const Timing> motion_timing() const {
     return timing ? timing : std::shared_ptr<const Timing>(profile);
   }
   /// Path, timing and heading as one trajectory.
   paths::Trajectory trajectory() const { return paths::Trajectory(path, motion_timing(), heading); }
 };
+
+/// A timing written as a scenario profile: trapezoidal for a VelocityProfile (its vmax, accel and
+/// start delay), servo for a ServoTiming (its period and samples, vmax and accel from `limits`),
+/// either one delayed (DelayedTiming) with the delay added to its start delay. nullopt for any
+/// other timing (e.g. piecewise-linear): a scenario cannot hold it.
+std::optional<ProfileSpec> profile_spec(const Timing& timing, const ProfileSpec& limits);
 
 /// A static obstacle of a scenario, built.
 struct Obstacle {

@@ -108,7 +108,7 @@ struct SpaceTimePlanOptions {
   /// Seeds every random source that shapes the result (see plan_space_time).
   std::uint32_t seed = 1;
   /// s: the latest arrival allowed; <= 0 picks max(earliest arrival, higher robots' latest
-  /// arrival) + 2 x the low robot's nominal duration + 1 s.
+  /// arrival) + the low robot's own duration (arrival - start of its timing) + 1 s.
   double time_bound = 0.0;
   /// Keep planning after a solution, each round with the time bound lowered below the best
   /// arrival so far, until the arrival is within match_tolerance of target_arrival (when given),
@@ -179,7 +179,8 @@ struct SpaceTimePlan {
   double time_bound = 0.0;        //!< s: the first round's time bound
 };
 
-/// Plans the low robot from its path's start (at its profile's start time) to its path's goal in
+/// Plans the low robot from its path's start (at the start time of its own timing,
+/// Robot::motion_timing(), within the limits of its profile) to its path's goal in
 /// (x, y) x time with an OMPL planner: the state space is a compound of a 2-D real vector space
 /// (the xy bounds) and a time space [start time, bound]; samples are drawn from the space-time
 /// cone that is reachable from the start and can still reach the goal by the bound; motions and

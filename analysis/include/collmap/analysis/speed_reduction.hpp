@@ -12,9 +12,9 @@ namespace collmap::analysis {
 
 /// Which construction produced a speed reduction.
 enum class SpeedReductionMethod {
-  Original,       //!< the original profile already avoids the region
+  Original,       //!< the robot's own timing already avoids the region
   ServoOptimal,   //!< time-optimal among servo-rate controls (constant acceleration per period)
-  MinimalDelay,   //!< the minimally delayed original profile was at least as early
+  MinimalDelay,   //!< the minimally delayed own timing was at least as early
 };
 
 /// The time-optimal timing of the low robot along its unchanged path that avoids the region.
@@ -24,7 +24,8 @@ struct SpeedReduction {
   SpeedReductionMethod method = SpeedReductionMethod::Original;  //!< construction used
   double arrival_time = 0.0;    //!< s, arrival of the returned timing
   /// s, a proven lower bound of the arrival of every rest-to-rest timing with |s''| <= accel,
-  /// 0 <= s' <= vmax (continuous time, any switching) that avoids the region at every sample.
+  /// 0 <= s' <= vmax (continuous time, any switching) that starts no earlier than the own timing
+  /// and avoids the region at every sample.
   double lower_bound = 0.0;
   std::shared_ptr<const Timing> timing;  //!< the timing (null when not found)
 };
@@ -37,11 +38,21 @@ struct SpeedReductionOptions {
   std::size_t max_pieces = 64;
 };
 
-/// Computes the speed reduction. The method propagates the exact reachable set of (s, v) from
-/// sample to sample as unions of convex polygons: under servo-rate control (inner, gives a
-/// feasible timing and its arrival) and under any control (outer, a polygon that contains the
-/// true reachable set, gives the lower bound). The minimally delayed profile (delay_candidate, may
-/// be null) is returned instead when it arrives no later.
+/// Computes the speed reduction of a robot whose own timing is `low` (any type) and whose limits
+/// are `limits` (vmax, accel; its length is the path's). `low` itself is returned (method
+/// Original) when it avoids the region at the samples; otherwise the new timing starts no
+/// earlier than low.start_time() and keeps |s''| <= accel, 0 <= s' <= vmax. The method
+/// propagates the exact reachable set of (s, v) from sample to sample as unions of convex
+/// polygons: under servo-rate control (inner, gives a feasible timing and its arrival) and under
+/// any control (outer, a polygon that contains the true reachable set, gives the lower bound).
+/// The minimally delayed own timing (delay_candidate, may be null) is returned instead when it
+/// arrives no later. Throws InvalidInput when low is null or its length is not the limits'.
+SpeedReduction reduce_speed(const CollisionRegion& region, const std::shared_ptr<const Timing>& low,
+                            const VelocityProfile& limits,
+                            const std::shared_ptr<const Timing>& delay_candidate,
+                            const SpeedReductionOptions& options = {});
+
+/// The speed reduction of a robot on the trapezoidal profile `low`, which is also its limits.
 SpeedReduction reduce_speed(const CollisionRegion& region, const VelocityProfile& low,
                             const VelocityProfile* delay_candidate,
                             const SpeedReductionOptions& options = {});

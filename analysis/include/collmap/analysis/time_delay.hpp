@@ -3,7 +3,7 @@
 
 #include <collmap/analysis/collision_box.hpp>
 #include <collmap/analysis/collision_region.hpp>
-#include <collmap/core/velocity_profile.hpp>
+#include <collmap/core/timing.hpp>
 
 #include <optional>
 #include <string>
@@ -20,10 +20,10 @@ struct MinimalDelay {
   std::string reason;           //!< why there is none (empty when found)
 };
 
-/// The smallest m * period (m >= 0, s) for which the low robot, started that much later, does not
+/// The smallest m * period (m >= 0, s) for which the low robot on its timing `low` (any type: a
+/// trapezoidal profile, a servo timing, ...), started that much later (collmap::delayed), does not
 /// collide; exact at the samples (forbidden delays are computed per sample, then the answer is
 /// confirmed by first_collision). max_delay in s.
-MinimalDelay minimal_delay(const CollisionRegion& region, const VelocityProfile& low,
-                           double max_delay);
+MinimalDelay minimal_delay(const CollisionRegion& region, const Timing& low, double max_delay);
 
 }  // namespace collmap::analysis

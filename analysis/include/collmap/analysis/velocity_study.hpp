@@ -21,8 +21,10 @@ struct VelocityStudyRow {
 };
 
 /// Runs the study for pair (high, low) at each factor (> 0; InvalidInput otherwise): a full pair
-/// analysis with the high robot's profile scaled, on a grid that spans the latest arrival of the
-/// scaled pair at servo_period.
+/// analysis with the high robot's own timing run f times as fast (a trapezoidal profile: vmax * f,
+/// accel * f^2; a servo timing: period / f, speeds * f; a start delay / f), on a grid that spans
+/// the latest arrival of the scaled pair at servo_period. Throws InvalidInput for a high timing
+/// of another type.
 std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, std::size_t high,
                                              std::size_t low, double servo_period,
                                              const std::vector<double>& factors,
