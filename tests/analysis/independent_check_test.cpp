@@ -1439,11 +1439,11 @@ constexpr int kSlowAllShapes = 3000;
 constexpr int kSlowObstacles = 750;
 constexpr int kSlowFamily = 800;
 
-// What it found and was fixed: analyze_scenario did not return on its scenario 11 (see
-// GeneralRegionTest.ProofsDoNotCrossATangentCorner), and its scenario 96 (a box turning along a
-// Bezier path against a box mesh) was certified although it overlaps between samples, because
-// FCL's GJK once returned 0.118 m for a 0.004 m hull distance (ProximityQuery::clearance_bound
-// now asks twice).
+// Two of the all-shapes scenarios are hard cases kept as regressions: scenario 11, on which the
+// region builder must not apply a proof of freedom across a tangent corner (see
+// GeneralRegionTest.ProofsDoNotCrossATangentCorner), and scenario 96, a box turning along a
+// Bezier path against a box mesh, where FCL's GJK returns 0.118 m for a 0.004 m hull distance
+// (ProximityQuery checks every hull distance by the bodies' separation along a direction).
 void expect_all_shapes(const Tally& tally, int scenarios, const std::string& what) {
   expect_clean(tally, what);
   ASSERT_GT(tally.colliding_pairs, scenarios / 5);
