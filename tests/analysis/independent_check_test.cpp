@@ -490,10 +490,10 @@ class CrossingGenerator {
     return p;
   }
 
-  /// A servo profile along a path of `length` m: a wait of up to 2.5 s, then 1-3 moves (each
-  /// ramping linearly up to a cruise speed <= vmax and down to rest, within accel) separated by
-  /// waits of 0.2-1.5 s; sampled every `period` s. Each step keeps s_{k+1} = s_k + (v_k +
-  /// v_{k+1}) period / 2, as a servo profile must.
+  /// A servo profile along a path of `length` m: a wait of up to 2.5 s (at rest, or as a start
+  /// delay), then 1-3 moves (each ramping linearly up to a cruise speed <= vmax and down to rest,
+  /// within accel) separated by waits of 0.2-1.5 s; sampled every `period` s. Each step keeps
+  /// s_{k+1} = s_k + (v_k + v_{k+1}) period / 2, as a servo profile must.
   static ProfileSpec servo_profile(std::mt19937& rng, double length, double period) {
     ProfileSpec p;
     p.type = ProfileSpec::Type::Servo;
@@ -509,7 +509,12 @@ class CrossingGenerator {
     auto wait = [&](double seconds) {
       for (int k = static_cast<int>(seconds / period); k > 0; --k) step_to(0.0);
     };
-    wait(uniform(rng, 0.0, 2.5));
+    // The first wait: rest samples, or a start delay (the samples then start that much later).
+    if (coin(rng, 0.5)) {
+      wait(uniform(rng, 0.0, 2.5));
+    } else {
+      p.start_delay = rounded(uniform(rng, 0.0, 2.5), 1e3);
+    }
     const int moves = coin(rng, 0.6) ? 1 : (coin(rng, 0.75) ? 2 : 3);
     std::vector<double> cuts{0.0, 1.0};
     for (int i = 1; i < moves; ++i) cuts.push_back(uniform(rng, 0.15, 0.85));
@@ -632,7 +637,9 @@ OracleRobot rebuild(const RobotSpec& spec) {
                 test_support::prism_of(spec.shape)};
   const ProfileSpec& p = spec.profile;
   if (p.type == ProfileSpec::Type::Servo) {
-    r.timing = std::make_shared<ServoTiming>(p.period, p.s, p.v, r.path->length());
+    // Sample k at start_delay + k * period.
+    r.timing = std::make_shared<ShiftedTiming>(
+        std::make_shared<ServoTiming>(p.period, p.s, p.v, r.path->length()), p.start_delay);
   } else {
     r.timing = std::make_shared<VelocityProfile>(r.path->length(), p.vmax, p.accel, p.start_delay);
   }
