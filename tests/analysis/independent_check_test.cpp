@@ -66,7 +66,6 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
-#include <map>
 #include <memory>
 #include <optional>
 #include <random>
@@ -1048,7 +1047,6 @@ struct Tally {
   long regions_overcovering = 0;  // ... covering a free stretch longer than allowed: must stay 0
   double longest_miss = 0.0, longest_false = 0.0;  // m
   double cpu_seconds = 0.0;
-  std::map<std::string, long> per_combination;
   std::vector<std::string> failures;
 };
 
@@ -1145,13 +1143,22 @@ std::string findings_folder() {
   return folder ? folder : "";
 }
 
-/// Writes a failing scenario as a scenario file headed by what is wrong with it.
-void write_finding(const std::string& name, const Scenario& scenario,
+/// Writes a failing scenario as a scenario file headed by what is wrong with it, with copies of
+/// its mesh files beside it (named after it), so that it stands alone.
+void write_finding(const std::string& folder, const std::string& name, Scenario scenario,
                    const std::vector<std::string>& problems) {
-  const std::string folder = findings_folder();
+  namespace fs = std::filesystem;
   if (folder.empty()) return;
-  std::filesystem::create_directories(folder);
-  std::ofstream file(std::filesystem::path(folder) / (name + ".yaml"));
+  fs::create_directories(folder);
+  auto keep_mesh = [&](ShapeSpec& shape) {
+    if (shape.type != ShapeSpec::Type::Mesh) return;
+    const std::string copy = name + "-" + fs::path(shape.file).filename().string();
+    fs::copy_file(shape.file, fs::path(folder) / copy, fs::copy_options::overwrite_existing);
+    shape.file = copy;  // resolved against the scenario file's folder
+  };
+  for (RobotSpec& r : scenario.robots) keep_mesh(r.shape);
+  for (ObstacleSpec& o : scenario.obstacles) keep_mesh(o.shape);
+  std::ofstream file(fs::path(folder) / (name + ".yaml"));
   for (const std::string& p : problems) file << "# " << p << "\n";
   file << format_scenario(scenario);
 }
@@ -1240,13 +1247,12 @@ Tally run_all_shapes(int count, bool obstacles) {
         ScenarioGenerator::path_name(index / 25 % 5) + " vs " +
         ScenarioGenerator::shape_name(index / 5 % 5) + " on " +
         ScenarioGenerator::path_name((index / 125 + index) % 5) + ")";
-    ++tally.per_combination[ScenarioGenerator::shape_name(index % 5) + "/" +
-                            ScenarioGenerator::shape_name(index / 5 % 5)];
     const std::vector<std::string> problems = check_scenario(scenario, label, tally, options);
     if (!problems.empty()) {
-      write_finding(std::string(obstacles ? "all_shapes_obstacles" : "all_shapes") + "-" +
-                        std::to_string(obstacles ? 20261217 : 20260812) + "-" + std::to_string(i),
-                    scenario, problems);
+      const std::string name = std::string(obstacles ? "all_shapes_obstacles" : "all_shapes") +
+                               "-" + std::to_string(obstacles ? 20261217 : 20260812) + "-" +
+                               std::to_string(i);
+      write_finding(findings_folder(), name, scenario, problems);
     }
   }
   return tally;
@@ -1261,7 +1267,7 @@ Tally run_family(Family family, int first, int count) {
     const std::string name = std::string(family_name(family)) + "-" +
                              std::to_string(family_seed(family)) + "-" + std::to_string(i);
     const std::vector<std::string> problems = check_scenario(scenario, name, tally, options);
-    if (!problems.empty()) write_finding(name, scenario, problems);
+    if (!problems.empty()) write_finding(findings_folder(), name, scenario, problems);
   }
   return tally;
 }
@@ -1431,6 +1437,32 @@ TEST(RegionOracleTest, FindsAStretchTakenFromOrAddedToARegion) {
     EXPECT_TRUE(added.overcovers());
     EXPECT_NEAR(added.longest_false.length(), 0.03, 0.002);
     return;
+  }
+}
+
+// A finding is a scenario file that reads back to the same scenario, its meshes beside it.
+TEST(OracleFindingsTest, AFindingStandsAloneWithItsMeshes) {
+  const test_support::TempFolder meshes("oracle_finding_meshes"), findings("oracle_findings");
+  ScenarioGenerator generator(meshes);
+  std::mt19937 rng(7);
+  const Scenario scenario = generator.make(rng, 4 + 5 * 4);  // a mesh robot on each side
+  ASSERT_EQ(scenario.robots[0].shape.type, ShapeSpec::Type::Mesh);
+  write_finding(findings.path().string(), "example-1-2", scenario, {"what is wrong", "and more"});
+  const std::string file = findings.file("example-1-2.yaml");
+  std::ifstream in(file);
+  std::string first, second;
+  std::getline(in, first);
+  std::getline(in, second);
+  EXPECT_EQ(first, "# what is wrong");
+  EXPECT_EQ(second, "# and more");
+  const Scenario back = read_scenario(file);
+  ASSERT_EQ(back.robots.size(), 2u);
+  for (std::size_t i = 0; i < 2; ++i) {
+    const std::string copy = back.robots[i].shape.file;
+    EXPECT_EQ(std::filesystem::path(copy).parent_path(), findings.path());
+    EXPECT_EQ(shapes::Body::from_spec(back.robots[i].shape).triangle_count(),
+              shapes::Body::from_spec(scenario.robots[i].shape).triangle_count());
+    EXPECT_EQ(back.robots[i].path.points, scenario.robots[i].path.points);
   }
 }
 
