@@ -1525,40 +1525,14 @@ TEST(IndependentCheckTest, BodiesLiftedOffTheFloorAreCheckedFree) {
 // crosses a disc's, overlapping it by 3.6 cm at the sample t = 4.00 s while "no collision" was
 // reported; and two boxes on straight lines.
 TEST(IndependentCheckTest, HandFoundRegionMissesAreCheckedFree) {
-  const char* const kScenarios[] = {
-      R"(collmap: 1
-servo_period: 0.2
-robots:
-  - name: r1
-    shape: {type: disc, radius: 0.2664}
-    path: {type: polyline, points: [[-1.516, -1.378], [-0.3098, -0.8367], [-0.6877, -0.4154], [-0.373, -0.4347], [-0.0822, -0.6961], [0.0884, -0.1933], [0.047, -0.1262], [0.263, -0.048], [0.4648, 0.0425], [0.3854, 0.5246], [0.9282, 0.5798], [0.6479, 1.2841], [1.4076, 1.4311]]}
-    profile: {type: trapezoidal, vmax: 1.199, accel: 2.341}
-    heading: {mode: fixed, yaw_deg: 16.08}
-  - name: r2
-    shape: {type: box, size: [1.6573, 0.0501, 1.0]}
-    path: {type: polyline, points: [[2.1894, -0.7714], [0.5794, -0.5056], [0.6471, -0.3311], [0.314, 0.6537], [0.3002, 0.7814], [0.2037, 0.6576], [-0.8757, 0.7554], [-1.6383, 1.365]]}
-    profile: {type: trapezoidal, vmax: 1.069, accel: 2.973, start_delay: 2.15}
-    heading: {mode: tangent}
-)",
-      R"(collmap: 1
-servo_period: 0.02
-robots:
-  - name: r1
-    shape: {type: box, size: [0.8909, 0.2504, 1.0]}
-    path: {type: line, points: [[2.7207, -1.2643], [-2.2228, 0.8448]]}
-    profile: {type: trapezoidal, vmax: 0.829, accel: 0.32}
-    heading: {mode: tangent}
-  - name: r2
-    shape: {type: box, size: [0.3253, 0.4414, 1.0]}
-    path: {type: line, points: [[-0.8716, 1.3799], [1.1342, -1.506]]}
-    profile: {type: trapezoidal, vmax: 0.691, accel: 1.593, start_delay: 2.039}
-    heading: {mode: tangent}
-)"};
+  const char* const kScenarios[] = {"thin_box_polyline_corner", "boxes_gjk_called_apart"};
   Tally tally;
   int i = 0;
-  for (const char* text : kScenarios) {
+  for (const char* file : kScenarios) {
     const std::string name = "hand_found-" + std::to_string(++i);
-    check_scenario(parse_scenario(text, name + ".yaml"), name, tally, AnalysisOptions{});
+    check_scenario(read_scenario(std::string(COLLMAP_SOURCE_DIR "/tests/analysis/regressions/") +
+                                 file + ".yaml"),
+                   name, tally, AnalysisOptions{});
   }
   for (const std::string& f : tally.failures) ADD_FAILURE() << f;
   EXPECT_EQ(tally.regions, 2);
