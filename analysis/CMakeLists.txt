@@ -22,6 +22,7 @@ add_library(collmap_analysis
   src/tlvstc.cpp
   src/translation.cpp
   src/velocity_study.cpp
+  src/work_budget.cpp
 )
 add_library(collmap::analysis ALIAS collmap_analysis)
 set_target_properties(collmap_analysis PROPERTIES EXPORT_NAME analysis OUTPUT_NAME collmap_analysis)

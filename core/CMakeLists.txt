@@ -1,6 +1,7 @@
 # SPDX-License-Identifier: MIT
 add_library(collmap_core
   src/error.cpp
+  src/input_file.cpp
   src/interval_set.cpp
   src/time_grid.cpp
   src/velocity_profile.cpp

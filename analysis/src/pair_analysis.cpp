@@ -9,6 +9,7 @@
 #include <collmap/analysis/disc_region.hpp>
 #include <collmap/analysis/general_region.hpp>
 #include <collmap/analysis/time_delay.hpp>
+#include <collmap/analysis/work_budget.hpp>
 #include <collmap/paths/translated_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
@@ -506,11 +507,13 @@ OptimalTranslation optimal_translation(const std::vector<Robot>& robots,
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options) {
   const std::vector<Robot> robots = make_robots(scenario);
   const std::vector<Obstacle> obstacles = make_obstacles(scenario);
+  check_analysis_work(scenario, robots, all_pairs(robots.size()));
   const TimeGrid grid = scenario_grid(scenario, robots);
   AnalysisOptions opts = options;
   opts.region.tolerance = scenario.tolerance;
   ScenarioAnalysis out;
   out.servo_period = scenario.servo_period;
+  out.warnings = scenario_warnings(scenario, robots, obstacles);
   for (std::size_t i = 0; i < robots.size(); ++i) {
     const Robot& r = robots[i];
     RobotSummary summary{r.name, r.path->length(), r.profile->duration(),

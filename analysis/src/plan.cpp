@@ -1,4 +1,5 @@
 // SPDX-License-Identifier: MIT
+#include <collmap/analysis/work_budget.hpp>
 #include <collmap/analysis/plan.hpp>
 
 #include <collmap/core/servo_timing.hpp>
@@ -159,7 +160,9 @@ Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
   options.analysis.certificate_tolerance = std::max(options.analysis.certificate_tolerance, 1e-4);
   const std::vector<Robot> robots = make_robots(scenario);
   const std::vector<Obstacle> obstacles = make_obstacles(scenario);
+  check_analysis_work(scenario, robots, {});
   Plan plan;
+  plan.warnings = scenario_warnings(scenario, robots, obstacles);
   plan.resolved = scenario;
   std::vector<Robot> final = robots;
   std::vector<Box> final_boxes(robots.size());

@@ -1,13 +1,39 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/analysis/robot.hpp>
 
+#include <collmap/analysis/general_region.hpp>
+#include <collmap/analysis/work_budget.hpp>
 #include <collmap/core/servo_timing.hpp>
 #include <collmap/paths/path_factory.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <sstream>
 
 namespace collmap::analysis {
+namespace {
+
+/// Refuses a robot whose footprint at its start leaves the workspace: no method could keep it
+/// inside.
+void check_start_inside(const RobotSpec& spec, const Robot& r, const WorkspaceSpec& workspace) {
+  const shapes::Placement start = placement_at(*r.path, r.heading, 0.0);
+  for (const Vec2& v : r.body.footprint_hull()) {
+    const Vec3 w = start * Vec3(v.x(), v.y(), 0.0);
+    if (w.x() < workspace.min.x() || w.y() < workspace.min.y() || w.x() > workspace.max.x() ||
+        w.y() > workspace.max.y()) {
+      std::ostringstream os;
+      os << r.name << " starts outside the workspace [" << workspace.min.x() << ", "
+         << workspace.min.y() << "] - [" << workspace.max.x() << ", " << workspace.max.y()
+         << "]: its footprint reaches (" << w.x() << ", " << w.y() << ") m";
+      SourceRef where = spec.path.where;
+      where.key += ".points[0]";
+      if (spec.path.type == PathSpec::Type::Arc) where = spec.path.where;
+      throw_invalid(where, os.str());
+    }
+  }
+}
+
+}  // namespace
 
 std::vector<Robot> make_robots(const Scenario& scenario) {
   std::vector<Robot> robots;
@@ -16,6 +42,12 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
     Robot r{spec.name, std::nullopt, shapes::Body::from_spec(spec.shape), nullptr, nullptr, {}, nullptr};
     if (spec.shape.type == ShapeSpec::Type::Disc) r.disc = shapes::make_disc(spec.shape);
     r.path = paths::make_path(spec.path);
+    if (!(r.path->length() <= WorkBudget::kMaxPathLength)) {
+      std::ostringstream os;
+      os << "the path is " << r.path->length() << " m long; the limit is "
+         << WorkBudget::kMaxPathLength << " m";
+      throw_invalid(spec.path.where, os.str());
+    }
     try {
       r.profile = std::make_shared<VelocityProfile>(r.path->length(), spec.profile.vmax,
                                                     spec.profile.accel, spec.profile.start_delay);
@@ -39,6 +71,7 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
     }
     r.heading.along_tangent = spec.heading.mode == HeadingSpec::Mode::Tangent;
     r.heading.yaw = spec.heading.yaw_deg * M_PI / 180.0;
+    if (scenario.workspace) check_start_inside(spec, r, *scenario.workspace);
     robots.push_back(std::move(r));
   }
   return robots;

@@ -2,9 +2,12 @@
 #include <collmap/analysis/velocity_study.hpp>
 
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/work_budget.hpp>
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
+#include <sstream>
 #include <string>
 
 namespace collmap::analysis {
@@ -14,11 +17,28 @@ std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, s
                                              const std::vector<double>& factors,
                                              double max_translation,
                                              const std::vector<Obstacle>& obstacles) {
-  std::vector<VelocityStudyRow> rows;
+  // Every factor is checked before any pair is analysed: a slow high robot stretches the grid.
   for (double f : factors) {
     if (!(std::isfinite(f) && f > 0.0)) {
       throw InvalidInput("velocity study: factor must be a number > 0, got " + std::to_string(f));
     }
+    const double arrival = std::max(robots.at(high).profile->scaled(f).arrival_time(),
+                                    robots.at(low).profile->arrival_time());
+    const TimeGrid grid(servo_period, arrival);
+    const double per_sample = 2.0 + pair_rows(robots[high], robots[low], obstacles.size());
+    const double rows = per_sample * static_cast<double>(grid.size());
+    if (rows > WorkBudget::kMaxSampleRows) {
+      std::ostringstream os;
+      os << "velocity study: factor " << f << " makes " << robots[high].name << " arrive at "
+         << arrival << " s: at servo_period " << servo_period << " s the pair spans "
+         << grid.size() << " samples, " << per_sample << " rows each (2 robots and their pair): "
+         << std::fixed << std::setprecision(0) << rows << " sample rows, over the budget of "
+         << WorkBudget::kMaxSampleRows << " (what fits in 2 GB and about a minute): use a larger factor";
+      throw InvalidInput(os.str());
+    }
+  }
+  std::vector<VelocityStudyRow> rows;
+  for (double f : factors) {
     std::vector<Robot> scaled = robots;
     scaled.at(high).profile = std::make_shared<VelocityProfile>(robots.at(high).profile->scaled(f));
     const TimeGrid grid(servo_period, std::max(scaled[high].profile->arrival_time(),

@@ -60,7 +60,7 @@ std::array<double, 4> parse_window(const std::string& text) {
   return w;
 }
 
-int run_areas(const AreasOptions& o, std::ostream& out) {
+int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
   if (!std::isfinite(o.tolerance) || o.tolerance <= 0.0) {
     throw InvalidInput("--tolerance: expected a number > 0, got " + std::to_string(o.tolerance));
   }
@@ -77,6 +77,7 @@ int run_areas(const AreasOptions& o, std::ostream& out) {
 
   const Scenario scenario = read_scenario(o.scenario);
   const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  print_warnings(err, result.warnings);
   const ScenarioAreas areas = compute_scenario_areas(scenario, result, options);
   out << areas_summary(result, areas);
   const std::string path =
@@ -139,7 +140,7 @@ std::string report_json_with_areas(const Scenario& scenario,
 }
 
 void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> select,
-                       std::ostream& out) {
+                       std::ostream& out, std::ostream& err) {
   auto options = std::make_shared<AreasOptions>();
   auto* areas = app.add_subcommand(
       "areas", "Collision and non-collision areas of every pair in the translation plane");
@@ -156,8 +157,8 @@ void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> 
                     "outlines, faster)")
       ->capture_default_str();
   areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
-  areas->callback([options, select, &out] {
-    select([options, &out] { return run_areas(*options, out); });
+  areas->callback([options, select, &out, &err] {
+    select([options, &out, &err] { return run_areas(*options, out, err); });
   });
 }
 

@@ -44,9 +44,10 @@ std::string report_json_with_areas(const Scenario& scenario,
 /// Adds `areas SCENARIO [--window xmin,ymin,xmax,ymax] [--tolerance 1e-3] [--out DIR]` to app:
 /// every pair's collision and non-collision areas in the translation plane (CGAL), written to
 /// DIR/report.json as pairs[].areas, with a summary (sizes in m^2, components, the optimal
-/// translation) on out. When the subcommand is parsed, select receives the function that runs it
-/// (returning the exit code; it throws collmap::Error for bad input, like the other commands).
+/// translation) on out, warnings about the scenario on err. When the subcommand is parsed,
+/// select receives the function that runs it (returning the exit code; it throws collmap::Error
+/// for bad input, like the other commands).
 void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> select,
-                       std::ostream& out);
+                       std::ostream& out, std::ostream& err);
 
 }  // namespace collmap::cli

@@ -15,6 +15,7 @@
 #include <collmap/analysis/library_versions.hpp>
 #include <collmap/analysis/pair_analysis.hpp>
 #include <collmap/analysis/velocity_study.hpp>
+#include <collmap/analysis/work_budget.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
 #include <collmap/shapes/library_versions.hpp>
@@ -91,9 +92,9 @@ std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
                                                    const std::vector<analysis::Robot>& robots,
                                                    std::size_t high, std::size_t low,
                                                    const std::vector<double>& factors) {
-  // The scenario's own grid first, so that a servo period that asks for too many samples is
-  // refused as `analyze` refuses it, naming file, line and key.
-  (void)analysis::scenario_grid(scenario, robots);
+  // The scenario's own work first, so that a servo period or timing that asks for too many
+  // samples is refused as `analyze` refuses it, naming file, line and key.
+  analysis::check_analysis_work(scenario, robots, {{high, low}});
   return analysis::velocity_study(robots, high, low, scenario.servo_period, factors, 10.0,
                                   analysis::make_obstacles(scenario));
 }
@@ -103,6 +104,10 @@ std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
 const std::vector<double> kDemoFactors = {0.85, 0.9, 1.0, 1.1, 1.2};
 
 }  // namespace
+
+void print_warnings(std::ostream& err, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) err << "collmap: warning: " << w << "\n";
+}
 
 std::string write_output(const std::string& dir, const std::string& name, const std::string& text) {
   namespace fs = std::filesystem;
@@ -118,8 +123,10 @@ std::string write_output(const std::string& dir, const std::string& name, const 
 }
 
 void Commands::add_to(CLI::App& app) {
-  add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
-  add_plan_commands(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
+  add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
+                    err_);
+  add_plan_commands(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
+                    err_);
   add_compare_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
                       err_);
   auto* analyze = app.add_subcommand("analyze", "Analyse every pair of a scenario file");
@@ -177,6 +184,7 @@ int Commands::analyze() {
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
   const analysis::ScenarioAnalysis result =
       analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
+  print_warnings(err_, result.warnings);
   const std::string report = report_json(scenario, result);
   const std::string path = write_output(analyze_out_, "report.json", report);
   if (json_) {
@@ -236,6 +244,8 @@ int Commands::study_velocity() {
   const std::vector<double> factors = parse_factors(factors_);
   const auto [high, low] = pick_pair(scenario, pair_);
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  print_warnings(err_, analysis::scenario_warnings(scenario, robots,
+                                                   analysis::make_obstacles(scenario)));
   const auto rows = study_rows(scenario, robots, high, low, factors);
   const std::string& hn = robots[high].name;
   const std::string& ln = robots[low].name;

@@ -47,6 +47,9 @@ class Commands {
   ViewOptions view_;
 };
 
+/// Writes each warning to err as "collmap: warning: <warning>" (one line each).
+void print_warnings(std::ostream& err, const std::vector<std::string>& warnings);
+
 /// Writes text to dir/name (creating dir); throws IoError on failure. Returns the path written.
 std::string write_output(const std::string& dir, const std::string& name, const std::string& text);
 

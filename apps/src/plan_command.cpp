@@ -7,6 +7,7 @@
 #include "warehouse_generator.hpp"
 
 #include <collmap/analysis/pair_analysis.hpp>
+#include <collmap/analysis/work_budget.hpp>
 #include <collmap/core/error.hpp>
 
 #include <CLI/CLI.hpp>
@@ -18,6 +19,7 @@
 #include <cstdio>
 #include <fstream>
 #include <memory>
+#include <optional>
 #include <sstream>
 #include <thread>
 
@@ -54,7 +56,14 @@ json robot_plan_json(const analysis::PlannedRobot& r, const std::vector<RobotSpe
 
 std::string plan_report_json(const analysis::Plan& plan) {
   json report;
+  // The pair analyses when there are few robots and they fit the work budget.
+  std::optional<std::string> too_much;
   if (plan.resolved.robots.size() <= kPlanPairsLimit) {
+    const std::vector<analysis::Robot> robots = analysis::make_robots(plan.resolved);
+    too_much = analysis::analysis_work_problem(plan.resolved, robots,
+                                               analysis::all_pairs(robots.size()));
+  }
+  if (plan.resolved.robots.size() <= kPlanPairsLimit && !too_much) {
     const analysis::ScenarioAnalysis result = analysis::analyze_scenario(plan.resolved);
     report = json::parse(report_json(plan.resolved, result));
   } else {
@@ -71,8 +80,11 @@ std::string plan_report_json(const analysis::Plan& plan) {
     }
     report["robots"] = std::move(robots);
     report["pairs"] = json::array();
-    report["pairs_omitted"] = "more than " + std::to_string(kPlanPairsLimit) +
-                              " robots: plan.certificate holds the pairwise check";
+    report["pairs_omitted"] =
+        too_much ? "the pair analyses exceed the work budget (" + *too_much +
+                       "): plan.certificate holds the pairwise check"
+                 : "more than " + std::to_string(kPlanPairsLimit) +
+                       " robots: plan.certificate holds the pairwise check";
   }
   for (std::size_t i = 0; i < plan.robots.size(); ++i) {
     report["robots"][i]["plan"] = robot_plan_json(plan.robots[i], plan.resolved.robots);
@@ -128,13 +140,14 @@ struct GenerateArgs {
   std::string output = "warehouse.yaml";
 };
 
-int run_plan(const PlanArgs& a, std::ostream& out) {
+int run_plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
   const Scenario scenario = read_scenario(a.scenario);
   analysis::PlanOptions options;
   options.jobs = a.jobs;
   options.fallback = analysis::space_time_fallback();
   const auto t0 = std::chrono::steady_clock::now();
   const analysis::Plan plan = analysis::plan_scenario(scenario, options);
+  print_warnings(err, plan.warnings);
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   Scenario resolved = plan.resolved;
@@ -193,7 +206,7 @@ int run_generate(const GenerateArgs& a, std::ostream& out) {
 }  // namespace
 
 void add_plan_commands(CLI::App& app, std::function<void(std::function<int()>)> select,
-                       std::ostream& out) {
+                       std::ostream& out, std::ostream& err) {
   auto args = std::make_shared<PlanArgs>();
   auto* plan = app.add_subcommand(
       "plan", "Resolve every robot against the ones above it in priority order, and certify");
@@ -203,7 +216,9 @@ void add_plan_commands(CLI::App& app, std::function<void(std::function<int()>)> 
   plan->add_option("--jobs", args->jobs, "Threads for the final pairwise check")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();
-  plan->callback([args, select, &out] { select([args, &out] { return run_plan(*args, out); }); });
+  plan->callback([args, select, &out, &err] {
+    select([args, &out, &err] { return run_plan(*args, out, err); });
+  });
 
   auto gen = std::make_shared<GenerateArgs>();
   auto* generate = app.add_subcommand("generate", "Write generated scenarios");

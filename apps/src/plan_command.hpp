@@ -30,6 +30,6 @@ constexpr std::size_t kPlanPairsLimit = 12;
 /// Adds `plan SCENARIO [--out DIR] [--jobs N]` and `generate warehouse --robots N --seed S
 /// [--policy P] [-o FILE]` to app (select receives the function that runs the parsed one).
 void add_plan_commands(CLI::App& app, std::function<void(std::function<int()>)> select,
-                       std::ostream& out);
+                       std::ostream& out, std::ostream& err);
 
 }  // namespace collmap::cli

@@ -3,6 +3,8 @@
 // later code can trust a Scenario; every error names the file, line, dotted key and bad value.
 #include <collmap/core/scenario.hpp>
 
+#include <collmap/core/input_file.hpp>
+
 #include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
@@ -18,6 +20,7 @@
 #include <sstream>
 #include <string>
 #include <system_error>
+#include <unordered_map>
 #include <utility>
 #include <vector>
 
@@ -105,6 +108,18 @@ std::string number_text(double value, const std::string& written) {
   return written;
 }
 
+/// A limit for messages: "1e6", "1e-9" for powers of ten beyond 1e±4, else the shortest text
+/// ("0.001", "3600").
+std::string limit_text(double limit) {
+  const double e = std::round(std::log10(limit));
+  if (std::abs(e) >= 4.0 && limit == std::pow(10.0, e)) {
+    return "1e" + std::to_string(static_cast<int>(e));
+  }
+  char buffer[32];
+  const auto result = std::to_chars(buffer, buffer + sizeof buffer, limit);
+  return std::string(buffer, result.ptr);
+}
+
 const char* path_phrase(PathSpec::Type type) {
   switch (type) {
     case PathSpec::Type::Line: return "a line";
@@ -116,8 +131,17 @@ const char* path_phrase(PathSpec::Type type) {
   return "a path";
 }
 
+/// Thrown by DocumentStarts from inside the parser when a file holds more than the reader takes.
+struct TooMuch {
+  int line = 0;
+  std::string what;
+};
+
 /// The 1-based line of the first node of every document (of the document's start when it has
-/// none), from the parser's events (nothing is built).
+/// none), from the parser's events (nothing is built). Counts the values and the nesting on the
+/// way, and stops the parse (throws TooMuch) past ScenarioLimits::kMaxYamlValues values or
+/// kMaxNesting levels: yaml-cpp builds ~500 bytes per value, and refuses deep nesting with the
+/// bare message "bad file".
 class DocumentStarts : public YAML::EventHandler {
  public:
   std::vector<int> lines;
@@ -136,21 +160,40 @@ class DocumentStarts : public YAML::EventHandler {
   void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                        YAML::EmitterStyle::value) override {
     node(mark);
+    open(mark);
   }
-  void OnSequenceEnd() override {}
+  void OnSequenceEnd() override { --depth_; }
   void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
                   YAML::EmitterStyle::value) override {
     node(mark);
+    open(mark);
   }
-  void OnMapEnd() override {}
+  void OnMapEnd() override { --depth_; }
 
  private:
+  static int line_of_mark(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; }
   void node(const YAML::Mark& mark) {
+    if (++values_ > ScenarioLimits::kMaxYamlValues) {
+      throw TooMuch{line_of_mark(mark),
+                    "the file holds more than " + std::to_string(ScenarioLimits::kMaxYamlValues) +
+                        " YAML values (numbers, strings, lists and maps), the limit for a "
+                        "scenario file"};
+    }
     if (!fresh_) return;
     fresh_ = false;
     if (!mark.is_null()) lines.back() = mark.line + 1;
   }
+  void open(const YAML::Mark& mark) {
+    if (++depth_ > ScenarioLimits::kMaxNesting) {
+      throw TooMuch{line_of_mark(mark),
+                    "lists and maps are nested more than " +
+                        std::to_string(ScenarioLimits::kMaxNesting) +
+                        " levels deep (a scenario nests at most 6)"};
+    }
+  }
   bool fresh_ = false;
+  std::size_t values_ = 0;
+  std::size_t depth_ = 0;
 };
 
 /// Reads one document; holds the file name for messages and mesh paths.
@@ -185,14 +228,29 @@ class Reader {
   double finite(const Value& v) const;
   double positive(const Value& v, const char* unit) const;
   double non_negative(const Value& v, const char* unit) const;
+  /// finite(v) with |x| <= limit; `range` names the range in the message.
+  double within(const Value& v, double limit, const char* unit, const char* range) const;
+  /// A coordinate of a point or position: |x| <= ScenarioLimits::kMaxCoordinate m.
+  double coordinate(const Value& v) const;
+  /// A body dimension (radius, edge, height): from kMinBodyExtent to kMaxBodyExtent m.
+  double body_length(const Value& v) const;
+  /// An angle in degrees: |a| <= kMaxAngleDeg.
+  double angle(const Value& v) const;
+  /// positive(v) and at most `limit` (unit and what the limit is, for the message).
+  double positive_at_most(const Value& v, double limit, const char* unit) const;
+  /// non_negative(v) and at most `limit`.
+  double at_most_non_negative(const Value& v, double limit, const char* unit) const;
 
   // Lists and points.
   std::vector<Value> list(const Value& v) const;
   /// list(v), refused when it holds more than `limit` items ("<what>").
   std::vector<Value> bounded_list(const Value& v, std::size_t limit, const char* what) const;
   Vec3 point(const Value& v) const;
-  Vec2 point2(const Value& v) const;
-  Vec3 triple(const Value& v) const;
+  /// [x, y], each number read by `check` (coordinate, body_coordinate...).
+  Vec2 point2(const Value& v, double (Reader::*check)(const Value&) const) const;
+  Vec3 triple(const Value& v, double (Reader::*check)(const Value&) const) const;
+  /// A point of a body's own frame (polygon vertex, mesh offset): |x| <= kMaxBodyExtent m.
+  double body_coordinate(const Value& v) const;
   std::vector<Vec3> points(const Value& v) const;
 
   // Sections.
@@ -211,6 +269,7 @@ class Reader {
 std::vector<Entry> Reader::entries(const Value& map) const {
   if (!map.node.IsMap()) fail(map, "expected a map, got " + describe_node(map.node));
   std::vector<Entry> out;
+  std::unordered_map<std::string, int> first_line;  // key -> its line: linear in the keys
   for (auto it = map.node.begin(); it != map.node.end(); ++it) {
     const YAML::Node key = it->first;
     const int key_line = line_of(key, map.line);
@@ -218,11 +277,10 @@ std::vector<Entry> Reader::entries(const Value& map) const {
       throw_invalid(ref(key_line, map.key), "expected a key name, got " + describe_node(key));
     }
     const std::string name = key.Scalar();
-    for (const Entry& e : out) {
-      if (e.name == name) {
-        throw_invalid(ref(key_line, map.key), "duplicate key '" + name + "' (first at line " +
-                                                  std::to_string(e.key_line) + ")");
-      }
+    const auto [seen, fresh] = first_line.emplace(name, key_line);
+    if (!fresh) {
+      throw_invalid(ref(key_line, map.key), "duplicate key '" + name + "' (first at line " +
+                                                std::to_string(seen->second) + ")");
     }
     const YAML::Node value = it->second;
     // An empty value ("radius:") is marked on the next line; cite the key's line instead.
@@ -303,6 +361,55 @@ double Reader::non_negative(const Value& v, const char* unit) const {
   return x;
 }
 
+double Reader::within(const Value& v, double limit, const char* unit, const char* range) const {
+  const double x = finite(v);
+  if (!(std::abs(x) <= limit)) {
+    fail(v, "must be a number from -" + limit_text(limit) + " to " + limit_text(limit) + " " +
+                unit + " (" + range + "), got " + v.node.Scalar());
+  }
+  return x;
+}
+
+double Reader::coordinate(const Value& v) const {
+  return within(v, ScenarioLimits::kMaxCoordinate, "m", "the range of coordinates");
+}
+
+double Reader::body_coordinate(const Value& v) const {
+  return within(v, ScenarioLimits::kMaxBodyExtent, "m", "the size of a body");
+}
+
+double Reader::angle(const Value& v) const {
+  return within(v, ScenarioLimits::kMaxAngleDeg, "degrees", "ten turns");
+}
+
+double Reader::body_length(const Value& v) const {
+  const double x = positive(v, "m");
+  if (!(x >= ScenarioLimits::kMinBodyExtent && x <= ScenarioLimits::kMaxBodyExtent)) {
+    fail(v, "must be a number from " + limit_text(ScenarioLimits::kMinBodyExtent) + " to " +
+                limit_text(ScenarioLimits::kMaxBodyExtent) +
+                " m (the sizes of bodies collmap takes), got " + v.node.Scalar());
+  }
+  return x;
+}
+
+double Reader::positive_at_most(const Value& v, double limit, const char* unit) const {
+  const double x = positive(v, unit);
+  if (!(x <= limit)) {
+    fail(v, "must be a number > 0 and at most " + limit_text(limit) + " " + unit + ", got " +
+                v.node.Scalar());
+  }
+  return x;
+}
+
+double Reader::at_most_non_negative(const Value& v, double limit, const char* unit) const {
+  const double x = non_negative(v, unit);
+  if (!(x <= limit)) {
+    fail(v, "must be a number from 0 to " + limit_text(limit) + " " + unit + ", got " +
+                v.node.Scalar());
+  }
+  return x;
+}
+
 std::vector<Value> Reader::list(const Value& v) const {
   if (!v.node.IsSequence()) fail(v, "expected a list, got " + describe_node(v.node));
   std::vector<Value> out;
@@ -332,24 +439,26 @@ Vec3 Reader::point(const Value& v) const {
                 " numbers");
   }
   Vec3 p = Vec3::Zero();
-  for (std::size_t i = 0; i < xs.size(); ++i) p[static_cast<Eigen::Index>(i)] = finite(xs[i]);
+  for (std::size_t i = 0; i < xs.size(); ++i) {
+    p[static_cast<Eigen::Index>(i)] = coordinate(xs[i]);
+  }
   return p;
 }
 
-Vec2 Reader::point2(const Value& v) const {
+Vec2 Reader::point2(const Value& v, double (Reader::*check)(const Value&) const) const {
   if (!v.node.IsSequence()) fail(v, "expected a point [x, y], got " + describe_node(v.node));
   const std::vector<Value> xs = list(v);
   if (xs.size() != 2) {
     fail(v, "expected a point [x, y], got " + std::to_string(xs.size()) + " numbers");
   }
-  return Vec2(finite(xs[0]), finite(xs[1]));
+  return Vec2((this->*check)(xs[0]), (this->*check)(xs[1]));
 }
 
-Vec3 Reader::triple(const Value& v) const {
+Vec3 Reader::triple(const Value& v, double (Reader::*check)(const Value&) const) const {
   if (!v.node.IsSequence()) fail(v, "expected [x, y, z], got " + describe_node(v.node));
   const std::vector<Value> xs = list(v);
   if (xs.size() != 3) fail(v, "expected [x, y, z], got " + std::to_string(xs.size()) + " numbers");
-  return Vec3(finite(xs[0]), finite(xs[1]), finite(xs[2]));
+  return Vec3((this->*check)(xs[0]), (this->*check)(xs[1]), (this->*check)(xs[2]));
 }
 
 std::vector<Vec3> Reader::points(const Value& v) const {
@@ -401,7 +510,7 @@ ShapeSpec Reader::shape(const Value& v) const {
     case ShapeSpec::Type::Sphere:
     case ShapeSpec::Type::Cylinder:
     case ShapeSpec::Type::Capsule:
-      s.radius = positive(require(v, found, "radius"), "m");
+      s.radius = body_length(require(v, found, "radius"));
       break;
     case ShapeSpec::Type::Box: {
       const Value& size = require(v, found, "size");
@@ -411,14 +520,14 @@ ShapeSpec Reader::shape(const Value& v) const {
                        " numbers");
       }
       for (Eigen::Index i = 0; i < 3; ++i) {
-        s.size[i] = positive(xs[static_cast<std::size_t>(i)], "m");
+        s.size[i] = body_length(xs[static_cast<std::size_t>(i)]);
       }
       break;
     }
     case ShapeSpec::Type::Polygon: {
       const Value& pts = require(v, found, "points");
       for (const Value& item : bounded_list(pts, ScenarioLimits::kMaxPolygonPoints, "points")) {
-        s.points.push_back(point2(item));
+        s.points.push_back(point2(item, &Reader::body_coordinate));
       }
       check_polygon(pts, s.points);
       break;
@@ -427,8 +536,10 @@ ShapeSpec Reader::shape(const Value& v) const {
       const std::filesystem::path file(text(require(v, found, "file")));
       s.file = file.is_absolute() ? file.string() : (folder_ / file).string();
       if (const Entry* e = find(found, "scale")) s.scale = positive(e->value, "");
-      if (const Entry* e = find(found, "offset")) s.offset = triple(e->value);
-      if (const Entry* e = find(found, "rpy_deg")) s.rpy_deg = triple(e->value);
+      if (const Entry* e = find(found, "offset")) {
+        s.offset = triple(e->value, &Reader::body_coordinate);
+      }
+      if (const Entry* e = find(found, "rpy_deg")) s.rpy_deg = triple(e->value, &Reader::angle);
       if (const Entry* e = find(found, "collision")) {
         const std::string model = text(e->value);
         if (model != "mesh" && model != "convex_hull") {
@@ -439,7 +550,7 @@ ShapeSpec Reader::shape(const Value& v) const {
       break;
     }
   }
-  if (const Entry* e = find(found, "height")) s.height = positive(e->value, "m");
+  if (const Entry* e = find(found, "height")) s.height = body_length(e->value);
   return s;
 }
 
@@ -478,6 +589,27 @@ void Reader::check_polygon(const Value& points_value, const std::vector<Vec2>& p
     turning += std::atan2(c, e1.dot(e2));
   }
   if (turning > 3.0 * kPi) fail(points_value, "polygon is not simple: its edges cross");
+  // Its width (the smallest, over the edges, of the farthest vertex from the edge's line): a
+  // body thinner than kMinBodyExtent makes the region builder's steps too small to finish.
+  double width = std::numeric_limits<double>::infinity();
+  std::size_t narrow = 0;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 edge = pts[(i + 1) % n] - pts[i];
+    const double len = edge.norm();
+    double far = 0.0;
+    for (const Vec2& p : pts) far = std::max(far, std::abs(cross(edge, p - pts[i])) / len);
+    if (far < width) {
+      width = far;
+      narrow = i;
+    }
+  }
+  if (width < ScenarioLimits::kMinBodyExtent) {
+    std::ostringstream os;
+    os << "polygon is " << width << " m wide across points[" << narrow << "]-points["
+       << (narrow + 1) % n << "]; the thinnest body collmap takes is "
+       << limit_text(ScenarioLimits::kMinBodyExtent) << " m";
+    fail(points_value, os.str());
+  }
 }
 
 PathSpec Reader::path(const Value& v) const {
@@ -506,12 +638,17 @@ PathSpec Reader::path(const Value& v) const {
   if (p.type == PathSpec::Type::Arc) {
     check_keys(v, found, {"type", "center", "radius", "start_deg", "end_deg"}, kKnown, "an arc");
     p.center = point(require(v, found, "center"));
-    p.radius = positive(require(v, found, "radius"), "m");
-    p.start_deg = finite(require(v, found, "start_deg"));
+    p.radius = positive_at_most(require(v, found, "radius"), ScenarioLimits::kMaxCoordinate, "m");
+    p.start_deg = angle(require(v, found, "start_deg"));
     const Value& end = require(v, found, "end_deg");
-    p.end_deg = finite(end);
+    p.end_deg = angle(end);
     if (p.end_deg == p.start_deg) {
       fail(end, "must differ from start_deg, got " + end.node.Scalar() + " for both");
+    }
+    if (std::abs(p.end_deg - p.start_deg) > ScenarioLimits::kMaxArcSweepDeg) {
+      fail(end, "the arc sweeps " + limit_text(std::abs(p.end_deg - p.start_deg)) +
+                    " degrees from start_deg " + limit_text(p.start_deg) + "; the limit is " +
+                    limit_text(ScenarioLimits::kMaxArcSweepDeg) + " (ten turns)");
     }
     return p;
   }
@@ -563,8 +700,8 @@ ProfileSpec Reader::profile(const Value& v) const {
   } else {
     check_keys(v, found, {"type", "vmax", "accel", "period", "s", "v"});
   }
-  p.vmax = positive(require(v, found, "vmax"), "m/s");
-  p.accel = positive(require(v, found, "accel"), "m/s^2");
+  p.vmax = positive_at_most(require(v, found, "vmax"), ScenarioLimits::kMaxSpeed, "m/s");
+  p.accel = positive_at_most(require(v, found, "accel"), ScenarioLimits::kMaxAccel, "m/s^2");
   if (p.type == ProfileSpec::Type::Trapezoidal) {
     if (const Entry* e = find(found, "start_delay")) p.start_delay = non_negative(e->value, "s");
     return p;
@@ -600,7 +737,7 @@ HeadingSpec Reader::heading(const Value& v) const {
   if (mode == "fixed") {
     h.mode = HeadingSpec::Mode::Fixed;
     check_keys(v, found, {"mode", "yaw_deg"});
-    if (const Entry* e = find(found, "yaw_deg")) h.yaw_deg = finite(e->value);
+    if (const Entry* e = find(found, "yaw_deg")) h.yaw_deg = angle(e->value);
   } else if (mode == "tangent") {
     h.mode = HeadingSpec::Mode::Tangent;
     check_keys(v, found, {"mode"}, {"yaw_deg"}, "mode 'tangent'");
@@ -647,10 +784,11 @@ RobotSpec Reader::robot(const Value& v) const {
     check_keys(e->value, limit_entries, {"max_delay", "max_translation"});
     r.limits.where = ref(e->value);
     if (const Entry* d = find(limit_entries, "max_delay")) {
-      r.limits.max_delay = non_negative(d->value, "s");
+      r.limits.max_delay = at_most_non_negative(d->value, ScenarioLimits::kMaxDelay, "s");
     }
     if (const Entry* d = find(limit_entries, "max_translation")) {
-      r.limits.max_translation = non_negative(d->value, "m");
+      r.limits.max_translation =
+          at_most_non_negative(d->value, ScenarioLimits::kMaxTranslation, "m");
     }
   }
   return r;
@@ -664,7 +802,7 @@ ObstacleSpec Reader::obstacle(const Value& v) const {
   if (const Entry* e = find(found, "name")) o.name = text(e->value);
   o.shape = shape(require(v, found, "shape"));
   o.position = point(require(v, found, "position"));
-  if (const Entry* e = find(found, "yaw_deg")) o.yaw_deg = finite(e->value);
+  if (const Entry* e = find(found, "yaw_deg")) o.yaw_deg = angle(e->value);
   return o;
 }
 
@@ -690,15 +828,25 @@ Scenario Reader::scenario(const YAML::Node& root) const {
     s.servo_period = positive(e->value, "s");
     s.servo_period_where = ref(e->value);
   }
-  if (const Entry* e = find(found, "tolerance")) s.tolerance = positive(e->value, "m");
+  s.tolerance_where = ref(top.line, "tolerance");
+  if (const Entry* e = find(found, "tolerance")) {
+    s.tolerance_where = ref(e->value);
+    s.tolerance = positive(e->value, "m");
+    if (!(s.tolerance >= ScenarioLimits::kMinTolerance &&
+          s.tolerance <= ScenarioLimits::kMaxTolerance)) {
+      fail(e->value, "must be a number from " + limit_text(ScenarioLimits::kMinTolerance) +
+                         " to " + limit_text(ScenarioLimits::kMaxTolerance) + " m, got " +
+                         e->value.node.Scalar());
+    }
+  }
   if (const Entry* e = find(found, "workspace")) {
     const std::vector<Entry> ws = entries(e->value);
     check_keys(e->value, ws, {"min", "max"});
     WorkspaceSpec w;
     w.where = ref(e->value);
-    w.min = point2(require(e->value, ws, "min"));
+    w.min = point2(require(e->value, ws, "min"), &Reader::coordinate);
     const Value& max_value = require(e->value, ws, "max");
-    w.max = point2(max_value);
+    w.max = point2(max_value, &Reader::coordinate);
     if (!(w.max.x() > w.min.x() && w.max.y() > w.min.y())) {
       fail(max_value, "must be larger than min in x and y");
     }
@@ -714,6 +862,7 @@ Scenario Reader::scenario(const YAML::Node& root) const {
   };
 
   const Value& robots = require(top, found, "robots");
+  s.robots_where = ref(robots);
   const std::vector<Value> robot_values =
       bounded_list(robots, ScenarioLimits::kMaxRobots, "robots");
   if (robot_values.empty()) fail(robots, "needs at least one robot");
@@ -750,6 +899,25 @@ Scenario read_scenario(const std::string& file) {
     return IoError(file + ": cannot read the scenario file (" +
                    std::generic_category().message(code) + ")");
   };
+  // Regular files only, checked before opening: opening a FIFO waits for a writer, a device may
+  // never end.
+  const InputFile input = InputFile::inspect(file);
+  switch (input.kind) {
+    case InputFile::Kind::LinkLoop:
+      throw IoError(file + ": cannot read the scenario file (a symbolic link loop)");
+    case InputFile::Kind::NotRegular:
+      throw IoError(file + ": cannot read the scenario file (" + input.detail +
+                    ", not a regular file)");
+    case InputFile::Kind::Regular:
+      if (input.bytes > ScenarioLimits::kMaxFileBytes) {
+        throw_invalid(SourceRef{file, 0, ""},
+                      "the file is larger than " + std::to_string(ScenarioLimits::kMaxFileBytes) +
+                          " bytes, the limit for a scenario file");
+      }
+      break;
+    default:
+      break;  // missing or unreadable: fopen says why
+  }
   std::FILE* f = std::fopen(file.c_str(), "rb");
   if (f == nullptr) throw io_error(errno);
   std::string text;
@@ -788,6 +956,8 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
     while (starts.lines.size() <= kMaxDocuments && parser.HandleNextDocument(starts)) {
     }
     if (starts.lines.size() == 1) root = YAML::Load(text);
+  } catch (const TooMuch& e) {
+    throw_invalid(SourceRef{name, e.line, ""}, e.what);
   } catch (const YAML::Exception& e) {
     throw_invalid(SourceRef{name, e.mark.is_null() ? 0 : e.mark.line + 1, ""},
                   "YAML syntax error: " + e.msg);

@@ -16,6 +16,8 @@
 #include <algorithm>
 #include <charconv>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -40,12 +42,44 @@ std::string number_text(double x) {
   return std::string(buffer, result.ptr);
 }
 
-/// spec.<key> as a length: a finite number > 0.
+/// spec.<key> as a length: a finite number > 0, within the sizes of bodies collmap takes.
 double positive_length(const ShapeSpec& spec, const std::string& key, double value) {
   if (!(std::isfinite(value) && value > 0.0)) {
     throw_invalid(key_ref(spec, key), "must be a number > 0 m, got " + number_text(value));
   }
+  if (!(value >= ScenarioLimits::kMinBodyExtent && value <= ScenarioLimits::kMaxBodyExtent)) {
+    throw_invalid(key_ref(spec, key), "must be a number from " +
+                                          number_text(ScenarioLimits::kMinBodyExtent) + " to " +
+                                          number_text(ScenarioLimits::kMaxBodyExtent) +
+                                          " m (the sizes of bodies collmap takes), got " +
+                                          number_text(value));
+  }
   return value;
+}
+
+/// Refuses a mesh thinner than ScenarioLimits::kMinBodyExtent in x, y or z (other than flat: 0)
+/// or larger than kMaxBodyExtent: the region builder's steps follow the thinnest body.
+void check_mesh_extents(const ShapeSpec& spec, const Bounds& bounds) {
+  const Vec3 extent = bounds.max - bounds.min;
+  static const char* const kAxes[] = {"x", "y", "z"};
+  for (Eigen::Index i = 0; i < 3; ++i) {
+    const double e = extent[i];
+    std::ostringstream measured;  // 6 digits: the file's floats are not the user's numbers
+    measured << "mesh file '" << spec.file << "' is " << e << " m "
+             << (e < ScenarioLimits::kMinBodyExtent ? "thick" : "long") << " in " << kAxes[i]
+             << " (scale " << spec.scale << ")";
+    if (e > 0.0 && e < ScenarioLimits::kMinBodyExtent) {
+      throw_invalid(key_ref(spec, "scale"),
+                    measured.str() + "; bodies are at least " +
+                        number_text(ScenarioLimits::kMinBodyExtent) + " m thick (or flat)");
+    }
+    if (e > ScenarioLimits::kMaxBodyExtent) {
+      throw_invalid(key_ref(spec, "scale"),
+                    measured.str() + "; the largest body collmap takes is " +
+                        number_text(ScenarioLimits::kMaxBodyExtent) +
+                        " m (a file in millimetres needs scale: 0.001)");
+    }
+  }
 }
 
 /// A regular 64-gon, counter-clockwise, whose edges touch the circle of this radius.
@@ -124,6 +158,29 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   // The hull drops repeated and collinear points; the polygon is convex, so nothing else.
   const std::vector<Vec2> outline = internal::convex_hull_2d(spec.points);
   const std::size_t m = outline.size();
+  // Its width: the smallest, over the edges, of the farthest vertex from the edge's line.
+  double width = std::numeric_limits<double>::infinity();
+  double reach = 0.0;
+  for (std::size_t i = 0; i < m; ++i) {
+    const Vec2 edge = outline[(i + 1) % m] - outline[i];
+    double far = 0.0;
+    for (const Vec2& p : outline) {
+      far = std::max(far, std::abs(edge.x() * (p - outline[i]).y() -
+                                   edge.y() * (p - outline[i]).x()) / edge.norm());
+    }
+    width = std::min(width, far);
+    reach = std::max(reach, outline[i].cwiseAbs().maxCoeff());
+  }
+  if (!(width >= ScenarioLimits::kMinBodyExtent)) {
+    throw_invalid(key_ref(spec, "points"),
+                  "polygon is " + number_text(width) + " m wide; the thinnest body collmap takes is " +
+                      number_text(ScenarioLimits::kMinBodyExtent) + " m");
+  }
+  if (reach > ScenarioLimits::kMaxBodyExtent) {
+    throw_invalid(key_ref(spec, "points"),
+                  "polygon reaches " + number_text(reach) + " m from its frame; the limit is " +
+                      number_text(ScenarioLimits::kMaxBodyExtent) + " m");
+  }
   std::vector<Vec3> vertices;
   for (const Vec2& p : outline) vertices.emplace_back(p.x(), p.y(), 0.0);
   for (const Vec2& p : outline) vertices.emplace_back(p.x(), p.y(), height);
@@ -336,6 +393,7 @@ void build_surface_model(Body::Impl& impl) {
 void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
   impl.mesh = internal::load_mesh(spec);
   measure_mesh(impl);
+  check_mesh_extents(spec, impl.bounds);
   const std::vector<Vec3>& vertices = impl.mesh.vertices;
   impl.convex_hull_model = spec.convex_hull_model;
   if (spec.convex_hull_model) {

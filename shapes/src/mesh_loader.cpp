@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include "mesh_loader_internal.hpp"
 
+#include <collmap/core/input_file.hpp>
+
 #include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
 #include <assimp/importerdesc.h>
@@ -19,6 +21,7 @@
 #include <fstream>
 #include <iomanip>
 #include <iterator>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <system_error>
@@ -209,6 +212,54 @@ std::string collada_index_problem(const std::string& file) {
   return "";
 }
 
+/// How many faces a mesh file declares, counted before assimp reads it (assimp holds every face
+/// of a file, ~100 bytes each, before collmap can count them): binary STL from its header, ASCII
+/// STL by its "endfacet" words, OBJ by its face lines, PLY from its header's face element.
+/// nullopt for the other formats (their files are held to a smaller byte limit instead).
+std::optional<std::uintmax_t> declared_faces(const std::string& file, const std::string& extension,
+                                             std::uintmax_t bytes) {
+  std::ifstream in(file, std::ios::binary);
+  if (extension == ".stl") {
+    char header[84] = {};
+    in.read(header, sizeof header);
+    if (in.gcount() == sizeof header) {
+      std::uint32_t count = 0;
+      for (int i = 3; i >= 0; --i) {
+        count = (count << 8) | static_cast<unsigned char>(header[80 + i]);
+      }
+      if (bytes == 84 + 50 * std::uintmax_t{count}) return count;  // binary
+    }
+    in.clear();
+    in.seekg(0);
+  } else if (extension == ".ply") {
+    std::string line;
+    for (int number = 1; number <= 1000 && std::getline(in, line); ++number) {
+      std::istringstream words(line);
+      std::string key, element;
+      std::uintmax_t count = 0;
+      if (words >> key >> element >> count && key == "element" && element == "face") return count;
+      if (key == "end_header") break;
+    }
+    return 0;
+  } else if (extension != ".obj") {
+    return std::nullopt;
+  }
+  // ASCII STL ("endfacet") or OBJ (lines that start with "f "), read in blocks.
+  const std::string word = extension == ".stl" ? "endfacet" : "\nf ";
+  std::uintmax_t count = 0;
+  std::string carry = "\n";  // the end of the previous block, so that no word is split
+  std::vector<char> block(1 << 20);
+  while (in) {
+    in.read(block.data(), static_cast<std::streamsize>(block.size()));
+    const std::string text = carry + std::string(block.data(), static_cast<std::size_t>(in.gcount()));
+    for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
+      if (at + word.size() > carry.size()) ++count;  // not counted with the block before
+    }
+    carry = text.substr(text.size() - std::min(text.size(), word.size() - 1));
+  }
+  return count;
+}
+
 /// Calls fail(reason) for a face that post-processing cannot take: no indices, or an index
 /// beyond its mesh's vertices.
 template <typename Fail>
@@ -245,14 +296,21 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   const SourceRef file_ref = key_ref(spec, "file");
   const std::string named = "mesh file '" + spec.file + "'";
   namespace fs = std::filesystem;
-  std::error_code error;
   const fs::path path(spec.file);
-  const fs::file_status status = fs::status(path, error);
-  if (spec.file.empty() || !fs::exists(status)) throw_invalid(file_ref, named + " does not exist");
-  if (!fs::is_regular_file(status)) throw_invalid(file_ref, named + " is not a regular file");
-  const std::uintmax_t bytes = fs::file_size(path, error);
-  if (bytes == 0 && !error) throw_invalid(file_ref, named + " is empty");
-  if (!error && bytes > limits.max_file_bytes) {
+  // Regular files only, checked before anything opens it (a FIFO would block the read).
+  const InputFile input = InputFile::inspect(spec.file);
+  switch (input.kind) {
+    case InputFile::Kind::Missing: throw_invalid(file_ref, named + " does not exist");
+    case InputFile::Kind::LinkLoop: throw_invalid(file_ref, named + " is a symbolic link loop");
+    case InputFile::Kind::NotRegular:
+      throw_invalid(file_ref, named + " is " + input.detail + ", not a regular file");
+    case InputFile::Kind::Unreadable:
+      throw_invalid(file_ref, named + " cannot be read (" + input.detail + ")");
+    case InputFile::Kind::Regular: break;
+  }
+  const std::uintmax_t bytes = input.bytes;
+  if (bytes == 0) throw_invalid(file_ref, named + " is empty");
+  if (bytes > limits.max_file_bytes) {
     throw_invalid(file_ref, named + " has " + std::to_string(bytes) + " bytes; the limit is " +
                                 std::to_string(limits.max_file_bytes));
   }
@@ -302,6 +360,19 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   if (extension == ".ply") {
     const std::string problem = ply_header_problem(spec.file);
     if (!problem.empty()) cannot_read(problem);
+  }
+  // Count before assimp holds them all.
+  if (const auto faces = declared_faces(spec.file, extension, bytes)) {
+    if (*faces > limits.max_triangles) {
+      throw_invalid(file_ref, named + " holds " + std::to_string(*faces) +
+                                  " faces (counted before reading it); the limit for one mesh is " +
+                                  std::to_string(limits.max_triangles) + " triangles");
+    }
+  } else if (bytes > limits.max_dense_file_bytes) {
+    throw_invalid(file_ref, named + " has " + std::to_string(bytes) + " bytes; the limit for a '" +
+                                extension + "' file is " +
+                                std::to_string(limits.max_dense_file_bytes) +
+                                " (its faces cannot be counted before it is read)");
   }
   if (extension == ".dae") {
     const std::string problem = collada_index_problem(spec.file);

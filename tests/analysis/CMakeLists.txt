@@ -19,4 +19,5 @@ collmap_add_test_suite(collmap_analysis_tests
     tlvstc_test.cpp
     translation_test.cpp
     velocity_study_test.cpp
+    work_budget_test.cpp
   LIBS collmap::analysis)

@@ -5,6 +5,7 @@ find_package(tinyxml2 REQUIRED)
 collmap_add_test_suite(collmap_apps_tests
   SOURCES
     cli_test.cpp
+    limits_test.cpp
     plan_command_test.cpp
     compare_test.cpp
     report_schema_test.cpp

@@ -346,8 +346,11 @@ TEST(CliTest, RefusesABillionSamplesBeforeAttemptingThem) {
   std::string yaml = two_robots();
   yaml.replace(yaml.find("servo_period: 0.01"), 18, "servo_period: 4.0e-9");
   expect_bad_scenario(yaml,
-                      ":2: servo_period: the time grid would hold 1000000001 samples "
-                      "(servo_period 4e-09 s over 4 s); the limit is 50000000");
+                      ":2: servo_period: 4e-09 s over the latest arrival (4 s) makes 1000000001 "
+                      "samples; an analysis of 2 robots and 1 pair holds 3 rows per sample (1 per "
+                      "robot and disc pair, 25 per other pair, plus 5 per obstacle and 1 per 200 "
+                      "mesh triangles): 3000000003 sample rows, over the budget of 1500000 (what "
+                      "fits in 2 GB and about a minute): lengthen servo_period");
 }
 
 TEST(CliTest, RefusesMissingScenarioFile) {

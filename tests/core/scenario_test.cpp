@@ -1,9 +1,14 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/core/scenario.hpp>
 
+#include "support/temp_folder.hpp"
+
 #include <gtest/gtest.h>
 
+#include <sys/stat.h>
+
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <iterator>
 #include <string>
@@ -319,17 +324,17 @@ TEST(ScenarioTest, FormatThenParseGivesBackTheFixture) {
 TEST(ScenarioTest, FormatThenParseKeepsEveryBitOfAwkwardValues) {
   Scenario s;
   s.servo_period = 0.1 + 0.2;
-  s.tolerance = 1.0e-300;
+  s.tolerance = std::nextafter(1e-9, 1.0);  // the smallest tolerance, one bit more
   RobotSpec a;
   a.name = "robot: one";
   a.shape.type = ShapeSpec::Type::Capsule;
   a.shape.radius = 1.0 / 3.0;
-  a.shape.height = 123456789.123456789;
+  a.shape.height = 987.654321012345678;
   a.path.type = PathSpec::Type::Polyline;
-  a.path.points = {Vec3(std::nextafter(1.0, 2.0), -0.0, 0.0), Vec3(1e21, 2.5e-8, -0.0),
+  a.path.points = {Vec3(std::nextafter(1.0, 2.0), -0.0, 0.0), Vec3(987654.32109876543, 2.5e-8, -0.0),
                    Vec3(-7.0, 5e-324, 3.0)};
   a.profile.vmax = 2.0 / 3.0;
-  a.profile.accel = 1e10;
+  a.profile.accel = std::nextafter(1e4, 0.0);  // the largest, one bit less
   a.profile.start_delay = 0.7;
   a.heading.mode = HeadingSpec::Mode::Fixed;
   a.heading.yaw_deg = -179.99999999999997;
@@ -528,7 +533,47 @@ TEST(ScenarioTest, RefusesMissingFile) {
     read_scenario(kDir);
     FAIL() << "no IoError thrown";
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()), kDir + ": cannot read the scenario file (Is a directory)");
+    EXPECT_EQ(std::string(e.what()),
+              kDir + ": cannot read the scenario file (a folder, not a regular file)");
+  }
+}
+
+TEST(ScenarioTest, RefusesAFifoBeforeOpeningIt) {
+  // Opening a FIFO for reading waits for a writer: read_scenario looks at the type first.
+  const test_support::TempFolder dir("scenario_fifo");
+  const std::string file = dir.file("scenario.yaml");
+  ASSERT_EQ(mkfifo(file.c_str(), 0600), 0);
+  try {
+    read_scenario(file);
+    FAIL() << "no IoError thrown";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ": cannot read the scenario file (a FIFO, not a regular file)");
+  }
+}
+
+TEST(ScenarioTest, NamesASymbolicLinkLoop) {
+  const test_support::TempFolder dir("scenario_loop");
+  const std::string file = dir.file("loop.yaml");
+  std::filesystem::create_symlink("loop.yaml", file);
+  try {
+    read_scenario(file);
+    FAIL() << "no IoError thrown";
+  } catch (const IoError& e) {
+    EXPECT_EQ(std::string(e.what()), file + ": cannot read the scenario file (a symbolic link loop)");
+  }
+}
+
+TEST(ScenarioTest, RefusesAFileLargerThanTheLimitBeforeReadingIt) {
+  // A sparse file: its size is known without reading (or writing) its bytes.
+  const test_support::TempFolder dir("scenario_big");
+  const std::string file = dir.write("big.yaml", "collmap: 1\n");
+  std::filesystem::resize_file(file, ScenarioLimits::kMaxFileBytes + 1);
+  try {
+    read_scenario(file);
+    FAIL() << "no InvalidInput thrown";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              file + ": the file is larger than 16777216 bytes, the limit for a scenario file");
   }
 }
 
@@ -706,6 +751,116 @@ TEST(ScenarioTest, RefusesATextLargerThanTheFileLimit) {
   const std::string text = "collmap: 1\n#" + std::string(ScenarioLimits::kMaxFileBytes, 'x');
   EXPECT_EQ(invalid_message(text),
             "tests/x.yaml: the file is larger than 16777216 bytes, the limit for a scenario file");
+}
+
+TEST(ScenarioTest, RefusesMoreYamlValuesThanTheLimitBeforeBuildingThem) {
+  // yaml-cpp holds ~500 bytes per value: a 16 MiB file of "0," took 3.9 GB and 84 s. The values
+  // are counted from the parser's events first.
+  std::string many = "collmap: 1\nrobots: [";
+  many.reserve(2 * ScenarioLimits::kMaxYamlValues + 40);
+  for (std::size_t i = 0; i < ScenarioLimits::kMaxYamlValues; ++i) many += "0,";
+  many += "0]\n";
+  EXPECT_EQ(invalid_message(many),
+            "tests/x.yaml:2: the file holds more than 500000 YAML values (numbers, strings, lists "
+            "and maps), the limit for a scenario file");
+}
+
+TEST(ScenarioTest, RefusesDeepNestingWithItsOwnMessage) {
+  // yaml-cpp alone says "bad file" past 500 levels.
+  const std::string deep = "collmap: 1\nrobots: " + std::string(1000, '[') + std::string(1000, ']') + "\n";
+  EXPECT_EQ(invalid_message(deep),
+            "tests/x.yaml:2: lists and maps are nested more than 32 levels deep (a scenario nests "
+            "at most 6)");
+  // 32 levels are read (and refused for what they hold, not for their depth).
+  const std::string ok = "collmap: 1\nrobots: " + std::string(31, '[') + std::string(31, ']') + "\n";
+  EXPECT_EQ(invalid_message(ok),
+            "tests/x.yaml:2: robots[0]: expected a map, got a list");
+}
+
+TEST(ScenarioTest, FindsADuplicateAmongManyKeysInLinearTime) {
+  // 100 000 keys: a quadratic check took 13 s here.
+  std::string text = "collmap: 1\nrobots:\n" + robot_lines() + "    limits:\n";
+  for (int i = 0; i < 100'000; ++i) text += "      k" + std::to_string(i) + ": 1\n";
+  text += "      k0: 2\n";
+  EXPECT_EQ(invalid_message(text),
+            "tests/x.yaml:100008: robots[0].limits: duplicate key 'k0' (first at line 8)");
+}
+
+TEST(ScenarioTest, RefusesCoordinatesOutsideTheirRange) {
+  EXPECT_EQ(invalid_message(with_path("{type: spline, points: [[0, 0], [1, 0], [1e300, 1]]}")),
+            "tests/x.yaml:5: robots[0].path.points[2][0]: must be a number from -1e6 to 1e6 m (the "
+            "range of coordinates), got 1e300");
+  EXPECT_EQ(invalid_message(with_path("{type: arc, center: [0, 2e6], radius: 1, start_deg: 0, "
+                                      "end_deg: 90}")),
+            "tests/x.yaml:5: robots[0].path.center[1]: must be a number from -1e6 to 1e6 m (the "
+            "range of coordinates), got 2e6");
+  EXPECT_EQ(invalid_message(with_robot(robot_lines()) +
+                            "obstacles: [{shape: {type: sphere, radius: 1}, position: [0, -1e7]}]\n"),
+            "tests/x.yaml:7: obstacles[0].position[1]: must be a number from -1e6 to 1e6 m (the "
+            "range of coordinates), got -1e7");
+  EXPECT_EQ(invalid_message("collmap: 1\nworkspace: {min: [-1e9, 0], max: [1, 1]}\nrobots:\n" +
+                            robot_lines()),
+            "tests/x.yaml:2: workspace.min[0]: must be a number from -1e6 to 1e6 m (the range of "
+            "coordinates), got -1e9");
+  // At the limit the file is read.
+  EXPECT_EQ(parse_scenario(with_path("{type: line, points: [[-1e6, 0], [1e6, 0]]}"), "x.yaml")
+                .robots[0].path.points[1].x(), 1e6);
+}
+
+TEST(ScenarioTest, RefusesBodiesThinnerOrLargerThanTheLimits) {
+  EXPECT_EQ(invalid_message(with_shape("{type: box, size: [1e-12, 1e-12, 1]}")),
+            "tests/x.yaml:4: robots[0].shape.size[0]: must be a number from 0.001 to 1000 m (the "
+            "sizes of bodies collmap takes), got 1e-12");
+  EXPECT_EQ(invalid_message(with_shape("{type: box, size: [1e10, 1e10, 1]}")),
+            "tests/x.yaml:4: robots[0].shape.size[0]: must be a number from 0.001 to 1000 m (the "
+            "sizes of bodies collmap takes), got 1e10");
+  EXPECT_EQ(invalid_message(with_shape("{type: disc, radius: 1e9}")),
+            "tests/x.yaml:4: robots[0].shape.radius: must be a number from 0.001 to 1000 m (the "
+            "sizes of bodies collmap takes), got 1e9");
+  EXPECT_EQ(invalid_message(with_shape("{type: disc, radius: 0.3, height: 0.0001}")),
+            "tests/x.yaml:4: robots[0].shape.height: must be a number from 0.001 to 1000 m (the "
+            "sizes of bodies collmap takes), got 0.0001");
+  // A sliver: its bounding box or its width across an edge.
+  EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: [[0, 0], [0.5, 0], [0.5, 1e-9]]}")),
+            "tests/x.yaml:4: robots[0].shape.points: polygon is 1e-09 m wide across "
+            "points[0]-points[1]; the thinnest body collmap takes is 0.001 m");
+  EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: [[0, 0], [1, 1], [0.9999, 1.0001]]}")),
+            "tests/x.yaml:4: robots[0].shape.points: polygon is 0.000141421 m wide across "
+            "points[2]-points[0]; the thinnest body collmap takes is 0.001 m");
+  EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: [[0, 0], [2000, 0], [0, 1]]}")),
+            "tests/x.yaml:4: robots[0].shape.points[1][0]: must be a number from -1000 to 1000 m "
+            "(the size of a body), got 2000");
+  // At the limits the bodies are read.
+  EXPECT_EQ(parse_scenario(with_shape("{type: box, size: [0.001, 1000, 1]}"), "x.yaml")
+                .robots[0].shape.size.y(), 1000.0);
+}
+
+TEST(ScenarioTest, RefusesAnglesArcsSpeedsAndTolerancesOutOfRange) {
+  EXPECT_EQ(invalid_message(with_path("{type: arc, center: [0, 0], radius: 1, start_deg: 0, "
+                                      "end_deg: 1e6}")),
+            "tests/x.yaml:5: robots[0].path.end_deg: must be a number from -3600 to 3600 degrees "
+            "(ten turns), got 1e6");
+  EXPECT_EQ(invalid_message(with_path("{type: arc, center: [0, 0], radius: 1, start_deg: -3000, "
+                                      "end_deg: 3000}")),
+            "tests/x.yaml:5: robots[0].path.end_deg: the arc sweeps 6000 degrees from start_deg "
+            "-3000; the limit is 3600 (ten turns)");
+  EXPECT_EQ(invalid_message(with_heading("{mode: fixed, yaw_deg: 1e5}")),
+            "tests/x.yaml:7: robots[0].heading.yaw_deg: must be a number from -3600 to 3600 "
+            "degrees (ten turns), got 1e5");
+  EXPECT_EQ(invalid_message(with_profile("{vmax: 1e9, accel: 1}")),
+            "tests/x.yaml:6: robots[0].profile.vmax: must be a number > 0 and at most 1000 m/s, got "
+            "1e9");
+  EXPECT_EQ(invalid_message(with_profile("{vmax: 1, accel: 1e5}")),
+            "tests/x.yaml:6: robots[0].profile.accel: must be a number > 0 and at most 1e4 m/s^2, "
+            "got 1e5");
+  EXPECT_EQ(invalid_message("collmap: 1\ntolerance: 1e-12\nrobots:\n" + robot_lines()),
+            "tests/x.yaml:2: tolerance: must be a number from 1e-9 to 0.1 m, got 1e-12");
+  EXPECT_EQ(invalid_message(with_robot(robot_lines() + "    limits: {max_translation: 1e4}\n")),
+            "tests/x.yaml:7: robots[0].limits.max_translation: must be a number from 0 to 100 m, "
+            "got 1e4");
+  EXPECT_EQ(invalid_message(with_robot(robot_lines() + "    limits: {max_delay: 1e9}\n")),
+            "tests/x.yaml:7: robots[0].limits.max_delay: must be a number from 0 to 1e6 s, got "
+            "1e9");
 }
 
 TEST(ScenarioTest, RecordsWhereTheServoPeriodWasWritten) {

@@ -16,6 +16,8 @@
 #include <random>
 #include <string>
 
+#include <sys/stat.h>
+
 namespace collmap::shapes {
 namespace {
 
@@ -162,7 +164,24 @@ TEST(MeshLoaderTest, RefusesMissingFile) {
             "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' does not exist");
   EXPECT_EQ(invalid_message(mesh_spec(dir.path().string())),
             "s.yaml:7: robots[1].shape.file: mesh file '" + dir.path().string() +
-                "' is not a regular file");
+                "' is a folder, not a regular file");
+}
+
+TEST(MeshLoaderTest, RefusesAFifoBeforeOpeningIt) {
+  // Opening a FIFO for reading waits for a writer: the type is checked first.
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.file("pipe.stl");
+  ASSERT_EQ(mkfifo(file.c_str(), 0600), 0);
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' is a FIFO, not a regular file");
+}
+
+TEST(MeshLoaderTest, NamesASymbolicLinkLoop) {
+  const test_support::TempFolder dir("shapes");
+  const std::string file = dir.file("loop.stl");
+  std::filesystem::create_symlink("loop.stl", file);
+  EXPECT_EQ(invalid_message(mesh_spec(file)),
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' is a symbolic link loop");
 }
 
 TEST(MeshLoaderTest, RefusesEmptyFile) {
@@ -404,7 +423,75 @@ TEST(MeshLoaderTest, RefusesMoreTrianglesOrBytesThanTheLimits) {
   // Body's own limits are the documented ones.
   EXPECT_EQ(internal::MeshLimits{}.max_triangles, Body::kMaxMeshTriangles);
   EXPECT_EQ(Body::kMaxMeshTriangles, 2'000'000u);
-  EXPECT_EQ(Body::kMaxMeshFileBytes, 512u << 20);
+  EXPECT_EQ(Body::kMaxMeshFileBytes, 128u << 20);
+  EXPECT_EQ(Body::kMaxDenseMeshFileBytes, 16u << 20);
+}
+
+TEST(MeshLoaderTest, CountsTheFacesOfStlObjAndPlyFilesBeforeAssimpReadsThem) {
+  // Limits below the files' faces: refused with the count read without assimp (the count of
+  // triangles after reading would say "has more than").
+  const test_support::TempFolder dir("mesh_counts");
+  internal::MeshLimits limits;
+  limits.max_triangles = 3;
+  const auto refused = [&](const std::string& file) {
+    try {
+      internal::load_mesh(mesh_spec(file), limits);
+    } catch (const InvalidInput& e) {
+      return std::string(e.what());
+    }
+    return std::string("(no InvalidInput thrown)");
+  };
+  const std::string where = "s.yaml:7: robots[1].shape.file: mesh file '";
+  const std::string limit = " faces (counted before reading it); the limit for one mesh is 3 "
+                            "triangles";
+  // PLY: the header's face element (6 quads).
+  const std::string ply = dir.write("box.ply", test::ply_box());
+  EXPECT_EQ(refused(ply), where + ply + "' holds 6" + limit);
+  // OBJ: its face lines.
+  const std::string obj = dir.write("quads.obj",
+                                    "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\n"
+                                    "f 1 2 3\nf 1 3 4\nf 1 2 5\nf 2 3 5\n");
+  EXPECT_EQ(refused(obj), where + obj + "' holds 4" + limit);
+  // ASCII STL: its "endfacet" words.
+  std::string ascii = "solid t\n";
+  for (int i = 0; i < 4; ++i) {
+    ascii += "facet normal 0 0 1\nouter loop\nvertex 0 0 " + std::to_string(i) +
+             "\nvertex 1 0 0\nvertex 0 1 0\nendloop\nendfacet\n";
+  }
+  ascii += "endsolid t\n";
+  const std::string stl = dir.write("four.stl", ascii);
+  EXPECT_EQ(refused(stl), where + stl + "' holds 4" + limit);
+  // Binary STL: the count of its header (the size matches 84 + 50 per triangle).
+  std::string binary(80, '\0');
+  const std::uint32_t n = 5;
+  binary.append(reinterpret_cast<const char*>(&n), 4);
+  binary.append(50 * n, '\0');
+  const std::string bin = dir.write("five.stl", binary);
+  EXPECT_EQ(refused(bin), where + bin + "' holds 5" + limit);
+  // At the limit they are read.
+  limits.max_triangles = 4;
+  EXPECT_EQ(internal::load_mesh(mesh_spec(obj), limits).triangles.size(), 4u);
+}
+
+TEST(MeshLoaderTest, HoldsColladaAndGltfToASmallerByteLimit) {
+  // Their faces are not counted before assimp reads them.
+  const test_support::TempFolder dir("mesh_dense");
+  const std::string gltf = dir.write("t.gltf", test::gltf_tetrahedron());
+  internal::MeshLimits limits;
+  limits.max_dense_file_bytes = test::gltf_tetrahedron().size() - 1;
+  try {
+    internal::load_mesh(mesh_spec(gltf), limits);
+    ADD_FAILURE() << "no InvalidInput thrown";
+  } catch (const InvalidInput& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "s.yaml:7: robots[1].shape.file: mesh file '" + gltf + "' has " +
+                  std::to_string(test::gltf_tetrahedron().size()) +
+                  " bytes; the limit for a '.gltf' file is " +
+                  std::to_string(test::gltf_tetrahedron().size() - 1) +
+                  " (its faces cannot be counted before it is read)");
+  }
+  limits.max_dense_file_bytes = test::gltf_tetrahedron().size();
+  EXPECT_EQ(internal::load_mesh(mesh_spec(gltf), limits).triangles.size(), 4u);
 }
 
 }  // namespace

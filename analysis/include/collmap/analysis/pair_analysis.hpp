@@ -155,9 +155,12 @@ struct ScenarioAnalysis {
   std::vector<RobotSummary> robots;   //!< in priority order
   std::vector<ObstacleSummary> obstacles;  //!< static obstacles
   std::vector<PairAnalysis> pairs;    //!< (0,1), (0,2), ..., (1,2), ...
+  /// Values accepted that look like a mistake ("file:line: key: ..."; see scenario_warnings).
+  std::vector<std::string> warnings;
 };
 
-/// Builds the robots and analyses every pair. Throws InvalidInput for bad scenarios.
+/// Builds the robots and analyses every pair. Throws InvalidInput for bad scenarios and for
+/// scenarios beyond the work budget (check_analysis_work, before the work starts).
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options = {});
 
 }  // namespace collmap::analysis

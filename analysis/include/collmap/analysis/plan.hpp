@@ -45,12 +45,15 @@ struct Plan {
   Scenario resolved;                 //!< the input with the resolved trajectories (a valid scenario)
   PlanCertificate certificate;       //!< the final pairwise check
   std::size_t broad_phase_pairs = 0; //!< (higher, lower) pairs resolution looked at
+  /// Values accepted that look like a mistake ("file:line: key: ..."; see scenario_warnings).
+  std::vector<std::string> warnings;
 };
 
 /// Plans the scenario. Robots keep their shape; a resolved robot gets a start delay, a servo
 /// profile (speed reduction), a translated path or a planned path. Throws InvalidInput for bad
-/// scenarios; a robot that cannot be resolved is a value (resolution.resolved == false) and
-/// keeps its original trajectory.
+/// scenarios and for scenarios beyond the work budget (analysis_work_problem with no pairs,
+/// before the work starts); a robot that cannot be resolved is a value
+/// (resolution.resolved == false) and keeps its original trajectory.
 Plan plan_scenario(const Scenario& scenario, const PlanOptions& options = {});
 
 /// Axis-aligned xy box of the places a robot's footprint can cover while moving along `path`

@@ -13,14 +13,30 @@ namespace collmap {
 
 /// Limits of what one scenario may hold, so that no file makes collmap allocate or work without
 /// bound. read_scenario / parse_scenario refuse more with InvalidInput (naming file, line, key and
-/// the count); the time grid has its own limit (TimeGrid::kMaxSamples), mesh files theirs
-/// (shapes::Body).
+/// the value) before anything of that size is allocated; the time grid has its own limit
+/// (TimeGrid::kMaxSamples), mesh files theirs (shapes::Body), and an analysis its work budget
+/// (analysis/work_budget.hpp). docs/limits.md lists them all.
 struct ScenarioLimits {
   static constexpr std::size_t kMaxFileBytes = 16u << 20;  //!< bytes of a scenario file (16 MiB)
+  /// YAML values (scalars, lists and maps) of a file: yaml-cpp builds ~500 bytes per value at
+  /// ~20 us per value here (maps), so that 500 000 take ~250 MB and ~10 s.
+  static constexpr std::size_t kMaxYamlValues = 500'000;
+  static constexpr std::size_t kMaxNesting = 32;           //!< lists and maps inside each other
   static constexpr std::size_t kMaxRobots = 100;           //!< robots (pairs: n (n - 1) / 2)
   static constexpr std::size_t kMaxObstacles = 100;        //!< static obstacles
   static constexpr std::size_t kMaxPathPoints = 10'000;    //!< points of one path
   static constexpr std::size_t kMaxPolygonPoints = 1'000;  //!< vertices of one polygon
+  static constexpr double kMaxCoordinate = 1e6;    //!< m, |x|, |y|, |z| of points and positions
+  static constexpr double kMinBodyExtent = 1e-3;   //!< m, thinnest body (any direction)
+  static constexpr double kMaxBodyExtent = 1e3;    //!< m, largest body dimension
+  static constexpr double kMaxAngleDeg = 3600.0;   //!< degrees, |angle| of yaw, rpy and arcs
+  static constexpr double kMaxArcSweepDeg = 3600.0;  //!< degrees, |end_deg - start_deg| (10 turns)
+  static constexpr double kMaxSpeed = 1e3;         //!< m/s, vmax
+  static constexpr double kMaxAccel = 1e4;         //!< m/s^2, accel
+  static constexpr double kMinTolerance = 1e-9;    //!< m, smallest region tolerance
+  static constexpr double kMaxTolerance = 0.1;     //!< m, largest region tolerance
+  static constexpr double kMaxTranslation = 100.0;  //!< m, limits.max_translation
+  static constexpr double kMaxDelay = 1e6;         //!< s, limits.max_delay
 };
 
 /// A robot's or obstacle's body as written in a scenario file (version 1). Lengths in metres.
@@ -132,6 +148,8 @@ struct Scenario {
   std::optional<WorkspaceSpec> workspace;  //!< workspace boundary, when given
   std::string source;                 //!< file the scenario was read from ("" when built in code)
   SourceRef servo_period_where;       //!< where servo_period was written (or the file's top)
+  SourceRef tolerance_where;          //!< where tolerance was written (or the file's top)
+  SourceRef robots_where;             //!< where the robots list was written
 };
 
 /// Reads a scenario file. Throws IoError when the file cannot be read and InvalidInput (naming

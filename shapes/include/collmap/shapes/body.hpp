@@ -57,9 +57,13 @@ struct TriangleMesh {
 /// copies share it. Thread-safe to share; queries go through shapes::ProximityQuery.
 class Body {
  public:
-  /// Largest mesh file read, bytes (512 MiB): larger files are refused before assimp reads them.
-  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{512} << 20;
-  /// Largest number of triangles of one mesh (over all its parts).
+  /// Largest mesh file read, bytes (128 MiB): larger files are refused before assimp reads them.
+  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{128} << 20;
+  /// Largest COLLADA or glTF file read, bytes (16 MiB): their faces are not counted before
+  /// assimp reads them, and a few bytes can hold a triangle.
+  static constexpr std::uintmax_t kMaxDenseMeshFileBytes = std::uintmax_t{16} << 20;
+  /// Largest number of triangles of one mesh (over all its parts); STL, OBJ and PLY files are
+  /// refused before assimp reads them when they declare more faces.
   static constexpr std::size_t kMaxMeshTriangles = 2'000'000;
 
   /// Builds the body a scenario shape describes. Throws InvalidInput (naming spec.where: file,
