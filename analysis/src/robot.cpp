@@ -8,7 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <map>
 #include <sstream>
+#include <string>
 
 namespace collmap::analysis {
 namespace {
@@ -33,13 +35,48 @@ void check_start_inside(const RobotSpec& spec, const Robot& r, const WorkspaceSp
   }
 }
 
+/// Builds the bodies of a list of shapes: meshes of the same file, scale, frame and model are
+/// loaded once and shared (a Body is immutable and shares its model), and the triangles of the
+/// distinct meshes together are held to `limit` (what is loaded stays below it, plus one mesh).
+class BodyBuilder {
+ public:
+  BodyBuilder(const char* what, double limit) : what_(what), limit_(limit) {}
+
+  shapes::Body build(const ShapeSpec& spec) {
+    if (spec.type != ShapeSpec::Type::Mesh) return shapes::Body::from_spec(spec);
+    std::ostringstream key;
+    key.precision(17);
+    key << spec.file << '\n' << spec.scale << ' ' << spec.offset.transpose() << ' '
+        << spec.rpy_deg.transpose() << ' ' << spec.convex_hull_model;
+    const auto found = meshes_.find(key.str());
+    if (found != meshes_.end()) return found->second;
+    shapes::Body body = shapes::Body::from_spec(spec);
+    triangles_ += body.triangle_count();
+    if (static_cast<double>(triangles_) > limit_) {
+      std::ostringstream os;
+      os << "with this mesh the " << what_ << "' meshes hold " << triangles_
+         << " triangles; the limit for all of them together is " << limit_;
+      throw_invalid(spec.where, os.str());
+    }
+    meshes_.emplace(key.str(), body);
+    return body;
+  }
+
+ private:
+  const char* what_;
+  double limit_;
+  std::map<std::string, shapes::Body> meshes_;
+  std::size_t triangles_ = 0;
+};
+
 }  // namespace
 
 std::vector<Robot> make_robots(const Scenario& scenario) {
   std::vector<Robot> robots;
   robots.reserve(scenario.robots.size());
+  BodyBuilder bodies("robots", WorkBudget::kMaxRobotMeshTriangles);
   for (const RobotSpec& spec : scenario.robots) {
-    Robot r{spec.name, std::nullopt, shapes::Body::from_spec(spec.shape), nullptr, nullptr, {}, nullptr};
+    Robot r{spec.name, std::nullopt, bodies.build(spec.shape), nullptr, nullptr, {}, nullptr};
     if (spec.shape.type == ShapeSpec::Type::Disc) r.disc = shapes::make_disc(spec.shape);
     r.path = paths::make_path(spec.path);
     if (!(r.path->length() <= WorkBudget::kMaxPathLength)) {
@@ -79,8 +116,9 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
 
 std::vector<Obstacle> make_obstacles(const Scenario& scenario) {
   std::vector<Obstacle> out;
+  BodyBuilder bodies("obstacles", WorkBudget::kMaxObstacleMeshTriangles);
   for (const ObstacleSpec& spec : scenario.obstacles) {
-    out.push_back(Obstacle{spec.name, shapes::Body::from_spec(spec.shape),
+    out.push_back(Obstacle{spec.name, bodies.build(spec.shape),
                            shapes::placement(spec.position, spec.yaw_deg * M_PI / 180.0)});
   }
   return out;

@@ -117,23 +117,47 @@ std::optional<std::string> analysis_work_problem(
   for (const Robot& r : robots) t_end = std::max(t_end, r.motion_timing()->arrival_time());
   const double period = scenario.servo_period;
   const double samples = std::max(0.0, std::ceil(t_end / period - 1e-9)) + 1.0;
+  const std::size_t obstacles = scenario.obstacles.size();
   double per_sample = static_cast<double>(robots.size());
   double heaviest = 0.0;  // rows of the heaviest pair
   for (const auto& [high, low] : pairs) {
-    const double w = pair_rows(robots.at(high), robots.at(low), scenario.obstacles.size());
+    const double w = pair_rows(robots.at(high), robots.at(low), obstacles);
     per_sample += w;
     heaviest = std::max(heaviest, w);
+  }
+  const bool plan = pairs.empty() && robots.size() > 1;
+  if (plan) {
+    // One pair at a time, any of them: the two largest meshes, discs only when all are.
+    bool discs = obstacles == 0;
+    std::size_t most = 0, next = 0;
+    for (const Robot& r : robots) {
+      discs = discs && r.disc.has_value();
+      const std::size_t t = r.body.triangle_count();
+      if (t > most) {
+        next = most;
+        most = t;
+      } else if (t > next) {
+        next = t;
+      }
+    }
+    heaviest = discs ? WorkBudget::kDiscPairRows
+                     : WorkBudget::kQueryPairRows +
+                           WorkBudget::kObstacleRows * static_cast<double>(obstacles) +
+                           static_cast<double>(most + next) / WorkBudget::kTrianglesPerRow;
+    per_sample = 2.0 + heaviest;
   }
   const double rows = samples * per_sample;
   const double budget = WorkBudget::kMaxSampleRows;
   const std::size_t n = pairs.size();
-  const std::string held = "an analysis of " + std::to_string(robots.size()) + " robot" +
-                           (robots.size() == 1 ? "" : "s") + " and " + std::to_string(n) +
-                           " pair" + (n == 1 ? "" : "s") + " holds " + count(per_sample) +
-                           " rows per sample (" + kRowsPerSample + "): " + count(rows) +
-                           " sample rows, " + budget_note(budget);
+  const std::string held =
+      (plan ? std::string("a plan resolves one pair at a time: up to ")
+            : "an analysis of " + std::to_string(robots.size()) + " robot" +
+                  (robots.size() == 1 ? "" : "s") + " and " + std::to_string(n) + " pair" +
+                  (n == 1 ? "" : "s") + " holds ") +
+      count(per_sample) + " rows per sample (" + kRowsPerSample + "): " + count(rows) +
+      " sample rows, " + budget_note(budget);
   if (rows > budget) {
-    if (robots.size() > 2 && samples * (2.0 + heaviest) <= budget) {
+    if (!plan && robots.size() > 2 && samples * (2.0 + heaviest) <= budget) {
       // Two robots would fit: there are too many for one analysis.
       SourceRef where = scenario.robots_where;
       if (where.key.empty()) where = SourceRef{scenario.source, 0, "robots"};
@@ -163,6 +187,19 @@ std::optional<std::string> analysis_work_problem(
     return b.where.describe() + ": " + b.story + "; at servo_period " + num(period) +
            " s that is " + count(samples) + " samples, and " + held + ": " + b.advice +
            " or lengthen servo_period";
+  }
+  // A plan writes every robot's pose at every sample (trajectories.csv).
+  if (plan) {
+    const double poses = samples * static_cast<double>(robots.size());
+    if (poses > WorkBudget::kMaxTrajectoryRows) {
+      SourceRef where = scenario.robots_where;
+      if (where.key.empty()) where = SourceRef{scenario.source, 0, "robots"};
+      return where.describe() + ": " + std::to_string(robots.size()) + " robots over " +
+             count(samples) + " samples make " + count(poses) +
+             " trajectory rows (one pose per robot and sample), " +
+             budget_note(WorkBudget::kMaxTrajectoryRows) +
+             ": plan fewer robots at once or lengthen servo_period";
+    }
   }
   // Per pair: the low robot's path pieces at every sample.
   std::vector<bool> low(robots.size(), false);

@@ -134,8 +134,31 @@ TEST(WorkBudgetTest, CountsThePairsOfAnAnalysisButNotOfAPlan) {
                 kRows + ": 2025050 sample rows, " + kBudget +
                 ": analyse fewer robots at once (collmap plan resolves them in priority order) "
                 "or lengthen servo_period");
-  // A plan holds every robot at every sample, and one pair at a time.
+  // A plan holds one pair at a time: 401 samples x (2 robots + 1 disc pair).
   EXPECT_EQ(problem(yaml, false), std::nullopt);
+  // Its budget is a pair's: a long start delay is refused for a plan too.
+  EXPECT_EQ(problem(two_robots("{vmax: 1, accel: 0.5, start_delay: 1e5}"), false),
+            "x.yaml:11: robots[1].profile.start_delay: 100000 s makes r2 arrive at 100004 s; at "
+            "servo_period 0.01 s that is 10000401 samples, and a plan resolves one pair at a "
+            "time: up to 3 rows per sample " +
+                kRows + ": 30001203 sample rows, " + kBudget +
+                ": shorten it or lengthen servo_period");
+}
+
+TEST(WorkBudgetTest, HoldsAPlanToThePosesItWrites) {
+  // 100 robots over 200 001 samples (2000 s at 0.01 s): 2e7 poses and one more.
+  std::string yaml = "collmap: 1\nrobots:\n";
+  for (int i = 0; i < 100; ++i) {
+    const std::string x = std::to_string(2 * i);
+    yaml += "  - {name: r" + std::to_string(i) +
+            ", shape: {type: disc, radius: 0.3}, path: {type: line, points: [[" + x +
+            ", 0], [" + x + ", 2]]}, profile: {vmax: 1, accel: 0.5, start_delay: " +
+            (i == 99 ? "1996.01" : "0") + "}}\n";
+  }
+  EXPECT_EQ(problem(yaml, false),
+            "x.yaml:3: robots: 100 robots over 200002 samples make 20000200 trajectory rows (one "
+            "pose per robot and sample), over the budget of 20000000 (what fits in 2 GB and about "
+            "a minute): plan fewer robots at once or lengthen servo_period");
 }
 
 TEST(WorkBudgetTest, RefusesManyPathPiecesAtManySamples) {
@@ -206,6 +229,23 @@ TEST(WorkBudgetTest, RefusesAWorkspaceThatExcludesAStart) {
   EXPECT_EQ(build_error(yaml),
             "x.yaml:7: robots[0].path.points[0]: r1 starts outside the workspace [0, 0] - [10, "
             "10]: its footprint reaches (-0.0294406, 0.298915) m");
+}
+
+TEST(WorkBudgetTest, RobotsWithTheSameMeshShareItsBody) {
+  // The meshes' triangles count once per distinct mesh (WorkBudget::kMaxRobotMeshTriangles).
+  const std::string mesh = "{type: mesh, file: " COLLMAP_DATA_DIR "/meshes/jackal_base.stl}";
+  std::string yaml = "collmap: 1\nrobots:\n";
+  for (int i = 0; i < 3; ++i) {
+    yaml += "  - {name: j" + std::to_string(i) + ", shape: " +
+            (i < 2 ? mesh : "{type: mesh, file: " COLLMAP_DATA_DIR
+                            "/meshes/jackal_base.stl, scale: 0.5}") +
+            ", path: {type: line, points: [[0, " + std::to_string(3 * i) + "], [2, " +
+            std::to_string(3 * i) + "]]}, profile: {vmax: 1, accel: 1}}\n";
+  }
+  const std::vector<Robot> robots = make_robots(parse_scenario(yaml, "x.yaml"));
+  EXPECT_EQ(&robots[0].body.impl(), &robots[1].body.impl());
+  EXPECT_NE(&robots[0].body.impl(), &robots[2].body.impl());  // another scale
+  EXPECT_GT(robots[0].body.triangle_count(), 0u);
 }
 
 // --- Warnings --------------------------------------------------------------------------------

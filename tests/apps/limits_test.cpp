@@ -225,13 +225,14 @@ TEST(CliLimitsTest, HugeStlFiles) {
   expect_refused("analyze", dir, a,
                  a + ":9: robots[1].shape.file: mesh file '" + big +
                      "' has 536870934 bytes; the limit is 134217728");
-  // 2.1 M triangles in 105 MB: within the byte limit, counted from the header before reading.
-  const std::string many = sparse_stl(dir, "many.stl", 2'100'000);
+  // 2 M triangles in 100 MB: within the byte limit, counted from the header before reading
+  // (a 2 M-triangle mesh took 1.6 GB to build and over 10 minutes to analyse against a disc).
+  const std::string many = sparse_stl(dir, "many.stl", 2'000'000);
   const std::string b = dir.write("b.yaml", two_robots("{type: mesh, file: many.stl}"));
   expect_refused("analyze", dir, b,
                  b + ":9: robots[1].shape.file: mesh file '" + many +
-                     "' holds 2100000 faces (counted before reading it); the limit for one mesh "
-                     "is 2000000 triangles");
+                     "' holds 2000000 faces (counted before reading it); the limit for one mesh "
+                     "is 500000 triangles");
 }
 
 // --- Misleading messages before ------------------------------------------------------------------

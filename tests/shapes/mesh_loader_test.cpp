@@ -422,7 +422,7 @@ TEST(MeshLoaderTest, RefusesMoreTrianglesOrBytesThanTheLimits) {
   }
   // Body's own limits are the documented ones.
   EXPECT_EQ(internal::MeshLimits{}.max_triangles, Body::kMaxMeshTriangles);
-  EXPECT_EQ(Body::kMaxMeshTriangles, 2'000'000u);
+  EXPECT_EQ(Body::kMaxMeshTriangles, 500'000u);
   EXPECT_EQ(Body::kMaxMeshFileBytes, 128u << 20);
   EXPECT_EQ(Body::kMaxDenseMeshFileBytes, 16u << 20);
 }

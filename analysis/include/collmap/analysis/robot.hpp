@@ -44,11 +44,14 @@ struct Obstacle {
   shapes::Placement placement;   //!< where it stands
 };
 
-/// Builds every obstacle of a scenario. Throws InvalidInput like make_robots.
+/// Builds every obstacle of a scenario. Throws InvalidInput like make_robots (the obstacles'
+/// meshes together: WorkBudget::kMaxObstacleMeshTriangles).
 std::vector<Obstacle> make_obstacles(const Scenario& scenario);
 
-/// Builds every robot of a scenario in priority order. Throws InvalidInput (naming file, line,
-/// key) for a shape or path that cannot be built.
+/// Builds every robot of a scenario in priority order; robots with the same mesh (file, scale,
+/// frame, model) share its body. Throws InvalidInput (naming file, line, key) for a shape or path
+/// that cannot be built, a path longer than WorkBudget::kMaxPathLength, a start outside the
+/// workspace, or meshes of more than WorkBudget::kMaxRobotMeshTriangles triangles together.
 std::vector<Robot> make_robots(const Scenario& scenario);
 
 /// The scenario's time grid: servo_period over the latest arrival of all robots.

@@ -25,14 +25,21 @@ struct WorkBudget {
   /// Servo samples x rows of one analysis (`analyze`, `areas`, `demo`, `study`) or plan: a row
   /// per robot, kDiscPairRows per disc pair (closed form, no obstacles), kQueryPairRows per other
   /// pair plus kObstacleRows per static obstacle and one per kTrianglesPerRow mesh triangles of
-  /// its two bodies. A plan counts its robots only (it holds one pair at a time).
+  /// its two bodies. A plan holds one pair at a time: 2 robots and its heaviest possible pair.
   static constexpr double kMaxSampleRows = 1.5e6;
   static constexpr double kDiscPairRows = 1.0;      //!< rows per sample of a disc pair
   static constexpr double kQueryPairRows = 25.0;    //!< rows per sample of any other pair
   static constexpr double kObstacleRows = 5.0;      //!< rows per sample of a pair per obstacle
   static constexpr double kTrianglesPerRow = 200.0;  //!< mesh triangles that add one row
+  /// Servo samples x robots of a plan: the poses it writes (trajectories.csv, ~50 bytes each).
+  static constexpr double kMaxTrajectoryRows = 2e7;
   /// Servo samples x pieces of the low robot's path, for one pair.
   static constexpr double kMaxPieceSamples = 2e7;
+  /// Triangles of the distinct meshes of a scenario's robots together (~800 bytes each once
+  /// built); meshes of the same file, scale and frame are loaded once and shared.
+  static constexpr double kMaxRobotMeshTriangles = 1e6;
+  /// Triangles of the distinct meshes of a scenario's static obstacles together.
+  static constexpr double kMaxObstacleMeshTriangles = 5e5;
   /// Path length, m: region boundaries are found to `tolerance` >= 1e-9 m along it, which double
   /// precision holds up to ~1e6 m.
   static constexpr double kMaxPathLength = 1e6;
@@ -52,7 +59,8 @@ std::vector<std::pair<std::size_t, std::size_t>> all_pairs(std::size_t robots);
 /// the scenario's grid (servo_period over the latest arrival: computed, not built) exceeds
 /// WorkBudget (samples x rows, or a low robot's path pieces x samples), naming file, line and
 /// the value to change; nullopt when it fits. A plan passes no pairs (it holds one at a time):
-/// its rows are its robots, and every robot but the first is a low robot.
+/// its rows are those of 2 robots and the heaviest pair it may resolve, and every robot but the
+/// first is a low robot.
 std::optional<std::string> analysis_work_problem(
     const Scenario& scenario, const std::vector<Robot>& robots,
     const std::vector<std::pair<std::size_t, std::size_t>>& pairs);

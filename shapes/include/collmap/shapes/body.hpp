@@ -64,7 +64,7 @@ class Body {
   static constexpr std::uintmax_t kMaxDenseMeshFileBytes = std::uintmax_t{16} << 20;
   /// Largest number of triangles of one mesh (over all its parts); STL, OBJ and PLY files are
   /// refused before assimp reads them when they declare more faces.
-  static constexpr std::size_t kMaxMeshTriangles = 2'000'000;
+  static constexpr std::size_t kMaxMeshTriangles = 500'000;
 
   /// Builds the body a scenario shape describes. Throws InvalidInput (naming spec.where: file,
   /// line, key and value) for a dimension that is not a finite number > 0 (radius, height, size,
