@@ -230,8 +230,8 @@ TEST(PlanTest, TranslationsThatLeaveTheWorkspaceAreRejected) {
   Scenario s = two_at_once();
   s.robots[2].policy = Policy::Translate;
   WorkspaceSpec w;
-  w.min = Vec2(-2.0, -0.35);  // r3's disc (0.3 m) has 5 cm of room in y
-  w.max = Vec2(8.0, 6.0);
+  w.min = Vec2(-2.0, -4.35);  // holds every robot's start (r2's disc reaches y = -4.3)
+  w.max = Vec2(8.0, 0.35);    // r3's disc (0.3 m) has 5 cm of room in +y
   s.workspace = w;
   const Plan plan = plan_scenario(s);
   for (const MethodOutcome& o : plan.robots[2].resolution.outcomes) {
