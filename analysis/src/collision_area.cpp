@@ -169,11 +169,18 @@ Footprint footprint_of(const Robot& r, FootprintModel model, double partner_widt
   return f;
 }
 
-// The regular n-gon circumscribing the circle of radius r whose distance to the circle,
-// r (1 / cos(pi / n) - 1), is at most gap; returns that distance in *used.
-Ring circumscribed_polygon(double r, double gap, double* used) {
+// Vertices of the regular n-gon circumscribing the circle of radius r whose distance to the
+// circle, r (1 / cos(pi / n) - 1), is at most gap (n grows by a quarter at a time).
+int circumscribed_vertices(double r, double gap) {
   int n = 8;
   while (r * (1.0 / std::cos(M_PI / n) - 1.0) > gap && n < (1 << 20)) n = n * 5 / 4 + 1;
+  return n;
+}
+
+// The regular n-gon circumscribing the circle of radius r whose distance to the circle is at
+// most gap; returns that distance in *used.
+Ring circumscribed_polygon(double r, double gap, double* used) {
+  const int n = circumscribed_vertices(r, gap);
   const double rv = r / std::cos(M_PI / n);  // vertex radius: the edges touch the circle
   Ring out;
   for (int i = 0; i < n; ++i) {
@@ -811,6 +818,17 @@ Vec2 CollisionArea::nearest_free() const {
   return best > 0.0 ? Vec2(out * (1.0 + 1e-9 / best)) : out;
 }
 
+std::size_t round_footprint_vertices(double radius, double area_tolerance) {
+  return static_cast<std::size_t>(circumscribed_vertices(radius, 0.5 * area_tolerance));
+}
+
+double finest_area_tolerance(double radius) {
+  // The largest n below the limit that the growth n -> n * 5 / 4 + 1 reaches, and its gap.
+  int n = 8;
+  while (n * 5 / 4 + 1 <= static_cast<int>(kMaxRoundVertices)) n = n * 5 / 4 + 1;
+  return 2.0 * radius * (1.0 / std::cos(M_PI / n) - 1.0);
+}
+
 CollisionArea compute_collision_area(const Robot& high, const Robot& low, const TimeGrid& grid,
                                      const AreaOptions& options) {
   return compute_collision_area(high, low, {}, grid, options);
@@ -824,6 +842,23 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
     std::ostringstream os;
     os << "area_tolerance: expected a finite number > 0, got " << tol;
     throw InvalidInput(os.str());
+  }
+  {
+    // A round footprint becomes a polygon within tol / 2: too fine a tolerance asks for millions
+    // of vertices (3.9 GB for 0.6 m at 1e-12 m).
+    const auto round_radius = [](const shapes::Body& b) {
+      return is_round(b) ? b.radius_about_z() : 0.0;
+    };
+    const double rl = low.disc ? low.disc->radius : round_radius(low.body);
+    double radius = rl + (high.disc ? high.disc->radius : round_radius(high.body));
+    for (const Obstacle& o : obstacles) radius = std::max(radius, rl + round_radius(o.body));
+    if (radius > 0.0 && round_footprint_vertices(radius, tol) > kMaxRoundVertices) {
+      std::ostringstream os;
+      os << "area_tolerance: " << tol << " m is too fine for round footprints of " << radius
+         << " m summed radius: their polygon would need more than " << kMaxRoundVertices
+         << " vertices; use at least " << finest_area_tolerance(radius) << " m";
+      throw InvalidInput(os.str());
+    }
   }
   if (options.window) {
     const auto& w = *options.window;

@@ -12,6 +12,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <memory>
@@ -76,6 +77,36 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
   if (!o.window.empty()) options.window = parse_window(o.window);
 
   const Scenario scenario = read_scenario(o.scenario);
+  // Refused before the analysis: a tolerance too fine for the round bodies (from their specs:
+  // the two largest robot radii, or the largest robot's and the largest round obstacle's).
+  {
+    const auto round = [](const ShapeSpec& s) {
+      const bool r = s.type == ShapeSpec::Type::Disc || s.type == ShapeSpec::Type::Cylinder ||
+                     s.type == ShapeSpec::Type::Sphere || s.type == ShapeSpec::Type::Capsule;
+      return r ? s.radius : 0.0;
+    };
+    double first = 0.0, second = 0.0, obstacle = 0.0;
+    for (const RobotSpec& r : scenario.robots) {
+      const double x = round(r.shape);
+      if (x > first) {
+        second = first;
+        first = x;
+      } else if (x > second) {
+        second = x;
+      }
+    }
+    for (const ObstacleSpec& ob : scenario.obstacles) obstacle = std::max(obstacle, round(ob.shape));
+    const double radius = std::max(first + second, first + obstacle);
+    if (radius > 0.0 &&
+        analysis::round_footprint_vertices(radius, o.tolerance) > analysis::kMaxRoundVertices) {
+      std::ostringstream os;
+      os << "--tolerance: " << o.tolerance << " m is too fine for the round bodies of "
+         << o.scenario << " (" << radius << " m summed radius): their polygon would need more "
+         << "than " << analysis::kMaxRoundVertices << " vertices; use at least "
+         << analysis::finest_area_tolerance(radius) << " m";
+      throw InvalidInput(os.str());
+    }
+  }
   const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
   print_warnings(err, result.warnings);
   const ScenarioAreas areas = compute_scenario_areas(scenario, result, options);

@@ -19,6 +19,7 @@
 #include <fstream>
 #include <limits>
 #include <random>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -756,6 +757,35 @@ TEST(CollisionAreaTest, PaperPairIsFast) {
   EXPECT_FALSE(area.collision.empty());
   // 100 ms on the reference machine; generous for loaded CI machines.
   EXPECT_LT(s, 1.0) << s << " s, " << area.sums << " sums";
+}
+
+TEST(CollisionAreaTest, RefusesATolerancesTooFineForTheRoundFootprints) {
+  // 0.6 m of summed radius at 1e-12 m took 3.9 GB and 171 s before (a polygon of 2^20 vertices
+  // per sample).
+  const Built b = build_file("paper_table1.yaml");
+  const double radius = b.robots[0].disc->radius + b.robots[1].disc->radius;
+  try {
+    compute_collision_area(b.robots[0], b.robots[1], b.grid, with_tolerance(1e-12));
+    FAIL() << "no InvalidInput thrown";
+  } catch (const InvalidInput& e) {
+    std::ostringstream expected;
+    expected << "area_tolerance: 1e-12 m is too fine for round footprints of " << radius
+             << " m summed radius: their polygon would need more than 8192 vertices; use at "
+                "least "
+             << finest_area_tolerance(radius) << " m";
+    EXPECT_EQ(std::string(e.what()), expected.str());
+  }
+  // The finest tolerance is the edge: at it the polygon fits, a little finer it does not.
+  for (double r : {0.01, 0.6, 2000.0}) {
+    SCOPED_TRACE(r);
+    const double finest = finest_area_tolerance(r);
+    EXPECT_LE(round_footprint_vertices(r, finest), kMaxRoundVertices);
+    EXPECT_GT(round_footprint_vertices(r, 0.999 * finest), kMaxRoundVertices);
+    // r (1 / cos(pi / n) - 1) ~ r pi^2 / (2 n^2) <= tol / 2 with n close to the limit.
+    EXPECT_NEAR(finest, r * M_PI * M_PI / (8192.0 * 8192.0), 0.5 * finest);
+  }
+  // The default tolerance takes the largest bodies (1000 m each).
+  EXPECT_LT(finest_area_tolerance(2000.0), 1e-3);
 }
 
 }  // namespace

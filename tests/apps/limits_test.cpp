@@ -114,6 +114,19 @@ TEST(CliLimitsTest, AreasWithHugeBodies) {
                         "sizes of bodies collmap takes), got 1e9");
 }
 
+TEST(CliLimitsTest, AreasWithATooFineTolerance) {
+  // 3.9 GB and 171 s before, then "analysis failed".
+  const TempFolder dir("apps_limits");
+  const std::string file = dir.write("s.yaml", two_robots());
+  const CliRun r = run_collmap({"areas", file, "--tolerance", "1e-12", "--out", dir.file("out")});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_EQ(r.err, "collmap: --tolerance: 1e-12 m is too fine for the round bodies of " + file +
+                       " (0.6 m summed radius): their polygon would need more than 8192 vertices; "
+                       "use at least 1.35043e-07 m\n");
+  EXPECT_EQ(r.out, "");
+  EXPECT_FALSE(fs::exists(dir.file("out")));
+}
+
 // --- Hangs of more than a minute before ----------------------------------------------------------
 
 TEST(CliLimitsTest, ThinBodies) {

@@ -99,6 +99,18 @@ struct CollisionArea {
   Vec2 nearest_free() const;
 };
 
+/// Most vertices of the polygon that replaces a round footprint (a circle of the two bodies'
+/// summed radius) within area_tolerance / 2: finer tolerances are refused (InvalidInput).
+constexpr std::size_t kMaxRoundVertices = 8192;
+
+/// Vertices of the regular polygon circumscribing a circle of this radius (m) within
+/// area_tolerance / 2 of it (m, both > 0).
+std::size_t round_footprint_vertices(double radius, double area_tolerance);
+
+/// The smallest area tolerance (m) for which a circle of this radius (m) needs at most
+/// kMaxRoundVertices vertices.
+double finest_area_tolerance(double radius);
+
 /// Computes the collision area of the pair (high, low) on grid, with the static obstacles the low
 /// robot must also avoid, exactly with CGAL up to options.area_tolerance. For each sample t_k
 /// whose height ranges meet,
@@ -127,8 +139,9 @@ struct CollisionArea {
 /// along u_H moves the crossing to where the high robot arrives later, shifting along u_L puts
 /// the low robot ahead. Undecided when no such segment exists.
 /// Returns status NotPlanar (and no polygons) when a robot's z varies over the samples. Throws
-/// InvalidInput for area_tolerance <= 0 or not finite, or a window with xmin >= xmax or
-/// ymin >= ymax.
+/// InvalidInput for area_tolerance <= 0 or not finite, or finer than finest_area_tolerance of the
+/// pair's round footprints (or a round obstacle's with the low robot's), or a window with
+/// xmin >= xmax or ymin >= ymax.
 CollisionArea compute_collision_area(const Robot& high, const Robot& low,
                                      const std::vector<Obstacle>& obstacles, const TimeGrid& grid,
                                      const AreaOptions& options = {});
