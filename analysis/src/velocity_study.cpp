@@ -33,7 +33,8 @@ std::vector<VelocityStudyRow> velocity_study(const std::vector<Robot>& robots, s
          << arrival << " s: at servo_period " << servo_period << " s the pair spans "
          << grid.size() << " samples, " << per_sample << " rows each (2 robots and their pair): "
          << std::fixed << std::setprecision(0) << rows << " sample rows, over the budget of "
-         << WorkBudget::kMaxSampleRows << " (what fits in 2 GB and about a minute): use a larger factor";
+         << WorkBudget::kMaxSampleRows
+         << " (what fits in 2 GB and about a minute): use a larger factor";
       throw InvalidInput(os.str());
     }
   }

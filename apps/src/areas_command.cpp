@@ -95,7 +95,9 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
         second = x;
       }
     }
-    for (const ObstacleSpec& ob : scenario.obstacles) obstacle = std::max(obstacle, round(ob.shape));
+    for (const ObstacleSpec& ob : scenario.obstacles) {
+      obstacle = std::max(obstacle, round(ob.shape));
+    }
     const double radius = std::max(first + second, first + obstacle);
     if (radius > 0.0 &&
         analysis::round_footprint_vertices(radius, o.tolerance) > analysis::kMaxRoundVertices) {

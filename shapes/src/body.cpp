@@ -173,7 +173,8 @@ void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
   }
   if (!(width >= ScenarioLimits::kMinBodyExtent)) {
     throw_invalid(key_ref(spec, "points"),
-                  "polygon is " + number_text(width) + " m wide; the thinnest body collmap takes is " +
+                  "polygon is " + number_text(width) +
+                      " m wide; the thinnest body collmap takes is " +
                       number_text(ScenarioLimits::kMinBodyExtent) + " m");
   }
   if (reach > ScenarioLimits::kMaxBodyExtent) {

@@ -215,7 +215,7 @@ std::string collada_index_problem(const std::string& file) {
 /// How many faces a mesh file declares, counted before assimp reads it (assimp holds every face
 /// of a file, ~100 bytes each, before collmap can count them): binary STL from its header, ASCII
 /// STL by its "endfacet" words, OBJ by its face lines, PLY from its header's face element.
-/// nullopt for the other formats (their files are held to a smaller byte limit instead).
+/// nullopt for the other formats.
 std::optional<std::uintmax_t> declared_faces(const std::string& file, const std::string& extension,
                                              std::uintmax_t bytes) {
   std::ifstream in(file, std::ios::binary);
@@ -251,7 +251,8 @@ std::optional<std::uintmax_t> declared_faces(const std::string& file, const std:
   std::vector<char> block(1 << 20);
   while (in) {
     in.read(block.data(), static_cast<std::streamsize>(block.size()));
-    const std::string text = carry + std::string(block.data(), static_cast<std::size_t>(in.gcount()));
+    const std::string text =
+        carry + std::string(block.data(), static_cast<std::size_t>(in.gcount()));
     for (std::size_t at = text.find(word); at != std::string::npos; at = text.find(word, at + 1)) {
       if (at + word.size() > carry.size()) ++count;  // not counted with the block before
     }
@@ -368,11 +369,14 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
                                   " faces (counted before reading it); the limit for one mesh is " +
                                   std::to_string(limits.max_triangles) + " triangles");
     }
-  } else if (bytes > limits.max_dense_file_bytes) {
+  }
+  // STL spends at least 50 bytes on each triangle; the other formats can spend a few bytes on a
+  // face of any size (an OBJ or PLY face of many vertices, glTF's 8-bit indices).
+  if (extension != ".stl" && bytes > limits.max_dense_file_bytes) {
     throw_invalid(file_ref, named + " has " + std::to_string(bytes) + " bytes; the limit for a '" +
                                 extension + "' file is " +
                                 std::to_string(limits.max_dense_file_bytes) +
-                                " (its faces cannot be counted before it is read)");
+                                " (a few of its bytes can make a triangle)");
   }
   if (extension == ".dae") {
     const std::string problem = collada_index_problem(spec.file);

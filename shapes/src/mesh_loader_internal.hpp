@@ -13,7 +13,7 @@ namespace collmap::shapes::internal {
 /// How much load_mesh reads at most (Body's limits; tests lower them).
 struct MeshLimits {
   std::uintmax_t max_file_bytes = Body::kMaxMeshFileBytes;  //!< bytes of the file
-  /// bytes of a COLLADA or glTF file (their faces are not counted before assimp reads them)
+  /// bytes of a mesh file other than STL (a few of their bytes can make a triangle)
   std::uintmax_t max_dense_file_bytes = Body::kMaxDenseMeshFileBytes;
   std::size_t max_triangles = Body::kMaxMeshTriangles;      //!< triangles over all parts
 };

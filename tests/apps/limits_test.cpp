@@ -150,7 +150,9 @@ std::string stl_box(float s) {
   for (const auto& f : faces) {
     const float normal[3] = {0, 0, 0};
     out.append(reinterpret_cast<const char*>(normal), sizeof normal);
-    for (int k : f) out.append(reinterpret_cast<const char*>(v[static_cast<std::size_t>(k)].data()), 12);
+    for (int k : f) {
+      out.append(reinterpret_cast<const char*>(v[static_cast<std::size_t>(k)].data()), 12);
+    }
     out.append(2, '\0');
   }
   return out;
@@ -256,7 +258,8 @@ TEST(CliLimitsTest, MeshSymlinkLoop) {
   fs::create_symlink("loop.stl", stl);
   const std::string file = dir.write("s.yaml", two_robots("{type: mesh, file: loop.stl}"));
   expect_refused("analyze", dir, file,
-                 file + ":9: robots[1].shape.file: mesh file '" + stl + "' is a symbolic link loop");
+                 file + ":9: robots[1].shape.file: mesh file '" + stl +
+                     "' is a symbolic link loop");
 }
 
 TEST(CliLimitsTest, NestingAThousandDeep) {
@@ -266,7 +269,7 @@ TEST(CliLimitsTest, NestingAThousandDeep) {
                          "nests at most 6)");
 }
 
-// --- Warnings: accepted, said on stderr -----------------------------------------------------------
+// --- Warnings: accepted, said on stderr ----------------------------------------------------------
 
 TEST(CliLimitsTest, WarnsOfValuesThatLookLikeMistakesAndRunsOn) {
   const TempFolder dir("apps_limits");

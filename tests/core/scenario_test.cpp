@@ -331,7 +331,8 @@ TEST(ScenarioTest, FormatThenParseKeepsEveryBitOfAwkwardValues) {
   a.shape.radius = 1.0 / 3.0;
   a.shape.height = 987.654321012345678;
   a.path.type = PathSpec::Type::Polyline;
-  a.path.points = {Vec3(std::nextafter(1.0, 2.0), -0.0, 0.0), Vec3(987654.32109876543, 2.5e-8, -0.0),
+  a.path.points = {Vec3(std::nextafter(1.0, 2.0), -0.0, 0.0),
+                   Vec3(987654.32109876543, 2.5e-8, -0.0),
                    Vec3(-7.0, 5e-324, 3.0)};
   a.profile.vmax = 2.0 / 3.0;
   a.profile.accel = std::nextafter(1e4, 0.0);  // the largest, one bit less
@@ -547,7 +548,8 @@ TEST(ScenarioTest, RefusesAFifoBeforeOpeningIt) {
     read_scenario(file);
     FAIL() << "no IoError thrown";
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": cannot read the scenario file (a FIFO, not a regular file)");
+    EXPECT_EQ(std::string(e.what()),
+              file + ": cannot read the scenario file (a FIFO, not a regular file)");
   }
 }
 
@@ -559,7 +561,8 @@ TEST(ScenarioTest, NamesASymbolicLinkLoop) {
     read_scenario(file);
     FAIL() << "no IoError thrown";
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()), file + ": cannot read the scenario file (a symbolic link loop)");
+    EXPECT_EQ(std::string(e.what()),
+              file + ": cannot read the scenario file (a symbolic link loop)");
   }
 }
 
@@ -767,12 +770,14 @@ TEST(ScenarioTest, RefusesMoreYamlValuesThanTheLimitBeforeBuildingThem) {
 
 TEST(ScenarioTest, RefusesDeepNestingWithItsOwnMessage) {
   // yaml-cpp alone says "bad file" past 500 levels.
-  const std::string deep = "collmap: 1\nrobots: " + std::string(1000, '[') + std::string(1000, ']') + "\n";
+  const std::string deep =
+      "collmap: 1\nrobots: " + std::string(1000, '[') + std::string(1000, ']') + "\n";
   EXPECT_EQ(invalid_message(deep),
             "tests/x.yaml:2: lists and maps are nested more than 32 levels deep (a scenario nests "
             "at most 6)");
   // 32 levels are read (and refused for what they hold, not for their depth).
-  const std::string ok = "collmap: 1\nrobots: " + std::string(31, '[') + std::string(31, ']') + "\n";
+  const std::string ok =
+      "collmap: 1\nrobots: " + std::string(31, '[') + std::string(31, ']') + "\n";
   EXPECT_EQ(invalid_message(ok),
             "tests/x.yaml:2: robots[0]: expected a map, got a list");
 }
@@ -795,7 +800,8 @@ TEST(ScenarioTest, RefusesCoordinatesOutsideTheirRange) {
             "tests/x.yaml:5: robots[0].path.center[1]: must be a number from -1e6 to 1e6 m (the "
             "range of coordinates), got 2e6");
   EXPECT_EQ(invalid_message(with_robot(robot_lines()) +
-                            "obstacles: [{shape: {type: sphere, radius: 1}, position: [0, -1e7]}]\n"),
+                            "obstacles: [{shape: {type: sphere, radius: 1}, position: [0, "
+                            "-1e7]}]\n"),
             "tests/x.yaml:7: obstacles[0].position[1]: must be a number from -1e6 to 1e6 m (the "
             "range of coordinates), got -1e7");
   EXPECT_EQ(invalid_message("collmap: 1\nworkspace: {min: [-1e9, 0], max: [1, 1]}\nrobots:\n" +
@@ -824,7 +830,8 @@ TEST(ScenarioTest, RefusesBodiesThinnerOrLargerThanTheLimits) {
   EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: [[0, 0], [0.5, 0], [0.5, 1e-9]]}")),
             "tests/x.yaml:4: robots[0].shape.points: polygon is 1e-09 m wide across "
             "points[0]-points[1]; the thinnest body collmap takes is 0.001 m");
-  EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: [[0, 0], [1, 1], [0.9999, 1.0001]]}")),
+  EXPECT_EQ(invalid_message(
+                with_shape("{type: polygon, points: [[0, 0], [1, 1], [0.9999, 1.0001]]}")),
             "tests/x.yaml:4: robots[0].shape.points: polygon is 0.000141421 m wide across "
             "points[2]-points[0]; the thinnest body collmap takes is 0.001 m");
   EXPECT_EQ(invalid_message(with_shape("{type: polygon, points: [[0, 0], [2000, 0], [0, 1]]}")),
@@ -848,8 +855,8 @@ TEST(ScenarioTest, RefusesAnglesArcsSpeedsAndTolerancesOutOfRange) {
             "tests/x.yaml:7: robots[0].heading.yaw_deg: must be a number from -3600 to 3600 "
             "degrees (ten turns), got 1e5");
   EXPECT_EQ(invalid_message(with_profile("{vmax: 1e9, accel: 1}")),
-            "tests/x.yaml:6: robots[0].profile.vmax: must be a number > 0 and at most 1000 m/s, got "
-            "1e9");
+            "tests/x.yaml:6: robots[0].profile.vmax: must be a number > 0 and at most 1000 m/s, "
+            "got 1e9");
   EXPECT_EQ(invalid_message(with_profile("{vmax: 1, accel: 1e5}")),
             "tests/x.yaml:6: robots[0].profile.accel: must be a number > 0 and at most 1e4 m/s^2, "
             "got 1e5");

@@ -173,7 +173,8 @@ TEST(MeshLoaderTest, RefusesAFifoBeforeOpeningIt) {
   const std::string file = dir.file("pipe.stl");
   ASSERT_EQ(mkfifo(file.c_str(), 0600), 0);
   EXPECT_EQ(invalid_message(mesh_spec(file)),
-            "s.yaml:7: robots[1].shape.file: mesh file '" + file + "' is a FIFO, not a regular file");
+            "s.yaml:7: robots[1].shape.file: mesh file '" + file +
+                "' is a FIFO, not a regular file");
 }
 
 TEST(MeshLoaderTest, NamesASymbolicLinkLoop) {
@@ -424,7 +425,7 @@ TEST(MeshLoaderTest, RefusesMoreTrianglesOrBytesThanTheLimits) {
   EXPECT_EQ(internal::MeshLimits{}.max_triangles, Body::kMaxMeshTriangles);
   EXPECT_EQ(Body::kMaxMeshTriangles, 500'000u);
   EXPECT_EQ(Body::kMaxMeshFileBytes, 128u << 20);
-  EXPECT_EQ(Body::kMaxDenseMeshFileBytes, 16u << 20);
+  EXPECT_EQ(Body::kMaxDenseMeshFileBytes, 32u << 20);
 }
 
 TEST(MeshLoaderTest, CountsTheFacesOfStlObjAndPlyFilesBeforeAssimpReadsThem) {
@@ -473,8 +474,8 @@ TEST(MeshLoaderTest, CountsTheFacesOfStlObjAndPlyFilesBeforeAssimpReadsThem) {
   EXPECT_EQ(internal::load_mesh(mesh_spec(obj), limits).triangles.size(), 4u);
 }
 
-TEST(MeshLoaderTest, HoldsColladaAndGltfToASmallerByteLimit) {
-  // Their faces are not counted before assimp reads them.
+TEST(MeshLoaderTest, HoldsFormatsOtherThanStlToASmallerByteLimit) {
+  // A few of their bytes can make a triangle.
   const test_support::TempFolder dir("mesh_dense");
   const std::string gltf = dir.write("t.gltf", test::gltf_tetrahedron());
   internal::MeshLimits limits;
@@ -488,7 +489,7 @@ TEST(MeshLoaderTest, HoldsColladaAndGltfToASmallerByteLimit) {
                   std::to_string(test::gltf_tetrahedron().size()) +
                   " bytes; the limit for a '.gltf' file is " +
                   std::to_string(test::gltf_tetrahedron().size() - 1) +
-                  " (its faces cannot be counted before it is read)");
+                  " (a few of its bytes can make a triangle)");
   }
   limits.max_dense_file_bytes = test::gltf_tetrahedron().size();
   EXPECT_EQ(internal::load_mesh(mesh_spec(gltf), limits).triangles.size(), 4u);

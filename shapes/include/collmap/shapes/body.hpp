@@ -59,9 +59,9 @@ class Body {
  public:
   /// Largest mesh file read, bytes (128 MiB): larger files are refused before assimp reads them.
   static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{128} << 20;
-  /// Largest COLLADA or glTF file read, bytes (16 MiB): their faces are not counted before
-  /// assimp reads them, and a few bytes can hold a triangle.
-  static constexpr std::uintmax_t kMaxDenseMeshFileBytes = std::uintmax_t{16} << 20;
+  /// Largest mesh file other than STL read, bytes (32 MiB): in OBJ, PLY, COLLADA and glTF a few
+  /// bytes can make a triangle (a face of many vertices, 8-bit indices), in STL 50 bytes do.
+  static constexpr std::uintmax_t kMaxDenseMeshFileBytes = std::uintmax_t{32} << 20;
   /// Largest number of triangles of one mesh (over all its parts); STL, OBJ and PLY files are
   /// refused before assimp reads them when they declare more faces.
   static constexpr std::size_t kMaxMeshTriangles = 500'000;
