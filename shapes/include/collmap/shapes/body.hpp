@@ -57,10 +57,14 @@ struct TriangleMesh {
 /// copies share it. Thread-safe to share; queries go through shapes::ProximityQuery.
 class Body {
  public:
-  /// Largest mesh file read, bytes (512 MiB): larger files are refused before assimp reads them.
-  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{512} << 20;
-  /// Largest number of triangles of one mesh (over all its parts).
-  static constexpr std::size_t kMaxMeshTriangles = 2'000'000;
+  /// Largest mesh file read, bytes (128 MiB): larger files are refused before assimp reads them.
+  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{128} << 20;
+  /// Largest mesh file other than STL read, bytes (32 MiB): in OBJ, PLY, COLLADA and glTF a few
+  /// bytes can make a triangle (a face of many vertices, 8-bit indices), in STL 50 bytes do.
+  static constexpr std::uintmax_t kMaxDenseMeshFileBytes = std::uintmax_t{32} << 20;
+  /// Largest number of triangles of one mesh (over all its parts); STL, OBJ and PLY files are
+  /// refused before assimp reads them when they declare more faces.
+  static constexpr std::size_t kMaxMeshTriangles = 500'000;
 
   /// Builds the body a scenario shape describes. Throws InvalidInput (naming spec.where: file,
   /// line, key and value) for a dimension that is not a finite number > 0 (radius, height, size,
