@@ -9,6 +9,7 @@
 #include <collmap/analysis/speed_reduction.hpp>
 #include <collmap/analysis/time_delay.hpp>
 #include <collmap/analysis/tlvstc.hpp>
+#include <collmap/analysis/work_budget.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/paths/translated_path.hpp>
 
@@ -88,6 +89,7 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
                        std::to_string(sc.robots.size()));
   }
   const std::vector<analysis::Robot> robots = analysis::make_robots(sc);
+  analysis::check_analysis_work(sc, robots, {{0, 1}});
   const std::vector<analysis::Obstacle> obstacles = analysis::make_obstacles(sc);
   const TimeGrid grid = analysis::scenario_grid(sc, robots);
   const analysis::Robot& low = robots[1];

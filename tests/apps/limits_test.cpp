@@ -55,11 +55,20 @@ void expect_refused(const std::string& command, const TempFolder& dir, const std
   EXPECT_FALSE(fs::exists(dir.file("out")));
 }
 
-/// Writes yaml as DIR/s.yaml and expects `analyze` to refuse it with "<file>" + message.
-void expect_analyze_refuses(const std::string& yaml, const std::string& message) {
+/// Writes yaml as DIR/s.yaml and expects `analyze` to refuse it with "<file>" + message (and,
+/// with all_commands, `areas`, `study velocity` and `compare` too, which names the scenario).
+void expect_analyze_refuses(const std::string& yaml, const std::string& message,
+                            bool all_commands = false) {
   const TempFolder dir("apps_limits");
   const std::string file = dir.write("s.yaml", yaml);
   expect_refused("analyze", dir, file, file + message);
+  if (!all_commands) return;
+  expect_refused("areas", dir, file, file + message);
+  expect_refused("compare", dir, file, "s: " + file + message);
+  SCOPED_TRACE("study velocity");
+  const CliRun r = run_collmap({"study", "velocity", file, "--out", dir.file("out")});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_EQ(r.err, "collmap: " + file + message + "\n");
 }
 
 const std::string kBudget = "over the budget of 1500000 (what fits in 2 GB and about a minute)";
@@ -76,7 +85,8 @@ TEST(CliLimitsTest, StartDelayOfTenMillionSamples) {
       ":11: robots[1].profile.start_delay: 100000 s makes r2 arrive at 100004 s; at servo_period "
       "0.01 s that is 10000401 samples, and an analysis of 2 robots and 1 pair holds 3 rows per "
       "sample " +
-          kRows + ": 30001203 sample rows, " + kBudget + ": shorten it or lengthen servo_period");
+          kRows + ": 30001203 sample rows, " + kBudget + ": shorten it or lengthen servo_period",
+      true);
 }
 
 TEST(CliLimitsTest, TinyAcceleration) {
