@@ -759,7 +759,7 @@ TEST(CollisionAreaTest, PaperPairIsFast) {
   EXPECT_LT(s, 1.0) << s << " s, " << area.sums << " sums";
 }
 
-TEST(CollisionAreaTest, RefusesATolerancesTooFineForTheRoundFootprints) {
+TEST(CollisionAreaTest, RefusesAToleranceTooFineForTheRoundFootprints) {
   // 0.6 m of summed radius at 1e-12 m took 3.9 GB and 171 s before (a polygon of 2^20 vertices
   // per sample).
   const Built b = build_file("paper_table1.yaml");
