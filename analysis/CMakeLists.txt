@@ -29,6 +29,7 @@ collmap_add_library(map
     src/pair/robot.cpp
     src/pair/surroundings.cpp
     src/pair/velocity_study.cpp
+    src/pair/work_budget.cpp
     src/regions/disc_region.cpp
     src/regions/general_region.cpp
   INCLUDE_DIR ${collmap_analysis_include}

@@ -1,5 +1,5 @@
 // SPDX-License-Identifier: MIT
-// collmap_bench: the figures the README quotes. Names follow DESIGN.md's Benchmarks section.
+// collmap_bench: the figures of docs/performance.md, which names the command of each row.
 #include <collmap/analysis/areas/collision_area.hpp>
 #include <collmap/analysis/areas/region_outline.hpp>
 #include <collmap/analysis/regions/disc_region.hpp>

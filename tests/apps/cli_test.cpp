@@ -145,7 +145,7 @@ TEST(CliTest, AnalyzeFindsEveryPaperTranslationCollisionFree) {
     const json& pair = report["pairs"][0];
     EXPECT_EQ(pair.at("collides"), false);
 
-    // DESIGN "Avoidance": a pair that does not collide needs no delay, no distance and the
+    // docs/algorithms.md: a pair that does not collide needs no delay, no distance and the
     // translation [0, 0]; its speed reduction is the original timing.
     const json& avoidance = pair.at("avoidance");
     EXPECT_EQ(avoidance["time_delay"]["paper"], 0.0);
@@ -347,8 +347,11 @@ TEST(CliTest, RefusesABillionSamplesBeforeAttemptingThem) {
   std::string yaml = two_robots();
   yaml.replace(yaml.find("servo_period: 0.01"), 18, "servo_period: 4.0e-9");
   expect_bad_scenario(yaml,
-                      ":2: servo_period: the time grid would hold 1000000001 samples "
-                      "(servo_period 4e-09 s over 4 s); the limit is 50000000");
+                      ":2: servo_period: 4e-09 s over the latest arrival (4 s) makes 1000000001 "
+                      "samples; an analysis of 2 robots and 1 pair holds 3 rows per sample (1 per "
+                      "robot and disc pair, 25 per other pair, plus 5 per obstacle and 1 per 200 "
+                      "mesh triangles): 3000000003 sample rows, over the budget of 1500000 (what "
+                      "fits in 2 GB and about a minute): lengthen servo_period");
 }
 
 TEST(CliTest, RefusesMissingScenarioFile) {

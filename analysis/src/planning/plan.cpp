@@ -1,8 +1,7 @@
 // SPDX-License-Identifier: MIT
+#include <collmap/analysis/pair/work_budget.hpp>
 #include <collmap/analysis/planning/plan.hpp>
 
-#include <collmap/core/servo_timing.hpp>
-#include <collmap/core/velocity_profile.hpp>
 
 #include <algorithm>
 #include <atomic>
@@ -123,19 +122,11 @@ void write_back(RobotSpec& spec, const Robot& original, const Resolution& r) {
       spec.path.center += d;
     }
   }
-  if (const auto* vp = dynamic_cast<const VelocityProfile*>(r.timing.get())) {
-    spec.profile.type = ProfileSpec::Type::Trapezoidal;
-    spec.profile.start_delay = vp->start_time();
-    spec.profile.s.clear();
-    spec.profile.v.clear();
-  } else if (const auto* st = dynamic_cast<const ServoTiming*>(r.timing.get())) {
-    spec.profile.type = ProfileSpec::Type::Servo;
-    spec.profile.period = st->period();
-    spec.profile.s = st->positions();
-    spec.profile.v = st->velocities();
-    spec.profile.start_delay = 0.0;
-  } else if (r.timing) {
-    throw Error("plan: robot '" + spec.name + "' got a timing that a scenario cannot hold");
+  if (r.timing) {
+    // resolve_robot accepts only timings a scenario can hold.
+    std::optional<ProfileSpec> p = profile_spec(*r.timing, spec.profile);
+    if (!p) throw Error("plan: robot '" + spec.name + "' got a timing that a scenario cannot hold");
+    spec.profile = std::move(*p);
   }
 }
 
@@ -159,7 +150,9 @@ Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
   options.analysis.certificate_tolerance = std::max(options.analysis.certificate_tolerance, 1e-4);
   const std::vector<Robot> robots = make_robots(scenario);
   const std::vector<Obstacle> obstacles = make_obstacles(scenario);
+  check_analysis_work(scenario, robots, {});
   Plan plan;
+  plan.warnings = scenario_warnings(scenario, robots, obstacles);
   plan.resolved = scenario;
   std::vector<Robot> final = robots;
   std::vector<Box> final_boxes(robots.size());

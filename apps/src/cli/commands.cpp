@@ -16,6 +16,7 @@
 #include <collmap/analysis/library_versions.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/velocity_study.hpp>
+#include <collmap/analysis/pair/work_budget.hpp>
 #include <collmap/analysis/planning/coordination.hpp>
 #include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
@@ -90,9 +91,9 @@ std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
                                                    const std::vector<analysis::Robot>& robots,
                                                    std::size_t high, std::size_t low,
                                                    const std::vector<double>& factors) {
-  // The scenario's own grid first, so that a servo period that asks for too many samples is
-  // refused as `analyze` refuses it, naming file, line and key.
-  (void)analysis::scenario_grid(scenario, robots);
+  // The scenario's own work first, so that a servo period or timing that asks for too many
+  // samples is refused as `analyze` refuses it, naming file, line and key.
+  analysis::check_analysis_work(scenario, robots, {{high, low}});
   return analysis::velocity_study(robots, high, low, scenario.servo_period, factors, 10.0,
                                   analysis::make_obstacles(scenario));
 }
@@ -104,8 +105,10 @@ const std::vector<double> kDemoFactors = {0.85, 0.9, 1.0, 1.1, 1.2};
 }  // namespace
 
 void Commands::add_to(CLI::App& app) {
-  add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
-  add_plan_commands(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_);
+  add_areas_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
+                    err_);
+  add_plan_commands(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
+                    err_);
   add_compare_command(app, [this](std::function<int()> f) { selected_ = std::move(f); }, out_,
                       err_);
   auto* analyze = app.add_subcommand("analyze", "Analyse every pair of a scenario file");
@@ -163,6 +166,7 @@ int Commands::analyze() {
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
   const analysis::ScenarioAnalysis result =
       analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
+  print_warnings(err_, result.warnings);
   const std::string report = report_json(scenario, result);
   const std::string path = write_output(analyze_out_, "report.json", report);
   if (json_) {
@@ -222,6 +226,8 @@ int Commands::study_velocity() {
   const std::vector<double> factors = parse_factors(factors_);
   const auto [high, low] = pick_pair(scenario, pair_);
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
+  print_warnings(err_, analysis::scenario_warnings(scenario, robots,
+                                                   analysis::make_obstacles(scenario)));
   const auto rows = study_rows(scenario, robots, high, low, factors);
   const std::string& hn = robots[high].name;
   const std::string& ln = robots[low].name;

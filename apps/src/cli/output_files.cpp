@@ -7,6 +7,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <ostream>
 
 namespace collmap::cli {
 
@@ -33,6 +34,10 @@ std::string write_output(const std::string& dir, const std::string& name, const 
   const std::string path = (std::filesystem::path(dir) / name).string();
   write_text_file(path, text);
   return path;
+}
+
+void print_warnings(std::ostream& err, const std::vector<std::string>& warnings) {
+  for (const std::string& w : warnings) err << "collmap: warning: " << w << "\n";
 }
 
 }  // namespace collmap::cli

@@ -9,7 +9,9 @@
 #include <collmap/analysis/map/tlvstc.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/surroundings.hpp>
+#include <collmap/analysis/pair/work_budget.hpp>
 #include <collmap/analysis/planning/space_time_planner.hpp>
+#include <collmap/core/delayed_timing.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/plane_geometry.hpp>
 #include <collmap/paths/translated_path.hpp>
@@ -82,6 +84,7 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
                        std::to_string(sc.robots.size()));
   }
   const std::vector<analysis::Robot> robots = analysis::make_robots(sc);
+  analysis::check_analysis_work(sc, robots, {{0, 1}});
   const std::vector<analysis::Obstacle> obstacles = analysis::make_obstacles(sc);
   const TimeGrid grid = analysis::scenario_grid(sc, robots);
   const analysis::Robot& low = robots[1];
@@ -99,12 +102,12 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   const analysis::CollisionRegion region = analysis::region_among(low, *low.path, around, grid, aopt);
   const double t_region = seconds_since(t0);
   t0 = Clock::now();
-  const analysis::MinimalDelay md = analysis::minimal_delay(region, *low.profile, aopt.max_delay);
+  const std::shared_ptr<const Timing> own = low.motion_timing();
+  const analysis::MinimalDelay md = analysis::minimal_delay(region, *own, aopt.max_delay);
   const double t_delay = seconds_since(t0);
   t0 = Clock::now();
-  std::shared_ptr<const VelocityProfile> delayed;
-  if (md.delay) delayed = std::make_shared<VelocityProfile>(low.profile->delayed(*md.delay));
-  (void)analysis::reduce_speed(region, *low.profile, delayed.get());
+  const std::shared_ptr<const Timing> later = md.delay ? delayed(own, *md.delay) : nullptr;
+  (void)analysis::reduce_speed(region, own, *low.profile, later);
   const double t_speed = seconds_since(t0);
   // The optimal translation timed on its own (the same computation as in the pair analysis).
   t0 = Clock::now();
@@ -113,7 +116,7 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   const double t_optimal = seconds_since(t0);
 
   const double length = low.path->length();
-  const double original_arrival = low.profile->arrival_time();
+  const double original_arrival = own->arrival_time();
   std::vector<MethodResult> rows;
   auto row = [&](const std::string& method) {
     MethodResult r;
@@ -129,7 +132,7 @@ std::vector<MethodResult> compare_scenario(const StudyScenario& st, std::size_t 
   {  // Paper delay: checked at the samples and in continuous time.
     MethodResult r = row("paper_delay");
     const double d = pa.collides ? pa.delay.paper : 0.0;
-    const auto profile = std::make_shared<VelocityProfile>(low.profile->delayed(d));
+    const std::shared_ptr<const Timing> profile = delayed(own, d);
     r.success = !analysis::collides(region, *profile);
     r.certified = r.success && certify(low.trajectory().with_timing(profile)).certified;
     r.compute_time = t_region;

@@ -47,20 +47,24 @@ struct TriangleMesh {
 /// - polygon {points, height}: the convex polygon (counter-clockwise points in the xy plane)
 ///   extruded from z = 0 to height.
 /// - mesh {file, scale, offset, rpy_deg}: the triangles of the file as assimp reads it (STL, OBJ,
-///   PLY, COLLADA, glTF 2.0 and the other formats assimp knows), with the transforms of the file's
-///   node tree applied, in the file's own axes (a COLLADA up axis is ignored; glTF files are Y-up
-///   by convention and are not turned). A file point p becomes offset + R * (scale * p) with
-///   R = Rz(yaw) * Ry(pitch) * Rx(roll) from rpy_deg = [roll, pitch, yaw] in degrees.
+///   PLY, COLLADA, glTF 2.0: .stl, .obj, .ply, .dae, .gltf, .glb), with the transforms of the
+///   file's node tree applied, in the file's own axes (a COLLADA up axis is ignored; glTF files
+///   are Y-up by convention and are not turned). A file point p becomes offset + R * (scale * p)
+///   with R = Rz(yaw) * Ry(pitch) * Rx(roll) from rpy_deg = [roll, pitch, yaw] in degrees.
 ///   With `collision: convex_hull` (ShapeSpec::convex_hull_model) the collision model is the
 ///   mesh's convex hull, a solid: unlike a surface mesh it also overlaps a body fully inside it.
 /// Its FCL collision object is built at construction and kept behind a private implementation;
 /// copies share it. Thread-safe to share; queries go through shapes::ProximityQuery.
 class Body {
  public:
-  /// Largest mesh file read, bytes (512 MiB): larger files are refused before assimp reads them.
-  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{512} << 20;
-  /// Largest number of triangles of one mesh (over all its parts).
-  static constexpr std::size_t kMaxMeshTriangles = 2'000'000;
+  /// Largest mesh file read, bytes (128 MiB): larger files are refused before assimp reads them.
+  static constexpr std::uintmax_t kMaxMeshFileBytes = std::uintmax_t{128} << 20;
+  /// Largest mesh file other than STL read, bytes (32 MiB): in OBJ, PLY, COLLADA and glTF a few
+  /// bytes can make a triangle (a face of many vertices, 8-bit indices), in STL 50 bytes do.
+  static constexpr std::uintmax_t kMaxDenseMeshFileBytes = std::uintmax_t{32} << 20;
+  /// Largest number of triangles of one mesh (over all its parts); STL, OBJ and PLY files are
+  /// refused before assimp reads them when they declare more faces.
+  static constexpr std::size_t kMaxMeshTriangles = 500'000;
 
   /// Builds the body a scenario shape describes. Throws InvalidInput (naming spec.where: file,
   /// line, key and value) for a dimension that is not a finite number > 0 (radius, height, size,

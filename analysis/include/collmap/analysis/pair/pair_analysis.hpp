@@ -73,7 +73,9 @@ struct PairAnalysis {
 };
 
 /// Analyses the pair (high, low) of built robots on grid; the low robot must also avoid the
-/// static obstacles (their intervals join the region).
+/// static obstacles (their intervals join the region). Both robots follow their own timings
+/// (Robot::motion_timing(), trapezoidal or servo): the delays shift the low robot's, the
+/// translations keep it, the speed reduction replaces it within its limits from its start.
 PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Obstacle>& obstacles,
                           std::size_t high, std::size_t low, const TimeGrid& grid,
                           const AnalysisOptions& options = {});
@@ -113,9 +115,12 @@ struct ScenarioAnalysis {
   std::vector<RobotSummary> robots;   //!< in priority order
   std::vector<ObstacleSummary> obstacles;  //!< static obstacles
   std::vector<PairAnalysis> pairs;    //!< (0,1), (0,2), ..., (1,2), ...
+  /// Values accepted that look like a mistake ("file:line: key: ..."; see scenario_warnings).
+  std::vector<std::string> warnings;
 };
 
-/// Builds the robots and analyses every pair. Throws InvalidInput for bad scenarios.
+/// Builds the robots and analyses every pair. Throws InvalidInput for bad scenarios and for
+/// scenarios beyond the work budget (check_analysis_work, before the work starts).
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options = {});
 
 }  // namespace collmap::analysis
