@@ -2,6 +2,8 @@
 // A consumer of the installed collmap package: two disc robots whose straight paths cross at the
 // origin at the same time. Analyses the pair and checks what the collision map must tell about it;
 // exits with 0 only when every check holds.
+#include "crossing_discs.hpp"
+
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
@@ -13,48 +15,17 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-// A disc robot of radius 0.3 m on the straight line a -> b (m) at vmax 1 m/s, accel 1 m/s^2.
-collmap::RobotSpec disc_robot(const std::string& name, const collmap::Vec3& a,
-                              const collmap::Vec3& b) {
-  collmap::RobotSpec robot;
-  robot.name = name;
-  robot.shape.type = collmap::ShapeSpec::Type::Disc;
-  robot.shape.radius = 0.3;
-  robot.path.type = collmap::PathSpec::Type::Line;
-  robot.path.points = {a, b};
-  robot.profile.vmax = 1.0;
-  robot.profile.accel = 1.0;
-  return robot;
-}
-
-// r1 (high priority) along +x, r2 along +y; both cross the origin at t = 2.5 s.
-collmap::Scenario crossing_discs() {
-  collmap::Scenario scenario;
-  scenario.servo_period = 0.01;
-  scenario.robots.push_back(disc_robot("r1", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}));
-  scenario.robots.push_back(disc_robot("r2", {0.0, -2.0, 0.0}, {0.0, 2.0, 0.0}));
-  return scenario;
-}
-
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("  [%s] %s\n", ok ? "ok" : "FAILED", what);
-  if (!ok) ++failures;
-}
-
-}  // namespace
+using consumer::check;
+using consumer::crossing_discs;
 
 int main() {
-  try {
+  return consumer::run_checks([&]() {
     const collmap::Scenario scenario = crossing_discs();
     const collmap::analysis::ScenarioAnalysis result =
         collmap::analysis::analyze_scenario(scenario);
     if (result.pairs.size() != 1) {
       std::printf("expected 1 pair, got %zu\n", result.pairs.size());
-      return 1;
+      return false;
     }
     const collmap::analysis::PairAnalysis& pair = result.pairs.front();
 
@@ -126,17 +97,6 @@ int main() {
                   plan.planner.c_str(), plan.found ? "found a trajectory" : plan.reason.c_str());
       check(plan.raw_found, "the space-time planner solves the pair");
     }
-  } catch (const collmap::Error& e) {
-    std::printf("collmap error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::printf("error: %s\n", e.what());
-    return 1;
-  }
-  if (failures != 0) {
-    std::printf("%d check(s) FAILED\n", failures);
-    return 1;
-  }
-  std::printf("all checks passed\n");
-  return 0;
+    return true;
+  });
 }

@@ -17,6 +17,8 @@ set(CMAKE_CXX_EXTENSIONS OFF)
 find_package(collmap 0.1 REQUIRED COMPONENTS map)
 add_executable(map_app main.cpp)
 target_link_libraries(map_app PRIVATE collmap::map)
+# crossing_discs.hpp, shared with the consumer one folder up.
+target_include_directories(map_app PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/..)
 
 if(CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   target_compile_options(map_app PRIVATE -Wall -Wextra -Wpedantic -Wshadow -Wconversion

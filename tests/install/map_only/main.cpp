@@ -3,6 +3,8 @@
 // the same time. Builds their collision region in closed form, reads the box and the minimal
 // delay from it, and runs the pair analysis for the shortest translation; exits with 0 only
 // when every value is the one computed by hand.
+#include "crossing_discs.hpp"
+
 #include <collmap/analysis/avoidance/time_delay.hpp>
 #include <collmap/analysis/map/collision_box.hpp>
 #include <collmap/analysis/pair/pair_analysis.hpp>
@@ -18,39 +20,12 @@
 #include <string>
 #include <vector>
 
-namespace {
-
-// A disc robot of radius 0.3 m on the straight line a -> b (m) at vmax 1 m/s, accel 1 m/s^2.
-collmap::RobotSpec disc_robot(const std::string& name, const collmap::Vec3& a,
-                              const collmap::Vec3& b) {
-  collmap::RobotSpec robot;
-  robot.name = name;
-  robot.shape.type = collmap::ShapeSpec::Type::Disc;
-  robot.shape.radius = 0.3;
-  robot.path.type = collmap::PathSpec::Type::Line;
-  robot.path.points = {a, b};
-  robot.profile.vmax = 1.0;
-  robot.profile.accel = 1.0;
-  return robot;
-}
-
-int failures = 0;
-
-void check(bool ok, const char* what) {
-  std::printf("  [%s] %s\n", ok ? "ok" : "FAILED", what);
-  if (!ok) ++failures;
-}
-
-}  // namespace
+using consumer::check;
 
 int main() {
   namespace analysis = collmap::analysis;
-  try {
-    // r1 (high priority) along +x, r2 along +y; both cross the origin at t = 2.5 s.
-    collmap::Scenario scenario;
-    scenario.servo_period = 0.01;
-    scenario.robots.push_back(disc_robot("r1", {-2.0, 0.0, 0.0}, {2.0, 0.0, 0.0}));
-    scenario.robots.push_back(disc_robot("r2", {0.0, -2.0, 0.0}, {0.0, 2.0, 0.0}));
+  return consumer::run_checks([&]() {
+    const collmap::Scenario scenario = consumer::crossing_discs();
 
     const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
     const collmap::TimeGrid grid = analysis::scenario_grid(scenario, robots);
@@ -83,17 +58,6 @@ int main() {
           "optimal translation is 0.6 m long");
     check(pair.delay.minimal && std::abs(*pair.delay.minimal - 0.85) < 1e-9,
           "the pair analysis finds the same minimal delay");
-  } catch (const collmap::Error& e) {
-    std::printf("collmap error: %s\n", e.what());
-    return 1;
-  } catch (const std::exception& e) {
-    std::printf("error: %s\n", e.what());
-    return 1;
-  }
-  if (failures != 0) {
-    std::printf("%d check(s) FAILED\n", failures);
-    return 1;
-  }
-  std::printf("all checks passed\n");
-  return 0;
+    return true;
+  });
 }
