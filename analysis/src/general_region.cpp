@@ -110,7 +110,6 @@ class SampleSolver {
       }
     }
     breaks_.push_back(length_);
-    if (piece_yaws_.size() + 1 != breaks_.size()) piece_yaws_.clear();
   }
 
   IntervalSet solve(const shapes::Placement& high, double t) {

@@ -3,6 +3,7 @@
 
 #include <collmap/analysis/collision_region.hpp>
 #include <collmap/core/error.hpp>
+#include "support/invalid_input.hpp"
 #include <string>
 #include <utility>
 #include <vector>
@@ -16,15 +17,7 @@ IntervalSet set(std::vector<std::pair<double, double>> ivs) {
   return out;
 }
 
-template <typename F>
-std::string invalid_input_message(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "<no InvalidInput thrown>";
-}
+using test_support::invalid_input_message;
 
 TEST(CollisionRegionTest, HoldsOneSamplePerGridPoint) {
   const TimeGrid grid(0.5, 1.0);  // t = 0, 0.5, 1

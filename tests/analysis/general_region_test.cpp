@@ -670,17 +670,6 @@ struct BruteForceMisses {
   std::string first;
 };
 
-// Outline (counter-clockwise; empty for a circle) and radius of a disc or box body.
-std::pair<std::vector<Vec2>, double> outline_of(const ShapeSpec& shape) {
-  if (shape.type == ShapeSpec::Type::Disc) return {{}, shape.radius};
-  const Vec2 h = 0.5 * shape.size.head<2>();
-  return {{{-h.x(), -h.y()}, {h.x(), -h.y()}, {h.x(), h.y()}, {-h.x(), h.y()}}, 0.0};
-}
-
-double height_of(const ShapeSpec& shape) {
-  return shape.type == ShapeSpec::Type::Box ? shape.size.z() : shape.height;
-}
-
 BruteForceMisses region_misses(const std::string& name) {
   const Scenario sc = read_scenario(COLLMAP_SOURCE_DIR "/tests/analysis/regressions/" + name);
   const std::vector<Robot> robots = make_robots(sc);
@@ -688,21 +677,19 @@ BruteForceMisses region_misses(const std::string& name) {
   const PathBody low{robots[1].path.get(), robots[1].heading, &robots[1].body};
   const CollisionRegion region =
       build_general_region(robots[0].trajectory(), robots[0].body, low, grid);
-  const auto [high_outline, high_radius] = outline_of(sc.robots[0].shape);
-  const auto [low_outline, low_radius] = outline_of(sc.robots[1].shape);
+  const test_support::Prism high_body = *test_support::prism_of(sc.robots[0].shape);
+  const test_support::Prism low_body = *test_support::prism_of(sc.robots[1].shape);
   const paths::Trajectory high = robots[0].trajectory();
   BruteForceMisses out;
   const double length = robots[1].path->length();
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const paths::Pose ph = high.pose(grid.time(k));
-    const test_support::Prism a = test_support::place_prism(
-        high_outline, high_radius, 0.0, height_of(sc.robots[0].shape), ph.position, ph.yaw);
+    const test_support::Prism a = test_support::placed(high_body, ph.position, ph.yaw);
     double run = 0.0;
     for (double sl = 0.0; sl <= length; sl += 1e-3) {
       const shapes::Placement pl = placement_at(*robots[1].path, robots[1].heading, sl);
       const double yaw = std::atan2(pl.linear()(1, 0), pl.linear()(0, 0));
-      const test_support::Prism b = test_support::place_prism(
-          low_outline, low_radius, 0.0, height_of(sc.robots[1].shape), pl.translation(), yaw);
+      const test_support::Prism b = test_support::placed(low_body, pl.translation(), yaw);
       ++out.checked;
       const bool hit = test_support::prism_distance(a, b) == 0.0;
       const bool in_region = region.at(k).contains(sl);

@@ -604,7 +604,8 @@ std::string fixed(double x, int digits) {
 
 // --- The answer oracle ---------------------------------------------------------------------------
 
-/// A timing run `delay` s later: what a start delay does to any timing.
+/// A timing run `delay` s later: what a start delay does to any timing. Written out here, not
+/// collmap's DelayedTiming, so that the oracle does not rest on the code it checks.
 class ShiftedTiming final : public Timing {
  public:
   ShiftedTiming(std::shared_ptr<const Timing> base, double delay)

@@ -7,6 +7,8 @@
 #include <collmap/analysis/velocity_study.hpp>
 #include <collmap/core/error.hpp>
 
+#include "support/two_robots.hpp"
+
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -16,23 +18,12 @@
 namespace collmap::analysis {
 namespace {
 
-/// Two disc robots crossing (4 s each at the defaults); robot r2's shape is on line 9, its path
-/// on line 10, its profile on line 11.
+/// test_support::two_robots with the profile and the period first (4 s each at the defaults).
 std::string two_robots(const std::string& profile = "{vmax: 1, accel: 0.5}",
                        const std::string& period = "0.01",
                        const std::string& path = "{type: line, points: [[1, -1], [1, 1]]}",
                        const std::string& shape = "{type: disc, radius: 0.3}") {
-  return "collmap: 1\n"
-         "servo_period: " + period + "\n"
-         "robots:\n"
-         "  - name: r1\n"
-         "    shape: {type: disc, radius: 0.3}\n"
-         "    path: {type: line, points: [[0, 0], [2, 0]]}\n"
-         "    profile: {vmax: 1, accel: 0.5}\n"
-         "  - name: r2\n"
-         "    shape: " + shape + "\n"
-         "    path: " + path + "\n"
-         "    profile: " + profile + "\n";
+  return test_support::two_robots(shape, path, profile, period);
 }
 
 /// The message of the InvalidInput that analysing the scenario text throws.

@@ -5,6 +5,7 @@
 #include "apps/cli_run.hpp"
 #include "support/json_schema_check.hpp"
 #include "support/temp_folder.hpp"
+#include "support/two_robots.hpp"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
@@ -55,23 +56,7 @@ std::vector<std::string> fields_of(const std::string& line) {
   }
 }
 
-/// A two-robot scenario; robot r2's shape is on line 9, its path on line 10, its profile on
-/// line 11.
-std::string two_robots(const std::string& shape = "{type: disc, radius: 0.3}",
-                       const std::string& path = "{type: line, points: [[1, -1], [1, 1]]}",
-                       const std::string& profile = "{vmax: 1, accel: 0.5}") {
-  return "collmap: 1\n"
-         "servo_period: 0.01\n"
-         "robots:\n"
-         "  - name: r1\n"
-         "    shape: {type: disc, radius: 0.3}\n"
-         "    path: {type: line, points: [[0, 0], [2, 0]]}\n"
-         "    profile: {vmax: 1, accel: 0.5}\n"
-         "  - name: r2\n"
-         "    shape: " + shape + "\n"
-         "    path: " + path + "\n"
-         "    profile: " + profile + "\n";
-}
+using test_support::two_robots;
 
 json report_schema() { return read_json_file(report_schema_file()); }
 

@@ -6,6 +6,7 @@
 
 #include "apps/cli_run.hpp"
 #include "support/temp_folder.hpp"
+#include "support/two_robots.hpp"
 
 #include <gtest/gtest.h>
 
@@ -24,24 +25,7 @@ namespace {
 using test_support::TempFolder;
 namespace fs = std::filesystem;
 
-/// A two-robot scenario; robot r2's shape is on line 9, its path on line 10, its profile on
-/// line 11.
-std::string two_robots(const std::string& shape = "{type: disc, radius: 0.3}",
-                       const std::string& path = "{type: line, points: [[1, -1], [1, 1]]}",
-                       const std::string& profile = "{vmax: 1, accel: 0.5}",
-                       const std::string& period = "0.01") {
-  return "collmap: 1\n"
-         "servo_period: " + period + "\n"
-         "robots:\n"
-         "  - name: r1\n"
-         "    shape: {type: disc, radius: 0.3}\n"
-         "    path: {type: line, points: [[0, 0], [2, 0]]}\n"
-         "    profile: {vmax: 1, accel: 0.5}\n"
-         "  - name: r2\n"
-         "    shape: " + shape + "\n"
-         "    path: " + path + "\n"
-         "    profile: " + profile + "\n";
-}
+using test_support::two_robots;
 
 /// Runs `collmap <command> FILE --out DIR/out` on the scenario file and expects exit code 2,
 /// nothing on stdout, nothing written and exactly "collmap: " + message on stderr.

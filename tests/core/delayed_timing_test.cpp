@@ -6,6 +6,8 @@
 #include <collmap/core/servo_timing.hpp>
 #include <collmap/core/velocity_profile.hpp>
 
+#include "support/invalid_input.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -16,15 +18,7 @@
 namespace collmap {
 namespace {
 
-template <typename F>
-std::string invalid_input_message(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "<no InvalidInput thrown>";
-}
+using test_support::invalid_input_message;
 
 // By hand: period 0.5 s, rest until t = 1, ramp to 1 m/s (2 m/s^2), 1 s at 1 m/s, ramp down.
 //   t: 0    0.5  1    1.5   2     2.5   3

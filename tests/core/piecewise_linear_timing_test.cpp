@@ -3,6 +3,8 @@
 
 #include <collmap/core/error.hpp>
 
+#include "support/invalid_input.hpp"
+
 #include <gtest/gtest.h>
 
 #include <limits>
@@ -13,15 +15,7 @@
 namespace collmap {
 namespace {
 
-template <typename F>
-std::string invalid_input_message(F&& f) {
-  try {
-    f();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "<no InvalidInput thrown>";
-}
+using test_support::invalid_input_message;
 
 // Knots by hand: wait at s = 0 until t = 1, 2 m in 1 s (2 m/s), wait 1 s, 1 m in 2 s (0.5 m/s).
 //   t: 0  1  2  3  5

@@ -3,6 +3,8 @@
 
 #include <collmap/core/error.hpp>
 
+#include "support/invalid_input.hpp"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -19,16 +21,7 @@ const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kNoSample = std::numeric_limits<std::size_t>::max();
 
-// The message of the InvalidInput that f throws; a marker when it throws nothing.
-template <typename F>
-std::string invalid_input_message(F&& f) {
-  try {
-    std::forward<F>(f)();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "<no InvalidInput thrown>";
-}
+using test_support::invalid_input_message;
 
 // ---------------------------------------------------------------------------------------------
 // K = ceil(T_end / dt - 1e-9)

@@ -3,6 +3,8 @@
 
 #include <collmap/core/error.hpp>
 
+#include "support/invalid_input.hpp"
+
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -21,16 +23,7 @@ constexpr double kEps = 1e-12;
 const double kNaN = std::numeric_limits<double>::quiet_NaN();
 const double kInf = std::numeric_limits<double>::infinity();
 
-// The message of the InvalidInput that f throws; a marker when it throws nothing.
-template <typename F>
-std::string invalid_input_message(F&& f) {
-  try {
-    std::forward<F>(f)();
-  } catch (const InvalidInput& e) {
-    return e.what();
-  }
-  return "<no InvalidInput thrown>";
-}
+using test_support::invalid_input_message;
 
 // Trapezoidal reference: length 10 m, vmax 2 m/s, accel 1 m/s^2.
 //   vmax^2 / accel = 4 m <= 10 m            -> trapezoidal

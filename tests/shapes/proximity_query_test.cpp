@@ -85,8 +85,10 @@ TEST(ProximityQueryTest, BoxesThatGjkCallsApartOverlap) {
     for (int j = 0; j <= 350; ++j) {
       const Vec3 pa = a0 + 0.01 * i * ua, pb = b0 + 0.01 * j * ub;
       const double truth = test_support::prism_distance(
-          test_support::place_prism(outline(ha), 0.0, 0.0, 1.0, pa, yaw_a),
-          test_support::place_prism(outline(hb), 0.0, 0.0, 1.0, pb, yaw_b));
+          test_support::placed(test_support::Prism{outline(ha), Vec2::Zero(), 0.0, 0.0, 1.0}, pa,
+                               yaw_a),
+          test_support::placed(test_support::Prism{outline(hb), Vec2::Zero(), 0.0, 0.0, 1.0}, pb,
+                               yaw_b));
       const double d = q.clearance(placement(pa, yaw_a), placement(pb, yaw_b));
       ASSERT_LE(d, truth + 1e-9) << "s_a = " << 0.01 * i << ", s_b = " << 0.01 * j;
       overlapping += truth == 0.0 ? 1 : 0;
@@ -146,10 +148,10 @@ TEST(ProximityQueryTest, ConvexDistancesNeverExceedTheSeparatingAxisDistance) {
     const double angle = 2.0 * kPi * u(rng);
     const double dist = reach * (0.2 + 0.9 * u(rng));
     const Vec3 pb(dist * std::cos(angle), dist * std::sin(angle), (u(rng) - 0.5) * 0.4);
-    const test_support::Prism oa =
-        test_support::place_prism(a.outline, a.radius, 0.0, a.height, pa, ya);
-    const test_support::Prism ob =
-        test_support::place_prism(b.outline, b.radius, 0.0, b.height, pb, yb);
+    const test_support::Prism oa = test_support::placed(
+        test_support::Prism{a.outline, Vec2::Zero(), a.radius, 0.0, a.height}, pa, ya);
+    const test_support::Prism ob = test_support::placed(
+        test_support::Prism{b.outline, Vec2::Zero(), b.radius, 0.0, b.height}, pb, yb);
     const double truth = test_support::prism_distance(oa, ob);
     ProximityQuery q(a.body, b.body);
     const double d = q.clearance(placement(pa, ya), placement(pb, yb));
