@@ -241,7 +241,8 @@ class SampleSolver {
   // segment before it: a proof made there with the old heading would cover the new piece.
   shapes::Placement low_placement(double s) const {
     if (piece_yaws_.empty()) return placement_at(*low_.path, low_.heading, s);
-    return shapes::placement(low_.path->point(low_.path->lambda_at(s)), piece_yaws_[piece_index(s)]);
+    return shapes::placement(low_.path->point(low_.path->lambda_at(s)),
+                             piece_yaws_[piece_index(s)]);
   }
 
   // The stretch a proof covers at this sample, [x - r, x + r) clipped to its piece: a proof

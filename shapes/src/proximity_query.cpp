@@ -97,15 +97,15 @@ struct ProximityQuery::State {
   // points) are usually right and the first direction then confirms d; FCL 0.7 sometimes ends
   // far off (boxes that overlap by centimetres reported 0.1 m apart), and then Frank-Wolfe steps
   // improve the direction, each bound valid whatever the iteration does.
-  double separation(const Placement& a, const Placement& b, double d) {
+  // fa, fb: the FCL objects (exact models or hulls) that gave d and distance_result.
+  double separation(const Placement& a, const Placement& b, double d,
+                    const fcl::CollisionObjectd& fa, const fcl::CollisionObjectd& fb) {
     const Vec3 x = distance_result.nearest_points[1] - distance_result.nearest_points[0];
     const double first = separation_from(a, b, d, x);
     if (first >= d * (1.0 - 1e-12)) return first;
     // Unconfirmed: GJK again with the bodies swapped starts from another direction.
-    const CollisionObjectPtr& ga = bound_a ? bound_a : object_a;
-    const CollisionObjectPtr& gb = bound_b ? bound_b : object_b;
     fcl::DistanceResultd swapped;
-    fcl::distance(gb.get(), ga.get(), distance_request, swapped);
+    fcl::distance(&fb, &fa, distance_request, swapped);
     const double ds = swapped.min_distance;
     if (!(ds > 0.0)) return first;
     return std::max(first, separation_from(a, b, std::min(d, ds),
@@ -171,7 +171,6 @@ struct ProximityQuery::State {
     object_b->computeAABB();
   }
 
-  using CollisionObjectPtr = std::unique_ptr<fcl::CollisionObjectd>;
   Body body_a;
   Body body_b;
   std::unique_ptr<fcl::CollisionObjectd> object_a;
@@ -220,7 +219,8 @@ double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   const double d = s.distance_result.min_distance;
   if (!(d > 0.0)) return 0.0;
   // Between convex bodies, what a separating direction proves (FCL's GJK may be far off).
-  const double proof = s.convex_pair ? std::min(d, s.separation(a, b, d)) : d;
+  const double proof =
+      s.convex_pair ? std::min(d, s.separation(a, b, d, *s.object_a, *s.object_b)) : d;
   // GJK can miss a shallow overlap and report a tiny positive distance; an unconfirmed one may
   // be an overlap too.
   if (proof < kShallowOverlap) {
@@ -246,7 +246,7 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
   const double d = s.distance_result.min_distance;
   if (!(d > kShallowOverlap)) return 0.0;
   // Hulls are convex: keep what a separating direction proves (FCL's GJK may be far off).
-  const double proof = std::min(d, s.separation(a, b, d));
+  const double proof = std::min(d, s.separation(a, b, d, *s.bound_a, *s.bound_b));
   return proof > kShallowOverlap ? proof : 0.0;
 }
 
