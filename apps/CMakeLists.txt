@@ -25,6 +25,7 @@ add_library(collmap_cli STATIC
   src/cli/commands.cpp
   src/cli/compare_command.cpp
   src/cli/output_files.cpp
+  src/cli/padding_option.cpp
   src/cli/plan_command.cpp
   src/cli/plot_command.cpp
   src/figures/areas_figure.cpp

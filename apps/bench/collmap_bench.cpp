@@ -69,9 +69,11 @@ void analyze(benchmark::State& state, const std::string& name, double dt) {
   }
 }
 
-// The general (FCL) region builder on a mesh scenario; counters per servo sample.
-void region_mesh(benchmark::State& state, const std::string& name) {
-  const Scenario s = load(name, 0.01);
+// The general (FCL) region builder on a mesh scenario, with every body padded by `padding` (m);
+// counters per servo sample.
+void region_mesh(benchmark::State& state, const std::string& name, double padding) {
+  Scenario s = load(name, 0.01);
+  s.padding = padding;
   const auto robots = analysis::make_robots(s);
   const TimeGrid grid = analysis::scenario_grid(s, robots);
   const auto high = robots[0].trajectory();
@@ -130,18 +132,29 @@ BENCHMARK_CAPTURE(region_disc, paper_table1/1ms, std::string("paper_table1"), 0.
 BENCHMARK_CAPTURE(analyze, paper_table1/10ms, std::string("paper_table1"), 0.01)
     ->Name("analyze/paper_table1/10ms")->Unit(benchmark::kMillisecond);
 
-BENCHMARK_CAPTURE(region_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"))
+BENCHMARK_CAPTURE(region_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.0)
     ->Name("region_mesh/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(region_dense, mir100_vs_jackal, std::string("mir100_vs_jackal"))
     ->Name("region_dense/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(region_mesh, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"))
+BENCHMARK_CAPTURE(region_mesh, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"), 0.0)
     ->Name("region_mesh/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(region_dense, turtlebot_under_rbkairos, std::string("turtlebot_under_rbkairos"))
     ->Name("region_dense/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)->Iterations(1);
-BENCHMARK_CAPTURE(region_mesh, crazyflies_3d, std::string("crazyflies_3d"))
+BENCHMARK_CAPTURE(region_mesh, crazyflies_3d, std::string("crazyflies_3d"), 0.0)
     ->Name("region_mesh/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(3);
 BENCHMARK_CAPTURE(region_dense, crazyflies_3d, std::string("crazyflies_3d"))
     ->Name("region_dense/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(1);
+// The cost of a required clearance: every body padded by 5 cm (0.1 m per pair).
+BENCHMARK_CAPTURE(region_mesh, mir100_vs_jackal_padded, std::string("mir100_vs_jackal"), 0.05)
+    ->Name("region_mesh/mir100_vs_jackal/padding_0.05")->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(region_mesh, turtlebot_under_rbkairos_padded,
+                  std::string("turtlebot_under_rbkairos"), 0.05)
+    ->Name("region_mesh/turtlebot_under_rbkairos/padding_0.05")->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(region_mesh, crazyflies_3d_padded, std::string("crazyflies_3d"), 0.05)
+    ->Name("region_mesh/crazyflies_3d/padding_0.05")->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
 
 namespace {
 
@@ -248,8 +261,9 @@ BENCHMARK(optimal_translation_crossing)->Name("optimal_translation/crossing20")
 
 // The optimal translation of a mesh pair (ray scans with FCL queries at the samples, then the
 // certificates), as `collmap compare` times its optimal_translation rows.
-void optimal_translation_mesh(benchmark::State& state, const std::string& name) {
-  const Scenario s = load(name, 0.01);
+void optimal_translation_mesh(benchmark::State& state, const std::string& name, double padding) {
+  Scenario s = load(name, 0.01);
+  s.padding = padding;
   const auto robots = analysis::make_robots(s);
   const auto obstacles = analysis::make_obstacles(s);
   const TimeGrid grid = analysis::scenario_grid(s, robots);
@@ -260,14 +274,23 @@ void optimal_translation_mesh(benchmark::State& state, const std::string& name) 
   }
   state.counters["certified"] = certified ? 1.0 : 0.0;
 }
-BENCHMARK_CAPTURE(optimal_translation_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"))
+BENCHMARK_CAPTURE(optimal_translation_mesh, mir100_vs_jackal, std::string("mir100_vs_jackal"), 0.0)
     ->Name("optimal_translation/mir100_vs_jackal")->Unit(benchmark::kMillisecond)->Iterations(3);
 // A pair that does not collide: the answer is the certificate of the original trajectories, where
 // the TurtleBot drives under the RB-KAIROS deck (the hulls overlap there).
 BENCHMARK_CAPTURE(optimal_translation_mesh, turtlebot_under_rbkairos,
-                  std::string("turtlebot_under_rbkairos"))
+                  std::string("turtlebot_under_rbkairos"), 0.0)
     ->Name("optimal_translation/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)
     ->Iterations(1);
+// The same optima with every body padded by 5 cm.
+BENCHMARK_CAPTURE(optimal_translation_mesh, mir100_vs_jackal_padded,
+                  std::string("mir100_vs_jackal"), 0.05)
+    ->Name("optimal_translation/mir100_vs_jackal/padding_0.05")->Unit(benchmark::kMillisecond)
+    ->Iterations(3);
+BENCHMARK_CAPTURE(optimal_translation_mesh, turtlebot_under_rbkairos_padded,
+                  std::string("turtlebot_under_rbkairos"), 0.05)
+    ->Name("optimal_translation/turtlebot_under_rbkairos/padding_0.05")
+    ->Unit(benchmark::kMillisecond)->Iterations(1);
 
 // Prioritized planning of a generated warehouse (collmap generate warehouse --robots N --seed 1,
 // policy delay): resolution of every robot and the final pairwise certificate, no files.

@@ -240,6 +240,8 @@ class Reader {
   double positive_at_most(const Value& v, double limit, const char* unit) const;
   /// non_negative(v) and at most `limit`.
   double at_most_non_negative(const Value& v, double limit, const char* unit) const;
+  // A body's padding, m: from 0 to ScenarioLimits::kMaxPadding.
+  double padding(const Value& v) const;
 
   // Lists and points.
   std::vector<Value> list(const Value& v) const;
@@ -408,6 +410,10 @@ double Reader::at_most_non_negative(const Value& v, double limit, const char* un
                 v.node.Scalar());
   }
   return x;
+}
+
+double Reader::padding(const Value& v) const {
+  return at_most_non_negative(v, ScenarioLimits::kMaxPadding, "m");
 }
 
 std::vector<Value> Reader::list(const Value& v) const {
@@ -747,7 +753,8 @@ HeadingSpec Reader::heading(const Value& v) const {
 
 RobotSpec Reader::robot(const Value& v) const {
   const std::vector<Entry> found = entries(v);
-  check_keys(v, found, {"name", "shape", "path", "profile", "heading", "policy", "limits"});
+  check_keys(v, found,
+             {"name", "shape", "path", "profile", "heading", "policy", "limits", "padding"});
   RobotSpec r;
   r.where = ref(v);
   r.name = text(require(v, found, "name"));
@@ -789,18 +796,20 @@ RobotSpec Reader::robot(const Value& v) const {
           at_most_non_negative(d->value, ScenarioLimits::kMaxTranslation, "m");
     }
   }
+  if (const Entry* e = find(found, "padding")) r.padding = padding(e->value);
   return r;
 }
 
 ObstacleSpec Reader::obstacle(const Value& v) const {
   const std::vector<Entry> found = entries(v);
-  check_keys(v, found, {"name", "shape", "position", "yaw_deg"});
+  check_keys(v, found, {"name", "shape", "position", "yaw_deg", "padding"});
   ObstacleSpec o;
   o.where = ref(v);
   if (const Entry* e = find(found, "name")) o.name = text(e->value);
   o.shape = shape(require(v, found, "shape"));
   o.position = point(require(v, found, "position"));
   if (const Entry* e = find(found, "yaw_deg")) o.yaw_deg = angle(e->value);
+  if (const Entry* e = find(found, "padding")) o.padding = padding(e->value);
   return o;
 }
 
@@ -808,7 +817,8 @@ Scenario Reader::scenario(const YAML::Node& root) const {
   const Value top{root, "", line_of(root, 1)};
   const std::vector<Entry> found = entries(top);
   check_keys(top, found,
-             {"collmap", "servo_period", "tolerance", "robots", "obstacles", "workspace"});
+             {"collmap", "servo_period", "tolerance", "padding", "robots", "obstacles",
+              "workspace"});
   Scenario s;
   s.source = name_;
 
@@ -837,6 +847,7 @@ Scenario Reader::scenario(const YAML::Node& root) const {
                          e->value.node.Scalar());
     }
   }
+  if (const Entry* e = find(found, "padding")) s.padding = padding(e->value);
   if (const Entry* e = find(found, "workspace")) {
     const std::vector<Entry> ws = entries(e->value);
     check_keys(e->value, ws, {"min", "max"});
@@ -891,6 +902,14 @@ Scenario Reader::scenario(const YAML::Node& root) const {
 }
 
 }  // namespace
+
+double padding_of(const Scenario& scenario, const RobotSpec& robot) {
+  return robot.padding.value_or(scenario.padding);
+}
+
+double padding_of(const Scenario& scenario, const ObstacleSpec& obstacle) {
+  return obstacle.padding.value_or(scenario.padding);
+}
 
 Scenario read_scenario(const std::string& file) {
   const auto io_error = [&](int code) {

@@ -160,6 +160,7 @@ std::string format_scenario(const Scenario& scenario) {
   out += "collmap: 1\n";
   out += "servo_period: " + number(scenario.servo_period) + "\n";
   out += "tolerance: " + number(scenario.tolerance) + "\n";
+  if (scenario.padding != 0.0) out += "padding: " + number(scenario.padding) + "\n";
   if (scenario.workspace) {
     out += "workspace: {min: [" + number(scenario.workspace->min.x()) + ", " +
            number(scenario.workspace->min.y()) + "], max: [" + number(scenario.workspace->max.x()) +
@@ -180,6 +181,7 @@ std::string format_scenario(const Scenario& scenario) {
       out += "    limits: {max_delay: " + number(r.limits.max_delay) +
              ", max_translation: " + number(r.limits.max_translation) + "}\n";
     }
+    if (r.padding) out += "    padding: " + number(*r.padding) + "\n";
   }
   if (scenario.obstacles.empty()) {
     out += "obstacles: []\n";
@@ -190,6 +192,7 @@ std::string format_scenario(const Scenario& scenario) {
       out += "    shape: " + shape(o.shape) + "\n";
       out += "    position: " + point(o.position) + "\n";
       out += "    yaw_deg: " + number(o.yaw_deg) + "\n";
+      if (o.padding) out += "    padding: " + number(*o.padding) + "\n";
     }
   }
   return out;

@@ -531,6 +531,14 @@ const TriangleMesh& Body::collision_mesh() const {
 
 std::size_t Body::triangle_count() const { return impl_->mesh.triangles.size(); }
 
+Body Body::padded(double padding) const {
+  if (!(std::isfinite(padding) && padding >= 0.0)) {
+    throw InvalidInput("a body's padding must be a finite number >= 0 m, got " +
+                       number_text(padding));
+  }
+  return Body(impl_, padding);
+}
+
 std::optional<Body> Body::in_z_band(double lo, double hi) const {
   if (!(std::isfinite(lo) && std::isfinite(hi) && lo <= hi)) {
     throw InvalidInput("a z band needs finite lo <= hi, got [" + number_text(lo) + ", " +
@@ -543,7 +551,7 @@ std::optional<Body> Body::in_z_band(double lo, double hi) const {
     if (b.lo == lo && b.hi == hi) {
       if (b.whole) return *this;
       if (!b.part) return std::nullopt;
-      return Body(b.part);
+      return Body(b.part, padding_);
     }
   }
   const TriangleMesh& mesh = whole.mesh;
@@ -581,7 +589,7 @@ std::optional<Body> Body::in_z_band(double lo, double hi) const {
   whole.bands.push_back(Impl::Band{lo, hi, made, all});
   if (all) return *this;
   if (!made) return std::nullopt;
-  return Body(made);
+  return Body(made, padding_);
 }
 
 }  // namespace collmap::shapes

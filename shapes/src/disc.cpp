@@ -19,7 +19,12 @@ Disc make_disc(const ShapeSpec& spec) {
     throw_invalid(spec.where.with_key("height"),
                   "must be a number > 0 m, got " + std::to_string(spec.height));
   }
-  return Disc{spec.radius, spec.height};
+  return Disc{spec.radius, spec.height, 0.0};
+}
+
+Disc padded(const Disc& disc, double padding) {
+  if (!(padding > 0.0)) return disc;
+  return Disc{disc.radius + padding, disc.height + 2.0 * padding, disc.base - padding};
 }
 
 }  // namespace collmap::shapes

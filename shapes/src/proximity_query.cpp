@@ -7,6 +7,7 @@
 #include <fcl/math/bv/OBBRSS.h>
 #include <fcl/narrowphase/collision.h>
 #include <fcl/narrowphase/collision_object.h>
+#include <fcl/narrowphase/detail/primitive_shape_algorithm/triangle_distance.h>
 #include <fcl/narrowphase/detail/traversal/collision/intersect.h>
 #include <fcl/narrowphase/distance.h>
 
@@ -44,7 +45,8 @@ std::mutex& object_creation_mutex() {
 }  // namespace
 
 struct ProximityQuery::State {
-  State(Body a, Body b) : body_a(std::move(a)), body_b(std::move(b)) {
+  State(Body a, Body b)
+      : body_a(std::move(a)), body_b(std::move(b)), required(body_a.padding() + body_b.padding()) {
     const std::lock_guard<std::mutex> lock(object_creation_mutex());
     object_a = std::make_unique<fcl::CollisionObjectd>(body_a.impl().geometry);
     object_b = std::make_unique<fcl::CollisionObjectd>(body_b.impl().geometry);
@@ -164,6 +166,64 @@ struct ProximityQuery::State {
                                                               vb[q[0]], vb[q[1]], vb[q[2]], r, t);
   }
 
+  // True when the two triangles of the last conflict found between the meshes are still closer
+  // than `threshold` (m) at these placements: they prove the conflict without a traversal.
+  bool witness_within(const Placement& a, const Placement& b, double threshold) const {
+    if (witness[0] < 0) return false;
+    const Placement tf1 = a * body_a.impl().geometry_in_body;
+    const Placement tf2 = b * body_b.impl().geometry_in_body;
+    const fcl::Triangle& p = mesh_a->tri_indices[witness[0]];
+    const fcl::Triangle& q = mesh_b->tri_indices[witness[1]];
+    const fcl::Vector3d ta[3] = {tf1 * mesh_a->vertices[p[0]], tf1 * mesh_a->vertices[p[1]],
+                                 tf1 * mesh_a->vertices[p[2]]};
+    const fcl::Vector3d tb[3] = {tf2 * mesh_b->vertices[q[0]], tf2 * mesh_b->vertices[q[1]],
+                                 tf2 * mesh_b->vertices[q[2]]};
+    fcl::Vector3d pa, pb;
+    return fcl::detail::TriangleDistance<double>::triDistance(ta, tb, pa, pb) < threshold;
+  }
+
+  // The distance between the hulls (bound models) proven by a separating direction, m; 0 when
+  // they touch.
+  double hull_distance(const Placement& a, const Placement& b) {
+    bound_a->setTransform(a * body_a.impl().geometry_in_body);
+    bound_a->computeAABB();
+    bound_b->setTransform(b * body_b.impl().geometry_in_body);
+    bound_b->computeAABB();
+    distance_result.clear();
+    fcl::distance(bound_a.get(), bound_b.get(), distance_request, distance_result);
+    const double d = distance_result.min_distance;
+    if (!(d > kShallowOverlap)) return 0.0;
+    return std::min(d, separation(a, b, d, *bound_a, *bound_b));
+  }
+
+  // True when the bodies are closer than `threshold` (> 0, m). The hulls' proven distance
+  // settles it when it reaches the threshold; between convex bodies GJK's distance (an upper
+  // bound: the length of a point of their difference) proves a conflict and a separating
+  // direction freedom, and where neither does it counts as a conflict; otherwise FCL's distance
+  // traversal starts from the threshold as its best distance, so that it prunes every pair of
+  // tree nodes at least that far apart and reports a distance only below it.
+  bool closer_than(const Placement& a, const Placement& b, double threshold) {
+    if (bound_a && hull_distance(a, b) >= threshold) return false;
+    if (mesh_a != nullptr && mesh_b != nullptr && witness_within(a, b, threshold)) return true;
+    place(a, b);
+    if (overlap_before_distance && collide()) return true;
+    distance_result.clear();
+    if (convex_pair) {
+      fcl::distance(object_a.get(), object_b.get(), distance_request, distance_result);
+      const double d = distance_result.min_distance;
+      if (!(d >= threshold)) return true;
+      return std::min(d, separation(a, b, d, *object_a, *object_b)) < threshold;
+    }
+    distance_result.min_distance = threshold;
+    fcl::distance(object_a.get(), object_b.get(), distance_request, distance_result);
+    if (!(distance_result.min_distance < threshold)) return false;
+    if (mesh_a != nullptr && mesh_b != nullptr && distance_result.b1 >= 0 &&
+        distance_result.b2 >= 0) {
+      witness = {distance_result.b1, distance_result.b2};
+    }
+    return true;
+  }
+
   void place(const Placement& a, const Placement& b) {
     object_a->setTransform(a * body_a.impl().geometry_in_body);
     object_a->computeAABB();
@@ -173,6 +233,8 @@ struct ProximityQuery::State {
 
   Body body_a;
   Body body_b;
+  // The clearance the pair must keep, m: the sum of the bodies' paddings.
+  double required = 0.0;
   std::unique_ptr<fcl::CollisionObjectd> object_a;
   std::unique_ptr<fcl::CollisionObjectd> object_b;
   // Lower-bound models (convex hulls of meshes; the exact model for other bodies), when either
@@ -225,9 +287,11 @@ double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   // be an overlap too.
   if (proof < kShallowOverlap) {
     if (s.collide()) return 0.0;
+    if (s.required > 0.0) return 0.0;
     return std::max(proof, kApartUnproven);
   }
-  return proof;
+  const double excess = proof - s.required;
+  return excess > 0.0 ? excess : 0.0;
 }
 
 bool ProximityQuery::has_hulls() const { return static_cast<bool>(state_->bound_a); }
@@ -237,18 +301,12 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
   if (!s.bound_a) return clearance(a, b);
   ++distance_queries_;
   ++hull_queries_;
-  s.bound_a->setTransform(a * s.body_a.impl().geometry_in_body);
-  s.bound_a->computeAABB();
-  s.bound_b->setTransform(b * s.body_b.impl().geometry_in_body);
-  s.bound_b->computeAABB();
-  s.distance_result.clear();
-  fcl::distance(s.bound_a.get(), s.bound_b.get(), s.distance_request, s.distance_result);
-  const double d = s.distance_result.min_distance;
-  if (!(d > kShallowOverlap)) return 0.0;
   // Hulls are convex: keep what a separating direction proves (FCL's GJK may be far off).
-  const double proof = std::min(d, s.separation(a, b, d, *s.bound_a, *s.bound_b));
-  return proof > kShallowOverlap ? proof : 0.0;
+  const double excess = s.hull_distance(a, b) - s.required;
+  return excess > kShallowOverlap ? excess : 0.0;
 }
+
+double ProximityQuery::required_clearance() const { return state_->required; }
 
 constexpr double ProximityQuery::kExactBelow;
 
@@ -337,6 +395,8 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
   const Vec3 t = m.translation();
   // Rounding in the separations (~1e-15 m) and hull points left out within ~1e-10 of the extent.
   const double reserve = 1e-9;
+  // Pieces closer than this leave the pair less than `useful` beyond its required clearance.
+  const double enough = useful + state_->required;
   double best = std::numeric_limits<double>::infinity();
   using Pair = State::Pair;
   std::vector<Pair>& stack = state_->pair_stack;
@@ -354,10 +414,10 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
       const auto ia = static_cast<std::size_t>(na.piece);
       const auto ib = static_cast<std::size_t>(nb.piece);
       const double d = piece_bound(pa.points[ia], pb.points[ib], r, t,
-                                   cb - na.centre, best, useful + reserve);
+                                   cb - na.centre, best, enough + reserve);
       if (d < 0.0) return 0.0;
       best = std::min(best, std::max(spheres, d));
-      if (best - reserve < useful) return 0.0;
+      if (best - reserve < enough) return 0.0;
       continue;
     }
     // Open the larger node; the nearer child is looked at first (pushed last).
@@ -378,13 +438,14 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
       stack.push_back({p.i, left_nearer ? nb.left : nb.right});
     }
   }
-  const double d = best - reserve;
+  const double d = best - reserve - state_->required;
   return d > 0.0 ? d : 0.0;
 }
 
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   ++collision_queries_;
   State& s = *state_;
+  if (s.required > 0.0) return s.closer_than(a, b, s.required);
   if (s.witness_holds(a, b)) {
     ++witness_overlaps_;
     return true;

@@ -11,6 +11,7 @@ collmap_add_test_suite(collmap_analysis_tests
     independent_check_test.cpp
     mesh_scenarios_test.cpp
     own_timing_test.cpp
+    padding_test.cpp
     pair_analysis_test.cpp
     plan_test.cpp
     region_outline_test.cpp

@@ -12,6 +12,11 @@
 //      - an overlap between samples is a false "free" of an answer collmap calls certified, and
 //        expected (counted) for a sample-exact one;
 //      - a pair collmap says collides with no overlap at any sample is a false "collides".
+//    Paddings: every fourth scenario of every family (index 2 mod 4) is given random paddings
+//    (top level, the low robot's own, the obstacles' own; up to 8 cm each). There "overlap" is
+//    "the real bodies' FCL distance (ProximityQuery::clearance of unpadded bodies) is below the
+//    required clearance", the sum of the two bodies' paddings; their regions are checked against
+//    separating-axis distances by padding_test.cpp instead of the brute force below.
 // 2. Regions. For pairs of discs, boxes and convex polygons without static obstacles, every
 //    sample of the pair's collision region is compared with a brute-force rebuild that uses
 //    neither collmap's region builders nor FCL: the low body is placed at s = 0, h, 2h, ... along
@@ -630,11 +635,12 @@ struct OracleRobot {
   std::shared_ptr<const Timing> timing;  //!< what it follows: its trapezoid or servo samples
   paths::Heading heading;
   std::optional<Prism> prism;            //!< the body for separating axes (disc, box, polygon)
+  double padding = 0.0;                  //!< m, its padding (the body itself has none)
 };
 
-OracleRobot rebuild(const RobotSpec& spec) {
+OracleRobot rebuild(const RobotSpec& spec, double padding) {
   OracleRobot r{shapes::Body::from_spec(spec.shape), paths::make_path(spec.path), nullptr, {},
-                test_support::prism_of(spec.shape)};
+                test_support::prism_of(spec.shape), padding};
   const ProfileSpec& p = spec.profile;
   if (p.type == ProfileSpec::Type::Servo) {
     // Sample k at start_delay + k * period.
@@ -666,15 +672,26 @@ paths::Pose pose_at(const OracleRobot& r, double s) {
 struct OracleObstacle {
   shapes::Body body;
   shapes::Placement placement;
+  double padding = 0.0;  //!< m
 };
 
 std::vector<OracleObstacle> rebuild_obstacles(const Scenario& s) {
   std::vector<OracleObstacle> out;
   for (const ObstacleSpec& o : s.obstacles) {
     out.push_back({shapes::Body::from_spec(o.shape),
-                   shapes::placement(o.position, o.yaw_deg * kPi / 180.0)});
+                   shapes::placement(o.position, o.yaw_deg * kPi / 180.0), padding_of(s, o)});
   }
   return out;
+}
+
+/// Whether the real (unpadded) bodies conflict under a required clearance (m): with none, FCL's
+/// overlap test; with one, their FCL distance below it (the hulls' distance first: when it is
+/// at least the clearance, so is the bodies').
+bool conflict(shapes::ProximityQuery& query, const shapes::Placement& a,
+              const shapes::Placement& b, double required) {
+  if (!(required > 0.0)) return query.overlaps(a, b);
+  if (query.hull_clearance(a, b) >= required) return false;
+  return query.clearance(a, b) < required;
 }
 
 /// What the dense check of one trajectory found.
@@ -703,10 +720,12 @@ DenseCheck dense_check(const OracleRobot& high, const OracleRobot& low_robot,
     const paths::Pose ph = th.pose(t);
     const paths::Pose pl = low.pose(t);
     const shapes::Placement at_low = shapes::placement(pl.position, pl.yaw);
-    bool hit = query.overlaps(shapes::placement(ph.position, ph.yaw), at_low);
+    bool hit = conflict(query, shapes::placement(ph.position, ph.yaw), at_low,
+                        high.padding + low_robot.padding);
     std::string with = "the high robot";
     for (std::size_t i = 0; i < fixed.size() && !hit; ++i) {
-      hit = fixed[i].overlaps(obstacles[i].placement, at_low);
+      hit = conflict(fixed[i], obstacles[i].placement, at_low,
+                     obstacles[i].padding + low_robot.padding);
       with = "obstacle " + std::to_string(i);
     }
     if (hit) {
@@ -1048,8 +1067,24 @@ struct Tally {
   long regions_overcovering = 0;  // ... covering a free stretch longer than allowed: must stay 0
   double longest_miss = 0.0, longest_false = 0.0;  // m
   double cpu_seconds = 0.0;
+  long padded_scenarios = 0, padded_claims = 0;  // scenarios with paddings, their free answers
   std::vector<std::string> failures;
 };
+
+/// Every fourth scenario (index 2 mod 4) gets random paddings, from a sequence of its own so
+/// that the scenarios stay those of their seeds: a top-level one, the low robot's own (half the
+/// time) and each obstacle's own (half the time), each up to 8 cm. Returns whether it did.
+bool add_paddings(Scenario& s, int i) {
+  if (i % 4 != 2) return false;
+  std::mt19937 rng(1800 + static_cast<std::uint32_t>(i));
+  std::uniform_real_distribution<double> u(0.0, 0.08);
+  s.padding = rounded(u(rng), 1e4);
+  if (rng() % 2 == 0) s.robots[1].padding = rounded(u(rng), 1e4);
+  for (ObstacleSpec& o : s.obstacles) {
+    if (rng() % 2 == 0) o.padding = rounded(u(rng), 1e4);
+  }
+  return true;
+}
 
 /// Checks every free answer of one analysed pair; returns what is wrong.
 std::vector<std::string> check_answers(const PairAnalysis& pair, const OracleRobot& high,
@@ -1098,7 +1133,9 @@ std::vector<std::string> check_answers(const PairAnalysis& pair, const OracleRob
 std::vector<std::string> check_pair_region(const PairAnalysis& pair, const OracleRobot& high,
                                            const OracleRobot& low, const Scenario& scenario,
                                            const AnalysisOptions& options, Tally& tally) {
+  // Padded pairs: the regions' distances are checked by padding_test.cpp.
   if (!high.prism || !low.prism || !scenario.obstacles.empty()) return {};
+  if (high.padding > 0.0 || low.padding > 0.0) return {};
   GeneralRegionOptions region_options = options.region;
   region_options.tolerance = scenario.tolerance;
   const RegionCheck r =
@@ -1170,6 +1207,10 @@ std::vector<std::string> check_scenario(const Scenario& scenario, const std::str
                                         Tally& tally, const AnalysisOptions& options) {
   const std::clock_t start = std::clock();
   ++tally.scenarios;
+  const long claims_before = tally.claims;
+  bool padded = scenario.padding > 0.0;
+  for (const RobotSpec& r : scenario.robots) padded = padded || r.padding.value_or(0.0) > 0.0;
+  for (const ObstacleSpec& o : scenario.obstacles) padded = padded || o.padding.value_or(0.0) > 0.0;
   const ScenarioAnalysis analysis = analyze_scenario(scenario, options);
   std::vector<std::string> problems;
   if (analysis.pairs.size() != 1u) {
@@ -1177,13 +1218,17 @@ std::vector<std::string> check_scenario(const Scenario& scenario, const std::str
                        " pairs instead of 1");
   } else {
     const PairAnalysis& pair = analysis.pairs.front();
-    const OracleRobot high = rebuild(scenario.robots[0]);
-    const OracleRobot low = rebuild(scenario.robots[1]);
+    const OracleRobot high = rebuild(scenario.robots[0], padding_of(scenario, scenario.robots[0]));
+    const OracleRobot low = rebuild(scenario.robots[1], padding_of(scenario, scenario.robots[1]));
     problems = check_answers(pair, high, low, rebuild_obstacles(scenario), scenario.servo_period,
                              tally);
     for (std::string& p : check_pair_region(pair, high, low, scenario, options, tally)) {
       problems.push_back(std::move(p));
     }
+  }
+  if (padded) {
+    ++tally.padded_scenarios;
+    tally.padded_claims += tally.claims - claims_before;
   }
   for (const std::string& p : problems) tally.failures.push_back(label + ": " + p);
   tally.cpu_seconds += static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
@@ -1207,19 +1252,22 @@ void expect_clean(const Tally& tally, const std::string& what) {
   if (tally.regions > 0) {
     EXPECT_GT(tally.region_overlap_points, 0) << what;
   }
+  // The padded scenarios' answers were checked against their required clearance.
+  if (tally.padded_scenarios > 0) EXPECT_GT(tally.padded_claims, tally.padded_scenarios) << what;
   std::printf(
       "%s: %ld scenarios in %.1f s of CPU; %ld collide (false \"collides\": %ld); %ld "
       "collision-free answers, %ld certified: false \"free\" at samples %ld, between samples %ld "
       "certified / %ld sample-exact (expected for those); %ld regions against brute force "
       "(%ld samples, %ld placements, %ld separating-axes evaluations): %ld placements missed, "
       "longest missed stretch %s, %ld regions missing one longer than the step, %ld covering a "
-      "free one (longest %s)\n",
+      "free one (longest %s); %ld scenarios with paddings, %ld of their answers checked against "
+      "the required clearance\n",
       what.c_str(), tally.scenarios, tally.cpu_seconds, tally.colliding_pairs,
       tally.false_collides, tally.claims, tally.certified_claims, tally.false_free_at_samples,
       tally.false_free_certified, tally.sample_exact_touch_between, tally.regions,
       tally.region_samples, tally.region_points, tally.region_evaluations, tally.missed_points,
       mm(tally.longest_miss).c_str(), tally.regions_missing, tally.regions_overcovering,
-      mm(tally.longest_false).c_str());
+      mm(tally.longest_false).c_str(), tally.padded_scenarios, tally.padded_claims);
   testing::Test::RecordProperty("scenarios", static_cast<int>(tally.scenarios));
   testing::Test::RecordProperty("cpu_seconds", static_cast<int>(tally.cpu_seconds));
   testing::Test::RecordProperty("regions_missing", static_cast<int>(tally.regions_missing));
@@ -1242,6 +1290,7 @@ Tally run_all_shapes(int count, bool obstacles) {
     // No mesh obstacle with two discs: that pair leaves the closed form for ray scans with FCL
     // queries, 5-25 s a scenario.
     if (obstacles) generator.add_obstacles(rng, scenario, i % 2 == 1);
+    add_paddings(scenario, i);
     const std::string label =
         std::string(obstacles ? "all_shapes_obstacles" : "all_shapes") + " scenario " +
         std::to_string(i) + " (" + ScenarioGenerator::shape_name(index % 5) + " on " +
@@ -1264,7 +1313,8 @@ Tally run_family(Family family, int first, int count) {
   const AnalysisOptions options;
   Tally tally;
   for (int i = first; i < first + count; ++i) {
-    const Scenario scenario = family_scenario(family, i);
+    Scenario scenario = family_scenario(family, i);
+    add_paddings(scenario, i);
     const std::string name = std::string(family_name(family)) + "-" +
                              std::to_string(family_seed(family)) + "-" + std::to_string(i);
     const std::vector<std::string> problems = check_scenario(scenario, name, tally, options);
@@ -1361,7 +1411,7 @@ struct AnalysedCase {
 AnalysedCase analysed(Family family, int i) {
   const Scenario s = family_scenario(family, i);
   ScenarioAnalysis a = analyze_scenario(s);
-  return {s, std::move(a.pairs.front()), rebuild(s.robots[0]), rebuild(s.robots[1])};
+  return {s, std::move(a.pairs.front()), rebuild(s.robots[0], 0.0), rebuild(s.robots[1], 0.0)};
 }
 
 // The scanner carries a decided sign to later samples only as far as its proof reaches: on thin
@@ -1371,7 +1421,7 @@ TEST(RegionOracleTest, CarriedSignsAgreeWithEvaluatingEverySample) {
   long carried = 0, compared = 0, overlapping = 0;
   for (int i = 0; i < 12; ++i) {
     const Scenario s = family_scenario(Family::ThinBox, 5000 + i);
-    const OracleRobot high = rebuild(s.robots[0]), low = rebuild(s.robots[1]);
+    const OracleRobot high = rebuild(s.robots[0], 0.0), low = rebuild(s.robots[1], 0.0);
     const PathMotion motion = path_motion(s.robots[1].path, low);
     const paths::Trajectory th(high.path, high.timing, high.heading);
     const double t_end = std::max(high.timing->arrival_time(), low.timing->arrival_time());

@@ -6,6 +6,7 @@ collmap_add_test_suite(collmap_apps_tests
   SOURCES
     cli_test.cpp
     limits_test.cpp
+    padding_command_test.cpp
     plan_command_test.cpp
     compare_test.cpp
     report_schema_test.cpp

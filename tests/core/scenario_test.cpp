@@ -904,3 +904,87 @@ TEST(ScenarioTest, RecordsWhereTheServoPeriodWasWritten) {
 
 }  // namespace
 }  // namespace collmap
+
+namespace collmap {
+namespace {
+
+const char* kPadded =
+    "collmap: 1\n"
+    "padding: 0.05\n"
+    "robots:\n"
+    "  - name: r1\n"
+    "    shape: {type: disc, radius: 0.3}\n"
+    "    path: {type: line, points: [[0, 0], [2, 0]]}\n"
+    "    profile: {vmax: 1, accel: 0.5}\n"
+    "  - name: r2\n"
+    "    shape: {type: box, size: [0.4, 0.3, 1]}\n"
+    "    path: {type: line, points: [[1, -1], [1, 1]]}\n"
+    "    profile: {vmax: 1, accel: 0.5}\n"
+    "    padding: 0.1\n"
+    "obstacles:\n"
+    "  - {shape: {type: box, size: [1, 1, 1]}, position: [3, 3], padding: 0}\n"
+    "  - {shape: {type: box, size: [1, 1, 1]}, position: [5, 3]}\n";
+
+TEST(ScenarioPaddingTest, ReadsTopLevelAndPerBodyPaddings) {
+  const Scenario s = parse_scenario(kPadded, "tests/x.yaml");
+  EXPECT_EQ(s.padding, 0.05);
+  EXPECT_FALSE(s.robots[0].padding.has_value());
+  EXPECT_EQ(padding_of(s, s.robots[0]), 0.05);
+  EXPECT_EQ(padding_of(s, s.robots[1]), 0.1);
+  EXPECT_EQ(padding_of(s, s.obstacles[0]), 0.0);  // its own 0 overrides the top level
+  EXPECT_EQ(padding_of(s, s.obstacles[1]), 0.05);
+}
+
+TEST(ScenarioPaddingTest, DefaultsToZero) {
+  const Scenario s = parse_scenario(
+      "collmap: 1\nrobots:\n  - name: r1\n    shape: {type: disc, radius: 0.3}\n"
+      "    path: {type: line, points: [[0, 0], [2, 0]]}\n    profile: {vmax: 1, accel: 0.5}\n",
+      "tests/x.yaml");
+  EXPECT_EQ(s.padding, 0.0);
+  EXPECT_EQ(padding_of(s, s.robots[0]), 0.0);
+  // And the writer adds no key for it.
+  EXPECT_EQ(format_scenario(s).find("padding"), std::string::npos);
+}
+
+TEST(ScenarioPaddingTest, WriterKeepsEveryPadding) {
+  const Scenario s = parse_scenario(kPadded, "tests/x.yaml");
+  const Scenario back = parse_scenario(format_scenario(s), "tests/y.yaml");
+  EXPECT_EQ(back.padding, 0.05);
+  EXPECT_FALSE(back.robots[0].padding.has_value());
+  ASSERT_TRUE(back.robots[1].padding.has_value());
+  EXPECT_EQ(*back.robots[1].padding, 0.1);
+  ASSERT_TRUE(back.obstacles[0].padding.has_value());
+  EXPECT_EQ(*back.obstacles[0].padding, 0.0);
+  EXPECT_FALSE(back.obstacles[1].padding.has_value());
+}
+
+TEST(ScenarioPaddingTest, RefusesBadPaddingsWithFileLineKeyAndValue) {
+  const auto with = [](const std::string& top, const std::string& robot,
+                       const std::string& obstacle) {
+    return "collmap: 1\n" + top +
+           "robots:\n"
+           "  - name: r1\n"
+           "    shape: {type: disc, radius: 0.3}\n"
+           "    path: {type: line, points: [[0, 0], [2, 0]]}\n"
+           "    profile: {vmax: 1, accel: 0.5}\n" +
+           robot + "obstacles:\n  - {shape: {type: box, size: [1, 1, 1]}, position: [3, 3]" +
+           obstacle + "}\n";
+  };
+  EXPECT_EQ(invalid_message(with("padding: -0.1\n", "", "")),
+            "tests/x.yaml:2: padding: must be a number >= 0 m, got -0.1");
+  EXPECT_EQ(invalid_message(with("padding: .nan\n", "", "")),
+            "tests/x.yaml:2: padding: must be a finite number, got nan");
+  EXPECT_EQ(invalid_message(with("padding: .inf\n", "", "")),
+            "tests/x.yaml:2: padding: must be a finite number, got inf");
+  EXPECT_EQ(invalid_message(with("padding: 20\n", "", "")),
+            "tests/x.yaml:2: padding: must be a number from 0 to 10 m, got 20");
+  EXPECT_EQ(invalid_message(with("padding: '0.1'\n", "", "")),
+            "tests/x.yaml:2: padding: expected a number, got '0.1' (quoted)");
+  EXPECT_EQ(invalid_message(with("", "    padding: -1\n", "")),
+            "tests/x.yaml:7: robots[0].padding: must be a number >= 0 m, got -1");
+  EXPECT_EQ(invalid_message(with("", "", ", padding: 11")),
+            "tests/x.yaml:8: obstacles[0].padding: must be a number from 0 to 10 m, got 11");
+}
+
+}  // namespace
+}  // namespace collmap

@@ -161,12 +161,27 @@ Footprint footprint_of(const shapes::Body& body, FootprintModel model, double pa
   return f;
 }
 
+// The robot's own footprint (without its padding: grown_by_padding adds the pair's).
 Footprint footprint_of(const Robot& r, FootprintModel model, double partner_width, double budget) {
   if (!r.disc) return footprint_of(r.body, model, partner_width, budget);
   Footprint f;
-  f.radius = r.disc->radius;
+  const double padding = r.body.padding();
+  f.radius = padding > 0.0 ? r.disc->radius - padding : r.disc->radius;
   f.pieces = {Ring{Vec2::Zero()}};
   return f;
+}
+
+// Two footprints whose sum is grown by the pair's required clearance P (m): a translation
+// conflicts when the bodies come closer than P, i.e. when it lies in F_A (+) disc(P) (+) (-F_L).
+// The disc joins a circle's radius when one footprint is a circle, else F_A becomes its pieces
+// rounded by P (the sums then take P's circumscribed polygon, within the circles' budget).
+void grow_by_padding(Footprint& fa, Footprint& fl, double padding) {
+  if (!(padding > 0.0)) return;
+  if (fl.radius > 0.0) {
+    fl.radius += padding;
+  } else {
+    fa.radius += padding;
+  }
 }
 
 // Vertices of the regular n-gon circumscribing the circle of radius r whose distance to the
@@ -849,9 +864,12 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
     const auto round_radius = [](const shapes::Body& b) {
       return is_round(b) ? b.radius_about_z() : 0.0;
     };
-    const double rl = low.disc ? low.disc->radius : round_radius(low.body);
-    double radius = rl + (high.disc ? high.disc->radius : round_radius(high.body));
-    for (const Obstacle& o : obstacles) radius = std::max(radius, rl + round_radius(o.body));
+    const double rl = low.disc ? low.disc->radius : round_radius(low.body) + low.body.padding();
+    double radius = rl + (high.disc ? high.disc->radius
+                                    : round_radius(high.body) + high.body.padding());
+    for (const Obstacle& o : obstacles) {
+      radius = std::max(radius, rl + round_radius(o.body) + o.body.padding());
+    }
     if (radius > 0.0 && round_footprint_vertices(radius, tol) > kMaxRoundVertices) {
       std::ostringstream os;
       os << "area_tolerance: " << tol << " m is too fine for round footprints of " << radius
@@ -876,6 +894,7 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
   const paths::Trajectory th = high.trajectory(), tl = low.trajectory();
   const shapes::Bounds bh = high.body.local_bounds(), bl = low.body.local_bounds();
   std::vector<Sample> samples;
+  const double pair_padding = high.body.padding() + low.body.padding();
   double z_h = 0.0, z_l = 0.0;
   for (std::size_t k = 0; k < grid.size(); ++k) {
     const double t = grid.time(k);
@@ -898,8 +917,10 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
     s.c = s.ph - s.pl;
     s.yaw_h = ph.yaw;
     s.yaw_l = pl.yaw;
-    s.meets = ph.position.z() + bh.min.z() <= pl.position.z() + bl.max.z() &&
-              pl.position.z() + bl.min.z() <= ph.position.z() + bh.max.z();
+    // Heights meet within the pair's required clearance (conservative when they miss by less
+    // than it: the area is then grown by all of it).
+    s.meets = ph.position.z() + bh.min.z() - pair_padding <= pl.position.z() + bl.max.z() &&
+              pl.position.z() + bl.min.z() <= ph.position.z() + bh.max.z() + pair_padding;
     if (!samples.empty()) {
       const Sample& b = samples.back();
       if (b.ph == s.ph && b.pl == s.pl && b.yaw_h == s.yaw_h && b.yaw_l == s.yaw_l) continue;
@@ -921,13 +942,21 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
   for (const Obstacle& o : obstacles) {
     const Vec3 po = o.placement.translation();
     const shapes::Bounds bo = o.body.local_bounds();
-    if (!(po.z() + bo.min.z() <= z_l + bl.max.z() && z_l + bl.min.z() <= po.z() + bo.max.z())) continue;
+    const double reach = o.body.padding() + low.body.padding();
+    if (!(po.z() + bo.min.z() - reach <= z_l + bl.max.z() &&
+          z_l + bl.min.z() <= po.z() + bo.max.z() + reach)) {
+      continue;
+    }
     met.push_back(&o);
     partner_width = std::min(partner_width, footprint_width(o.body));
   }
   const Footprint fl = footprint_of(low, options.footprint, partner_width, budget);
   std::vector<ExactPolygon> sums;
-  add_swept_sums(footprint_of(high, options.footprint, low_width, budget), fl, samples, tol, &sums);
+  {
+    Footprint fh = footprint_of(high, options.footprint, low_width, budget), flh = fl;
+    grow_by_padding(fh, flh, pair_padding);
+    add_swept_sums(fh, flh, samples, tol, &sums);
+  }
   for (const Obstacle* op : met) {
     const Obstacle& o = *op;
     const Vec3 po = o.placement.translation();
@@ -943,7 +972,9 @@ CollisionArea compute_collision_area(const Robot& high, const Robot& low,
       f.yaw_l = s.yaw_l;
       fixed.push_back(f);
     }
-    add_swept_sums(footprint_of(o.body, options.footprint, low_width, budget), fl, fixed, tol, &sums);
+    Footprint fo = footprint_of(o.body, options.footprint, low_width, budget), flo = fl;
+    grow_by_padding(fo, flo, o.body.padding() + low.body.padding());
+    add_swept_sums(fo, flo, fixed, tol, &sums);
   }
   out.sums = sums.size();
   ExactSet area;

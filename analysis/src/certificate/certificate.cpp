@@ -225,8 +225,8 @@ double disc_clearance(const Vec3& p_high, const shapes::Disc& high, const Vec3& 
   // and hypot was an eighth of an optimal translation's time.
   const double dx = p_high.x() - p_low.x(), dy = p_high.y() - p_low.y();
   const double xy = std::sqrt(dx * dx + dy * dy) - (high.radius + low.radius);
-  const double z = std::max(p_low.z() - (p_high.z() + high.height),
-                            p_high.z() - (p_low.z() + low.height));
+  const double z = std::max(p_low.z() + low.base - (p_high.z() + high.top()),
+                            p_high.z() + high.base - (p_low.z() + low.top()));
   return std::max(xy, z);
 }
 

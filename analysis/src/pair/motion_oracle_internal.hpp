@@ -87,8 +87,7 @@ class MotionOracle {
           const Vec3 a = high_[i][k].translation();
           const Vec3 b = pl.translation();
           const double r = h.disc->radius + robot_.disc->radius;
-          const bool heights =
-              a.z() - robot_.disc->height <= b.z() && b.z() <= a.z() + h.disc->height;
+          const bool heights = shapes::heights_meet(a.z(), *h.disc, b.z(), *robot_.disc);
           if (heights && (Vec2(a.x() - b.x(), a.y() - b.y())).squaredNorm() <= r * r) return true;
         } else if (touches_[i] && queries_[i].overlaps(high_[i][k], pl)) {
           return true;

@@ -26,7 +26,7 @@ using RoundedPolygon = DiscCollisionArea::RoundedPolygon;
 // A static obstacle as a disc robot sees it: an upright prism, its xy outline (a convex
 // counter-clockwise polygon, or one point with a radius for cylinders) and its height range.
 struct Prism {
-  RoundedPolygon outline;  // radius 0 for polygons: the disc's radius is added where used
+  RoundedPolygon outline;  // radius: the obstacle's padding (and a disc's radius); the low disc's is added where used
   double z0 = 0.0, z1 = 0.0;
 };
 
@@ -41,9 +41,12 @@ std::optional<std::vector<Prism>> upright_prisms(const std::vector<Obstacle>& ob
     }
     const shapes::Bounds b = o.body.local_bounds();
     const Vec3 t = o.placement.translation();
+    // The obstacle's padding grows the prism in height and rounds its outline by it.
+    const double pad = o.body.padding();
     Prism p;
-    p.z0 = t.z() + b.min.z();
-    p.z1 = t.z() + b.max.z();
+    p.z0 = t.z() + b.min.z() - pad;
+    p.z1 = t.z() + b.max.z() + pad;
+    p.outline.radius = pad;
     switch (o.body.type()) {
       case ShapeSpec::Type::Box:
       case ShapeSpec::Type::Polygon:
@@ -55,7 +58,7 @@ std::optional<std::vector<Prism>> upright_prisms(const std::vector<Obstacle>& ob
       case ShapeSpec::Type::Disc:
       case ShapeSpec::Type::Cylinder:
         p.outline.vertices.emplace_back(t.x(), t.y());
-        p.outline.radius = b.max.x();
+        p.outline.radius = b.max.x() + pad;
         break;
       default:
         return std::nullopt;
@@ -67,7 +70,7 @@ std::optional<std::vector<Prism>> upright_prisms(const std::vector<Obstacle>& ob
 
 // Whether a disc standing at height z meets the prism's height range (touching counts).
 bool heights_meet(const Prism& p, double z, const shapes::Disc& disc) {
-  return p.z0 <= z + disc.height && z <= p.z1;
+  return p.z0 <= z + disc.top() && z + disc.base <= p.z1;
 }
 
 // The largest number of rounded polygons the closed form takes (obstacles x path segments);
@@ -120,9 +123,8 @@ DiscCollisionArea disc_collision_area(const Robot& high, const Robot& low, const
   auto center_at = [&](double t, bool any_height) -> std::optional<Vec2> {
     const Vec3 ph = th.position(t);
     const Vec3 pl = tl.position(t);
-    const bool heights_meet =
-        ph.z() - low.disc->height <= pl.z() && pl.z() <= ph.z() + high.disc->height;
-    if (!heights_meet && !any_height) return std::nullopt;
+    const bool meet = shapes::heights_meet(ph.z(), *high.disc, pl.z(), *low.disc);
+    if (!meet && !any_height) return std::nullopt;
     return Vec2(ph.x() - pl.x(), ph.y() - pl.y());
   };
   if (near_line != nullptr && substeps > 1) {
@@ -384,6 +386,7 @@ PairAnalysis analyze_pair(const std::vector<Robot>& robots, const std::vector<Ob
   PairAnalysis out{high,        low, c.h.name, l.name, c.region(*l.path, &stats), {}, false,
                    std::nullopt, {},  {},       std::nullopt, {}, {}, {}, c.discs, {}, {}};
   out.region_stats = stats;
+  out.required_clearance = c.h.body.padding() + l.body.padding();
   out.tlvstc = tlvstc(*own, grid);
   out.collides = collides(out.region, *own);
   out.box = collision_box(out.region);
@@ -521,7 +524,7 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
     const std::shared_ptr<const Timing> own = r.motion_timing();
     RobotSummary summary{r.name, r.path->length(), own->arrival_time() - own->start_time(),
                          own->arrival_time(), to_string(scenario.robots[i].shape.type),
-                         {}, r.body.footprint_hull(), {}};
+                         {}, r.body.footprint_hull(), {}, r.body.padding()};
     const std::vector<Vec3> vertices = r.path->linear_vertices();
     if (!vertices.empty()) {
       summary.path = vertices;
@@ -537,7 +540,7 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
     out.robots.push_back(std::move(summary));
   }
   for (const Obstacle& o : obstacles) {
-    ObstacleSummary summary{o.name, {}};
+    ObstacleSummary summary{o.name, {}, o.body.padding()};
     for (const Vec2& v : o.body.footprint_hull()) {
       const Vec3 w = o.placement * Vec3(v.x(), v.y(), 0.0);
       summary.footprint.emplace_back(w.x(), w.y());

@@ -77,8 +77,12 @@ std::vector<Robot> make_robots(const Scenario& scenario) {
   robots.reserve(scenario.robots.size());
   BodyBuilder bodies("robots", WorkBudget::kMaxRobotMeshTriangles);
   for (const RobotSpec& spec : scenario.robots) {
-    Robot r{spec.name, std::nullopt, bodies.build(spec.shape), nullptr, nullptr, {}, nullptr};
-    if (spec.shape.type == ShapeSpec::Type::Disc) r.disc = shapes::make_disc(spec.shape);
+    const double padding = padding_of(scenario, spec);
+    Robot r{spec.name, std::nullopt, bodies.build(spec.shape).padded(padding), nullptr, nullptr, {},
+            nullptr};
+    if (spec.shape.type == ShapeSpec::Type::Disc) {
+      r.disc = shapes::padded(shapes::make_disc(spec.shape), padding);
+    }
     r.path = paths::make_path(spec.path);
     if (!(r.path->length() <= WorkBudget::kMaxPathLength)) {
       std::ostringstream os;
@@ -150,7 +154,7 @@ std::vector<Obstacle> make_obstacles(const Scenario& scenario) {
   std::vector<Obstacle> out;
   BodyBuilder bodies("obstacles", WorkBudget::kMaxObstacleMeshTriangles);
   for (const ObstacleSpec& spec : scenario.obstacles) {
-    out.push_back(Obstacle{spec.name, bodies.build(spec.shape),
+    out.push_back(Obstacle{spec.name, bodies.build(spec.shape).padded(padding_of(scenario, spec)),
                            shapes::placement(spec.position, spec.yaw_deg * M_PI / 180.0)});
   }
   return out;

@@ -72,7 +72,8 @@ std::vector<std::pair<std::size_t, std::size_t>> meeting_pairs(const std::vector
       std::vector<Vec3> pts;
       for (int k = 0; k <= kSteps; ++k) pts.push_back(tr.position(t0 + window * k / kSteps));
       // Between two of these points the frame moves at most v * window / kSteps.
-      const double margin = r.body.radius_about_z() +
+      // Grown by the padding too: robots closer than their paddings' sum must meet.
+      const double margin = r.body.radius_about_z() + r.body.padding() +
                             0.5 * tr.timing()->max_speed() * window / kSteps;
       boxes[i] = grown(box_of(pts), margin);
       ids.push_back(i);
@@ -141,7 +142,9 @@ Box swept_box(const Robot& robot, const paths::Path& path) {
     // A point of the path is within half the arc length between two samples of one of them.
     chord = 0.5 * path.length() / kSamples;
   }
-  return grown(box_of(pts), robot.body.radius_about_z() + chord);
+  // Grown by the robot's padding too: two robots closer than their paddings' sum have boxes
+  // grown by them that meet.
+  return grown(box_of(pts), robot.body.radius_about_z() + robot.body.padding() + chord);
 }
 
 Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
@@ -216,18 +219,26 @@ Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
     checks[k] = certify_among(final[lo], final[lo].trajectory(), one, scenario.servo_period, analysis);
   });
   cert.min_clearance = std::numeric_limits<double>::infinity();
+  cert.min_margin = std::numeric_limits<double>::infinity();
   bool all = true;
   for (const PlannedRobot& r : plan.robots) all = all && r.resolution.resolved;
   for (std::size_t k = 0; k < pairs.size(); ++k) {
     if (checks[k].certified) {
       ++cert.pairs_certified;
-      cert.min_clearance = std::min(cert.min_clearance, checks[k].min_clearance);
+      // The check's clearance is the margin over the pair's required clearance.
+      const double required =
+          final[pairs[k].first].body.padding() + final[pairs[k].second].body.padding();
+      const double achieved =
+          required > 0.0 ? checks[k].min_clearance + required : checks[k].min_clearance;
+      cert.min_clearance = std::min(cert.min_clearance, achieved);
+      cert.min_margin = std::min(cert.min_margin, checks[k].min_clearance);
     } else {
       all = false;
       cert.failures.push_back(final[pairs[k].first].name + "/" + final[pairs[k].second].name);
     }
   }
   if (!std::isfinite(cert.min_clearance)) cert.min_clearance = 0.0;
+  if (!std::isfinite(cert.min_margin)) cert.min_margin = 0.0;
   cert.all_certified = all;
   return plan;
 }

@@ -158,8 +158,8 @@ SpaceTimeChecker::SpaceTimeChecker(const Robot& low, const Surroundings& around,
     spec.type = ShapeSpec::Type::Disc;
     spec.radius = std::max(low.body.radius_about_z(), 1e-6);
     spec.height = std::max(b.max.z() - b.min.z(), 1e-6);
-    state_ = std::make_unique<State>(shapes::Body::from_spec(spec));
-    state_->disc = shapes::Disc{spec.radius, spec.height};
+    state_ = std::make_unique<State>(shapes::Body::from_spec(spec).padded(low.body.padding()));
+    state_->disc = shapes::padded(shapes::Disc{spec.radius, spec.height, 0.0}, low.body.padding());
     state_->z = z0 + b.min.z();
   } else {
     state_ = std::make_unique<State>(low.body);

@@ -32,9 +32,10 @@ void overlap_on_vertices(const Vec3& p, const shapes::Disc& high_disc, const std
     if (len <= 0.0) continue;
     const Vec3 e = d / len;  // unit direction; sigma in [0, len] is the arc length on the segment
     double lo = 0.0, hi = len;
-    // Heights: zH - hL <= zL(sigma) <= zH + hH with zL(sigma) = v_z + sigma e_z.
-    const double zlo = p.z() - low_disc.height - v[j].z();
-    const double zhi = p.z() + high_disc.height - v[j].z();
+    // Heights: zH + bH - topL <= zL(sigma) <= zH + topH - bL with zL(sigma) = v_z + sigma e_z
+    // (b the bases, top the tops).
+    const double zlo = p.z() + high_disc.base - low_disc.top() - v[j].z();
+    const double zhi = p.z() + high_disc.top() - low_disc.base - v[j].z();
     if (e.z() == 0.0) {
       if (!(zlo <= 0.0 && 0.0 <= zhi)) {
         s0 += len;

@@ -37,12 +37,14 @@ std::optional<HeightRange> placement_heights(const shapes::Placement& placement)
 
 std::optional<std::pair<shapes::Body, shapes::Body>> parts_that_can_touch(
     const shapes::Body& a, HeightRange a_heights, const shapes::Body& b, HeightRange b_heights) {
-  // The band of a's frame that b can reach, widened to whole millimetres.
-  auto band = [](const shapes::Body& other, HeightRange other_h, HeightRange own_h) {
+  // The band of a's frame that b can reach (within the pair's required clearance), widened to
+  // whole millimetres.
+  const double reach = a.padding() + b.padding();
+  auto band = [reach](const shapes::Body& other, HeightRange other_h, HeightRange own_h) {
     const shapes::Bounds x = other.local_bounds();
     constexpr double kGrain = 1e-3;
-    return std::pair{std::floor((x.min.z() + other_h.lo - own_h.hi) / kGrain) * kGrain,
-                     std::ceil((x.max.z() + other_h.hi - own_h.lo) / kGrain) * kGrain};
+    return std::pair{std::floor((x.min.z() + other_h.lo - own_h.hi - reach) / kGrain) * kGrain,
+                     std::ceil((x.max.z() + other_h.hi - own_h.lo + reach) / kGrain) * kGrain};
   };
   const auto [alo, ahi] = band(b, b_heights, a_heights);
   std::optional<shapes::Body> pa = a.in_z_band(alo, ahi);

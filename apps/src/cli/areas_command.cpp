@@ -3,6 +3,7 @@
 
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
+#include "cli/padding_option.hpp"
 #include "report/report_json.hpp"
 
 #include <collmap/analysis/areas/collision_area.hpp>
@@ -31,6 +32,7 @@ struct AreasOptions {
   double tolerance = 1e-3;
   std::string footprint = "projection";
   std::string out = "collmap-out";
+  std::string padding;
 };
 
 // "xmin,ymin,xmax,ymax" -> the four numbers.
@@ -76,7 +78,8 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
   }
   if (!o.window.empty()) options.window = parse_window(o.window);
 
-  const Scenario scenario = read_scenario(o.scenario);
+  Scenario scenario = read_scenario(o.scenario);
+  apply_padding(scenario, o.padding);
   // Refused before the analysis: a tolerance too fine for the round bodies (from their specs:
   // the two largest robot radii, or the largest robot's and the largest round obstacle's).
   {
@@ -87,7 +90,8 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
     };
     double first = 0.0, second = 0.0, obstacle = 0.0;
     for (const RobotSpec& r : scenario.robots) {
-      const double x = round(r.shape);
+      // A padding rounds the footprint by it (a circle of that radius for other shapes).
+      const double x = round(r.shape) + padding_of(scenario, r);
       if (x > first) {
         second = first;
         first = x;
@@ -96,7 +100,7 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
       }
     }
     for (const ObstacleSpec& ob : scenario.obstacles) {
-      obstacle = std::max(obstacle, round(ob.shape));
+      obstacle = std::max(obstacle, round(ob.shape) + padding_of(scenario, ob));
     }
     const double radius = std::max(first + second, first + obstacle);
     if (radius > 0.0 &&
@@ -190,6 +194,7 @@ void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> 
                     "outlines, faster)")
       ->capture_default_str();
   areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
+  add_padding_option(*areas, options->padding);
   areas->callback([options, select, &out, &err] {
     select([options, &out, &err] { return run_areas(*options, out, err); });
   });

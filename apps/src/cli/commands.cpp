@@ -6,6 +6,7 @@
 #include "cli/default_scenario.hpp"
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
+#include "cli/padding_option.hpp"
 #include "cli/plan_command.hpp"
 #include "figures/plot_figures.hpp"
 #include "report/report_json.hpp"
@@ -115,6 +116,7 @@ void Commands::add_to(CLI::App& app) {
   analyze->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();
   analyze->add_flag("--json", json_, "Print the report as JSON instead of the summary");
+  add_padding_option(*analyze, padding_);
   analyze->callback([this] { selected_ = [this] { return this->analyze(); }; });
 
   auto* demo = app.add_subcommand("demo", "Analyse the paper's simulation (embedded scenario)");
@@ -162,7 +164,8 @@ void Commands::add_to(CLI::App& app) {
 int Commands::run_selected() { return selected_ ? selected_() : kExitBadInput; }
 
 int Commands::analyze() {
-  const Scenario scenario = read_scenario(scenario_);
+  Scenario scenario = read_scenario(scenario_);
+  apply_padding(scenario, padding_);
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
   const analysis::ScenarioAnalysis result =
       analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());

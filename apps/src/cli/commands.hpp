@@ -38,6 +38,7 @@ class Commands {
   std::ostream& err_;
   std::function<int()> selected_;
   std::string scenario_;
+  std::string padding_;  // --padding of analyze, as given
   std::string analyze_out_ = "collmap-out";
   std::string demo_out_ = "collmap-demo";
   std::string study_out_ = "collmap-out";

@@ -3,6 +3,7 @@
 
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
+#include "cli/padding_option.hpp"
 #include "studies/compare_scenarios.hpp"
 #include "studies/compare_study.hpp"
 
@@ -37,6 +38,7 @@ struct CompareArgs {
   std::string jobs = "1";
   std::string shard = "1/1";
   std::string out = "collmap-compare";
+  std::string padding;
 };
 
 // A whole-string integer in [lo, hi], else InvalidInput naming the option and the value.
@@ -99,6 +101,7 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
   }
   const long shard_n = parse_integer("--shard", a.shard.substr(slash + 1), 1, 1000000);
   const long shard_i = parse_integer("--shard", a.shard.substr(0, slash), 1, shard_n);
+  parse_padding(a.padding);  // refused before any scenario is read
 
   std::vector<StudyScenario> all;
   const bool generated = !a.generate.empty();
@@ -115,6 +118,8 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
       all.push_back(std::move(st));
     }
   }
+  // Both sides, collmap's methods and the OMPL planners, under the same required clearance.
+  for (StudyScenario& st : all) apply_padding(st.scenario, a.padding);
   std::vector<StudyScenario> mine;
   std::vector<std::size_t> indices;
   // Contiguous blocks: shard i of n holds indices [(i - 1) N / n, i N / n).
@@ -185,6 +190,7 @@ void add_compare_command(CLI::App& app, std::function<void(std::function<int()>)
                   "writes the CSV header, so the shards' CSVs concatenate in shard order")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  add_padding_option(*cmd, args->padding);
   cmd->callback([args, select, &out, &err] {
     select([args, &out, &err] { return run_compare(*args, out, err); });
   });

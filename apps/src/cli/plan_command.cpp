@@ -3,6 +3,7 @@
 
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
+#include "cli/padding_option.hpp"
 #include "report/report_json.hpp"
 #include "studies/warehouse_generator.hpp"
 
@@ -100,6 +101,11 @@ std::string plan_report_json(const analysis::Plan& plan) {
                     {"min_clearance", c.pairs_checked > 0 ? json(c.min_clearance) : json(nullptr)},
                     {"failures", std::move(failures)},
                     {"broad_phase_pairs", plan.broad_phase_pairs}};
+  bool padded = plan.resolved.padding > 0.0;
+  for (const RobotSpec& r : plan.resolved.robots) padded = padded || r.padding.value_or(0.0) > 0.0;
+  if (padded) {
+    report["plan"]["min_margin"] = c.pairs_checked > 0 ? json(c.min_margin) : json(nullptr);
+  }
   return report.dump(1) + "\n";
 }
 
@@ -132,6 +138,7 @@ struct PlanArgs {
   std::string scenario;
   std::string out = "collmap-plan";
   unsigned jobs = 1;
+  std::string padding;
 };
 
 struct GenerateArgs {
@@ -142,7 +149,8 @@ struct GenerateArgs {
 };
 
 int run_plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
-  const Scenario scenario = read_scenario(a.scenario);
+  Scenario scenario = read_scenario(a.scenario);
+  apply_padding(scenario, a.padding);
   analysis::PlanOptions options;
   options.jobs = a.jobs;
   options.fallback = analysis::space_time_fallback();
@@ -214,6 +222,7 @@ void add_plan_commands(CLI::App& app, std::function<void(std::function<int()>)> 
   plan->add_option("scenario", args->scenario, "Scenario file (YAML, collmap: 1)")->required();
   plan->add_option("--out", args->out, "Folder for resolved.yaml, report.json, trajectories.csv")
       ->capture_default_str();
+  add_padding_option(*plan, args->padding);
   plan->add_option("--jobs", args->jobs, "Threads for the final pairwise check")
       ->check(CLI::Range(1u, 256u))
       ->capture_default_str();

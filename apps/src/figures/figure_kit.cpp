@@ -315,4 +315,28 @@ std::array<double, 3> pose_at(const std::vector<std::array<double, 5>>& trajecto
   return {a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2]), a[4] + w * dyaw};
 }
 
+std::vector<Vec2> padded_outline(const std::vector<Vec2>& outline, double padding) {
+  const std::size_t n = outline.size();
+  if (!(padding > 0.0) || n < 3) return outline;
+  // The outward normal of edge i (from vertex i to i + 1) of a counter-clockwise outline.
+  const auto normal = [&](std::size_t i) {
+    const Vec2 d = outline[(i + 1) % n] - outline[i];
+    const double len = d.norm();
+    return len > 0.0 ? Vec2(d.y() / len, -d.x() / len) : Vec2(0.0, 0.0);
+  };
+  std::vector<Vec2> out;
+  for (std::size_t i = 0; i < n; ++i) {
+    const Vec2 before = normal((i + n - 1) % n), after = normal(i);
+    const double a0 = std::atan2(before.y(), before.x());
+    double a1 = std::atan2(after.y(), after.x());
+    while (a1 < a0) a1 += 2.0 * M_PI;
+    const int steps = std::max(1, static_cast<int>(std::ceil((a1 - a0) / (M_PI / 12.0))));
+    for (int k = 0; k <= steps; ++k) {
+      const double a = a0 + (a1 - a0) * k / steps;
+      out.push_back(outline[i] + padding * Vec2(std::cos(a), std::sin(a)));
+    }
+  }
+  return out;
+}
+
 }  // namespace collmap::cli

@@ -185,6 +185,11 @@ void halo_text(SvgWriter& svg, const Vec2& at, const std::string& text, const st
 /// The points in the frame's pixels.
 std::vector<Vec2> to_px(const Frame& f, const std::vector<Vec2>& pts);
 
+/// A convex counter-clockwise outline grown by a padding (m): its edges moved out by it, joined
+/// by arcs about the corners in steps of at most 15 degrees (the outline a padded body keeps
+/// clear). The outline itself for a padding <= 0 or fewer than 3 points.
+std::vector<Vec2> padded_outline(const std::vector<Vec2>& outline, double padding);
+
 /// The point at a fraction of the length of a polyline and the unit direction there.
 std::pair<Vec2, Vec2> point_and_direction(const std::vector<Vec2>& pts, double fraction);
 

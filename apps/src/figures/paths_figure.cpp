@@ -14,11 +14,13 @@ namespace collmap::cli {
 
 namespace {
 
-std::vector<Vec2> placed_footprint(const ReportRobot& r, double t) {
+// The robot's outline (or the one given, in its frame) at its pose at time t.
+std::vector<Vec2> placed_footprint(const ReportRobot& r, double t,
+                                   const std::vector<Vec2>* outline = nullptr) {
   const std::array<double, 3> q = pose_at(r.trajectory, t);
   const double c = std::cos(q[2]), s = std::sin(q[2]);
   std::vector<Vec2> out;
-  for (const Vec2& f : r.footprint) {
+  for (const Vec2& f : outline ? *outline : r.footprint) {
     out.emplace_back(q[0] + c * f.x() - s * f.y(), q[1] + s * f.x() + c * f.y());
   }
   return out;
@@ -182,6 +184,12 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
   for (const ReportObstacle& o : report.obstacles) {
     svg.element("polygon", {{"class", "obstacle"}, {"points", svg_points(to_px(f, o.footprint))},
                             {"fill", "#BBBBBB"}, {"stroke", "#555555"}, {"stroke-width", "1"}});
+    if (o.padding > 0.0) {
+      svg.element("polygon", {{"class", "padding"},
+                              {"points", svg_points(to_px(f, padded_outline(o.footprint, o.padding)))},
+                              {"fill", "none"}, {"stroke", "#555555"}, {"stroke-width", "1"},
+                              {"stroke-dasharray", "3 3"}});
+    }
   }
   // Translated alternatives under the originals.
   for (const Drawn& a : alternatives) {
@@ -218,6 +226,14 @@ std::string paths_figure(const Report& report, std::size_t pair_index) {
                       {"stroke-width", "1.5"}};
       if (*time_dash[k]) a.emplace_back("stroke-dasharray", time_dash[k]);
       svg.element("polygon", a);
+      if (r->padding > 0.0) {
+        // The padded outline the answers keep clear, dashed.
+        const std::vector<Vec2> grown = padded_outline(r->footprint, r->padding);
+        svg.element("polygon", {{"class", "padding robot-" + r->name},
+                                {"points", svg_points(to_px(f, placed_footprint(*r, times[k], &grown)))},
+                                {"fill", "none"}, {"stroke", colour}, {"stroke-width", "1"},
+                                {"stroke-dasharray", "3 3"}});
+      }
     }
   }
   // Start and goal markers; the alternatives' too.

@@ -43,9 +43,15 @@ json box_json(const std::optional<CollisionBox>& box) {
           {"s_max", box->s_max}};
 }
 
-void add_certificate(json& j, const std::optional<Certificate>& c) {
+// min_clearance: the distance achieved, the certificate's margin over the required clearance
+// plus that clearance (m).
+double achieved(const Certificate& c, double required) {
+  return required > 0.0 ? c.min_clearance + required : c.min_clearance;
+}
+
+void add_certificate(json& j, const std::optional<Certificate>& c, double required) {
   j["certified"] = c ? json(c->certified) : json(false);
-  j["min_clearance"] = c ? json(c->min_clearance) : json(nullptr);
+  j["min_clearance"] = c ? json(achieved(*c, required)) : json(nullptr);
 }
 
 json region_json(const CollisionRegion& region) {
@@ -74,6 +80,7 @@ json profile_json(const Timing& timing, const TimeGrid& grid) {
 }
 
 json pair_json(const PairAnalysis& p) {
+  const double required = p.required_clearance;
   json j;
   j["high"] = p.high_name;
   j["low"] = p.low_name;
@@ -88,7 +95,7 @@ json pair_json(const PairAnalysis& p) {
                 {"minimal", number_or_null(p.delay.minimal)},
                 {"arrival_time", number_or_null(p.delay.arrival_time)}};
   if (!p.delay.reason.empty()) delay["reason"] = p.delay.reason;
-  add_certificate(delay, p.delay.certificate);
+  add_certificate(delay, p.delay.certificate, required);
 
   const SpeedReduction& sr = p.speed_reduction;
   json speed = {{"arrival_time", sr.found ? json(sr.arrival_time) : json(nullptr)},
@@ -96,7 +103,7 @@ json pair_json(const PairAnalysis& p) {
                 {"method", sr.found ? json(to_string(sr.method)) : json(nullptr)},
                 {"profile", sr.timing ? profile_json(*sr.timing, p.region.grid()) : json::array()}};
   if (!sr.reason.empty()) speed["reason"] = sr.reason;
-  add_certificate(speed, p.speed_reduction_certificate);
+  add_certificate(speed, p.speed_reduction_certificate, required);
 
   json translations = json::array();
   for (const TranslationAvoidance& t : p.translations) {
@@ -105,14 +112,14 @@ json pair_json(const PairAnalysis& p) {
                {"paper_distance", t.paper_distance},
                {"exact_distance", number_or_null(t.exact_distance)}};
     if (!t.reason.empty()) tj["reason"] = t.reason;
-    add_certificate(tj, t.certificate);
+    add_certificate(tj, t.certificate, required);
     tj["certified_distance"] = number_or_null(t.certified_distance);
     translations.push_back(std::move(tj));
   }
   json optimal = {{"vector", p.optimal.found ? vec(p.optimal.vector) : json(nullptr)},
                   {"distance", p.optimal.found ? json(p.optimal.distance) : json(nullptr)}};
   if (!p.optimal.reason.empty()) optimal["reason"] = p.optimal.reason;
-  add_certificate(optimal, p.optimal.certificate);
+  add_certificate(optimal, p.optimal.certificate, required);
   optimal["certified_vector"] = p.optimal.certified_vector ? vec(*p.optimal.certified_vector)
                                                            : json(nullptr);
   optimal["certified_distance"] =
@@ -136,7 +143,7 @@ json pair_json(const PairAnalysis& p) {
     chosen["path"] = std::move(pts);
     chosen["arrival_time"] = p.chosen.timing->arrival_time();
     chosen["profile"] = profile_json(*p.chosen.timing, p.region.grid());
-    add_certificate(chosen, p.chosen.certificate);
+    add_certificate(chosen, p.chosen.certificate, required);
   }
   j["avoidance"] = {{"time_delay", std::move(delay)},
                     {"speed_reduction", std::move(speed)},
@@ -144,7 +151,9 @@ json pair_json(const PairAnalysis& p) {
                     {"optimal_translation", std::move(optimal)},
                     {"chosen", std::move(chosen)}};
   j["certified"] = p.certificate.certified;
-  j["min_clearance"] = p.certificate.min_clearance;
+  j["min_clearance"] = achieved(p.certificate, required);
+  // Written when the pair has one (absent: 0, the bodies themselves).
+  if (required > 0.0) j["required_clearance"] = required;
   return j;
 }
 
@@ -207,6 +216,7 @@ json report(const Scenario& scenario, const ScenarioAnalysis& result) {
                       {"arrival_time", r.arrival_time}, {"shape", r.shape},
                       {"path", std::move(path)}, {"footprint", std::move(footprint)},
                       {"trajectory", std::move(trajectory)}});
+    if (r.padding > 0.0) robots.back()["padding"] = r.padding;
   }
   j["robots"] = std::move(robots);
   json obstacles = json::array();
@@ -214,6 +224,7 @@ json report(const Scenario& scenario, const ScenarioAnalysis& result) {
     json footprint = json::array();
     for (const Vec2& p : o.footprint) footprint.push_back(vec(p));
     obstacles.push_back({{"name", o.name}, {"footprint", std::move(footprint)}});
+    if (o.padding > 0.0) obstacles.back()["padding"] = o.padding;
   }
   j["obstacles"] = std::move(obstacles);
   json pairs = json::array();

@@ -226,6 +226,7 @@ ReportRobot read_robot(const Node& n) {
   r.arrival_time = n.at("arrival_time").number_at_least(0.0);
   r.path = n.at("path").points(1, true);
   r.footprint = n.at("footprint").points(0);
+  if (n.has("padding")) r.padding = n.at("padding").number_at_least(0.0);
   const Node trajectory = n.at("trajectory");
   for (const Node& row : trajectory.items(1)) {
     const std::array<double, 5> q = row.numbers<5>();
@@ -377,7 +378,8 @@ Report parse_report(const std::string& text, const std::string& file) {
   }
   if (root.has("obstacles")) {
     for (const Node& n : root.at("obstacles").items()) {
-      report.obstacles.push_back({n.at("name").string(), n.at("footprint").points(0)});
+      report.obstacles.push_back({n.at("name").string(), n.at("footprint").points(0), 0.0});
+      if (n.has("padding")) report.obstacles.back().padding = n.at("padding").number_at_least(0.0);
     }
   }
   for (const Node& n : root.at("pairs").items()) report.pairs.push_back(read_pair(report, n));

@@ -20,6 +20,7 @@ struct ReportRobot {
   double arrival_time = 0.0;                   //!< start delay + duration, s
   std::vector<Vec2> path;                      //!< path points (x, y), m (z dropped)
   std::vector<Vec2> footprint;                 //!< outline in the body frame, m (may be empty)
+  double padding = 0.0;                        //!< m, its padding (0 when the report has none)
   std::vector<std::array<double, 5>> trajectory;  //!< [t, x, y, z, yaw] per servo sample, t rising
 };
 
@@ -27,6 +28,7 @@ struct ReportRobot {
 struct ReportObstacle {
   std::string name;              //!< name
   std::vector<Vec2> footprint;   //!< outline in the world frame, m
+  double padding = 0.0;          //!< m, its padding (0 when the report has none)
 };
 
 /// The collision region at one servo sample.

@@ -20,8 +20,19 @@ std::string opt(const std::optional<double>& v, const char* f = "%.3f") {
 }
 
 // What the continuous-time check says of a result that is collision-free at the samples.
-std::string check(const std::optional<Certificate>& c) {
+// With a required clearance (m) > 0 the clearance shown is the distance achieved, and a result
+// that is not certified comes closer than required between samples.
+std::string check(const std::optional<Certificate>& c, double required) {
   if (!c) return "-";
+  if (required > 0.0) {
+    const double d = c->min_clearance + required;
+    if (c->certified) {
+      return "certified (clearance " + fmt("%.4f", d) + " m, required " + fmt("%.4f", required) +
+             " m)";
+    }
+    return "closer than required between samples (clearance " + fmt("%.2g", d) +
+           " m, required " + fmt("%.4f", required) + " m)";
+  }
   if (c->certified) return "certified (clearance " + fmt("%.4f", c->min_clearance) + " m)";
   return "touches between samples (clearance " + fmt("%.2g", c->min_clearance) + " m)";
 }
@@ -48,7 +59,11 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
   }
   for (const PairAnalysis& p : result.pairs) {
     os << "\npair " << p.high_name << " (high) / " << p.low_name << " (low): "
-       << (p.collides ? "COLLIDES" : "no collision") << "\n";
+       << (p.collides ? "COLLIDES" : "no collision");
+    if (p.required_clearance > 0.0) {
+      os << " (required clearance " << fmt("%.4f", p.required_clearance) << " m)";
+    }
+    os << "\n";
     if (p.box) {
       os << "  collision box        t " << fmt("%.2f", p.box->t_start) << " .. "
          << fmt("%.2f", p.box->t_end) << " s, s " << fmt("%.3f", p.box->s_min) << " .. "
@@ -57,20 +72,20 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
       os << "  collision box        none (the region is empty)\n";
     }
     if (!p.collides) {
-      os << "  between samples      " << check(p.certificate) << "\n";
+      os << "  between samples      " << check(p.certificate, p.required_clearance) << "\n";
       continue;
     }
     os << "  time delay           paper " << fmt("%.2f", p.delay.paper) << " s, minimal "
        << (p.delay.minimal ? fmt("%.2f", *p.delay.minimal) + " s" : std::string("none"));
     if (p.delay.arrival_time) os << " -> arrival " << fmt("%.2f", *p.delay.arrival_time) << " s";
     if (!p.delay.reason.empty()) os << " (" << p.delay.reason << ")";
-    if (p.delay.minimal) os << ", " << check(p.delay.certificate);
+    if (p.delay.minimal) os << ", " << check(p.delay.certificate, p.required_clearance);
     os << "\n";
     const SpeedReduction& sr = p.speed_reduction;
     if (sr.found) {
       os << "  speed reduction      arrival " << fmt("%.2f", sr.arrival_time) << " s ("
          << to_string(sr.method) << "; no timing arrives before " << fmt("%.2f", sr.lower_bound)
-         << " s), " << check(p.speed_reduction_certificate) << "\n";
+         << " s), " << check(p.speed_reduction_certificate, p.required_clearance) << "\n";
     } else {
       os << "  speed reduction      none (" << sr.reason << ")\n";
     }

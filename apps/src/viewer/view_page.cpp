@@ -36,10 +36,12 @@ json page_data(const Report& report, std::size_t pair) {
     robots.push_back({{"name", r.name}, {"length", r6(r.length)}, {"duration", r6(r.duration)},
                       {"arrival_time", r6(r.arrival_time)}, {"path", points(r.path)},
                       {"footprint", points(r.footprint)}, {"trajectory", std::move(trajectory)}});
+    if (r.padding > 0.0) robots.back()["padding"] = r6(r.padding);
   }
   json obstacles = json::array();
   for (const ReportObstacle& o : report.obstacles) {
     obstacles.push_back({{"name", o.name}, {"footprint", points(o.footprint)}});
+    if (o.padding > 0.0) obstacles.back()["padding"] = r6(o.padding);
   }
   json pairs = json::array();
   for (const ReportPair& p : report.pairs) {

@@ -96,6 +96,27 @@ function el(name, attrs, parent) {
   return e;
 }
 function pts(list) { return list.map((p) => p[0].toFixed(2) + ',' + p[1].toFixed(2)).join(' '); }
+// A convex counter-clockwise outline [[x, y], ...] (m) grown by a padding p (m): its edges moved
+// out by p, joined by arcs about the corners in steps of at most 15 degrees.
+function paddedOutline(outline, p) {
+  const n = outline.length, out = [];
+  const normal = (i) => {
+    const a = outline[i], b = outline[(i + 1) % n], len = Math.hypot(b[0] - a[0], b[1] - a[1]);
+    return len > 0 ? [(b[1] - a[1]) / len, -(b[0] - a[0]) / len] : [0, 0];
+  };
+  for (let i = 0; i < n; i++) {
+    const u = normal((i + n - 1) % n), v = normal(i);
+    const a0 = Math.atan2(u[1], u[0]);
+    let a1 = Math.atan2(v[1], v[0]);
+    while (a1 < a0) a1 += 2 * Math.PI;
+    const steps = Math.max(1, Math.ceil((a1 - a0) / (Math.PI / 12)));
+    for (let k = 0; k <= steps; k++) {
+      const a = a0 + (a1 - a0) * k / steps;
+      out.push([outline[i][0] + p * Math.cos(a), outline[i][1] + p * Math.sin(a)]);
+    }
+  }
+  return out;
+}
 function clear(node) { while (node.firstChild) node.removeChild(node.firstChild); }
 // A frame maps data (x, y) to pixels in a plot area.
 function makeFrame(left, top, width, height, xr, yr) {
@@ -269,7 +290,10 @@ function buildWorkspace() {
   drawAxes(svg, f, 'x (m)', 'y (m)', Math.max(3, Math.round(ticks * w / Math.max(w, h))), Math.max(3, Math.round(ticks * h / Math.max(w, h))));
   const toPx = (list) => list.map((q) => f.px(q[0], q[1]));
   const g = el('g', { class: 'workspace' }, svg);
-  data.obstacles.forEach((o) => el('polygon', { class: 'obstacle', points: pts(toPx(o.footprint)), fill: '#BBBBBB', stroke: '#555555' }, g));
+  data.obstacles.forEach((o) => {
+    el('polygon', { class: 'obstacle', points: pts(toPx(o.footprint)), fill: '#BBBBBB', stroke: '#555555' }, g);
+    if (o.padding > 0) el('polygon', { class: 'padding', points: pts(toPx(paddedOutline(o.footprint, o.padding))), fill: 'none', stroke: '#555555', 'stroke-dasharray': '3 3' }, g);
+  });
   const paths = {}, markers = {};
   robots.forEach((r, i) => {
     const colour = COLOURS[roleOf(i)];
@@ -289,6 +313,11 @@ function buildWorkspace() {
     const local = r.footprint.map((q) => [q[0] * scale, -q[1] * scale]);
     if (local.length >= 3) el('polygon', { points: pts(local), fill: colour, 'fill-opacity': 0.35, stroke: colour, 'stroke-width': 2 }, grp);
     else el('circle', { r: 6, fill: colour }, grp);
+    // The padded outline the answers keep clear, dashed.
+    if (r.padding > 0 && r.footprint.length >= 3) {
+      const grown = paddedOutline(r.footprint, r.padding).map((q) => [q[0] * scale, -q[1] * scale]);
+      el('polygon', { class: 'padding', points: pts(grown), fill: 'none', stroke: colour, 'stroke-width': 1, 'stroke-dasharray': '3 3' }, grp);
+    }
     const front = Math.max(6, reach * scale * 0.9);
     el('line', { x1: 0, y1: 0, x2: front, y2: 0, stroke: colour, 'stroke-width': 2 }, grp);
     el('circle', { r: 2.5, fill: colour }, grp);

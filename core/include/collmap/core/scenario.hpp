@@ -37,6 +37,7 @@ struct ScenarioLimits {
   static constexpr double kMaxTolerance = 0.1;     //!< m, largest region tolerance
   static constexpr double kMaxTranslation = 100.0;  //!< m, limits.max_translation
   static constexpr double kMaxDelay = 1e6;         //!< s, limits.max_delay
+  static constexpr double kMaxPadding = 10.0;      //!< m, largest `padding` of a body
 };
 
 /// A robot's or obstacle's body as written in a scenario file (version 1). Lengths in metres.
@@ -127,6 +128,9 @@ struct RobotSpec {
   HeadingSpec heading;  //!< heading
   Policy policy = Policy::Auto;  //!< how `collmap plan` resolves it
   LimitsSpec limits;    //!< limits on its avoidance
+  /// m, the clearance this robot keeps from every other body (its share of a pair's required
+  /// clearance); unset: the scenario's top-level `padding`.
+  std::optional<double> padding;
   SourceRef where;      //!< where the robot was written
 };
 
@@ -136,6 +140,8 @@ struct ObstacleSpec {
   ShapeSpec shape;                 //!< body
   Vec3 position = Vec3::Zero();    //!< frame origin, m
   double yaw_deg = 0.0;            //!< yaw, degrees
+  /// m, this obstacle's share of the clearance required from it; unset: the top-level `padding`.
+  std::optional<double> padding;
   SourceRef where;                 //!< where the obstacle was written
 };
 
@@ -144,6 +150,9 @@ struct Scenario {
   int version = 1;                    //!< file format version
   double servo_period = 0.01;         //!< s, > 0
   double tolerance = 1.0e-6;          //!< region boundary tolerance, m, > 0
+  /// m, >= 0: every body's padding unless it gives its own. Two bodies conflict when their
+  /// distance is below the sum of their paddings (with all paddings 0: when they touch).
+  double padding = 0.0;
   std::vector<RobotSpec> robots;      //!< priority order
   std::vector<ObstacleSpec> obstacles;//!< static obstacles
   std::optional<WorkspaceSpec> workspace;  //!< workspace boundary, when given
@@ -152,6 +161,11 @@ struct Scenario {
   SourceRef tolerance_where;          //!< where tolerance was written (or the file's top)
   SourceRef robots_where;             //!< where the robots list was written
 };
+
+/// The padding of a robot (its own, else the scenario's), m.
+double padding_of(const Scenario& scenario, const RobotSpec& robot);
+/// The padding of an obstacle (its own, else the scenario's), m.
+double padding_of(const Scenario& scenario, const ObstacleSpec& obstacle);
 
 /// Reads a scenario file. Throws IoError when the file cannot be read and InvalidInput (naming
 /// file, line, key and value) for anything that is not a valid version-1 scenario.

@@ -104,13 +104,23 @@ class Body {
   /// InvalidInput for a band that is not finite or has lo > hi.
   std::optional<Body> in_z_band(double lo, double hi) const;
 
+  /// The clearance this body keeps from others, m (0 unless set by padded()). Two bodies
+  /// *conflict* when their distance is below the sum of their paddings; ProximityQuery answers
+  /// for that conflict. The shape, footprint and bounds stay those of the real body.
+  double padding() const { return padding_; }
+  /// The same body (sharing its model) with this padding, m. Throws InvalidInput for a padding
+  /// that is negative or not finite.
+  Body padded(double padding) const;
+
   class Impl;
   /// The private implementation (for collmap's own .cpp files).
   const Impl& impl() const { return *impl_; }
 
  private:
-  explicit Body(std::shared_ptr<const Impl> impl) : impl_(std::move(impl)) {}
+  explicit Body(std::shared_ptr<const Impl> impl, double padding = 0.0)
+      : impl_(std::move(impl)), padding_(padding) {}
   std::shared_ptr<const Impl> impl_;
+  double padding_ = 0.0;
 };
 
 }  // namespace collmap::shapes

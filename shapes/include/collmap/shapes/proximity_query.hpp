@@ -24,6 +24,11 @@ namespace collmap::shapes {
 /// wherever GJK is right. A distance below 1e-5 m is confirmed by an overlap test. Touching counts as overlap
 /// for spheres, boxes and meshes; for curved pairs (discs, cylinders, capsules) exact touching
 /// may go either way.
+///
+/// Required clearance: the pair must keep the sum of the bodies' paddings (Body::padding()), P.
+/// The distance queries then answer for the padded pair: they return the distance minus P, 0
+/// when that is not > 0 (the bodies *conflict*), and overlaps() tells whether the distance is
+/// below P. With P = 0 that is the distance and the overlap test of the bodies themselves.
 class ProximityQuery {
  public:
   /// Both bodies are kept by value (their FCL objects are shared, not copied).
@@ -32,8 +37,12 @@ class ProximityQuery {
   ProximityQuery(ProximityQuery&&) noexcept;
   ProximityQuery& operator=(ProximityQuery&&) noexcept;
 
-  /// Distance between the bodies at these placements, m: > 0 when apart, 0 when they touch or
-  /// overlap (a body inside a surface mesh is apart from it). Counts one distance query (the
+  /// The clearance the pair must keep, m: the sum of the bodies' paddings.
+  double required_clearance() const;
+
+  /// Distance between the bodies at these placements minus required_clearance(), m: > 0 when
+  /// they keep more than the required clearance, 0 when they conflict (with no padding: when
+  /// they touch or overlap; a body inside a surface mesh is apart from it). Counts one distance query (the
   /// overlap tests it may make are not counted: below 1e-5 m, and first for a mesh against a
   /// sphere, whose FCL sphere-triangle distance is undefined when they intersect).
   double clearance(const Placement& a, const Placement& b);
@@ -64,7 +73,11 @@ class ProximityQuery {
   double piece_clearance(const Placement& a, const Placement& b, double useful = 0.0);
   /// Of the distance queries, the piece ones.
   long piece_queries() const { return piece_queries_; }
-  /// True when the bodies touch or overlap. Counts one collision query. Between two surface
+  /// True when the bodies conflict: their distance is below required_clearance() (with no
+  /// padding: they touch or overlap). With padding it is a distance query stopped at the
+  /// threshold: the hulls' distance proves freedom when it reaches it, GJK's distance (an upper
+  /// bound) or the triangles of the last conflict prove a conflict, else FCL's traversal prunes
+  /// at the threshold. Counts one collision query. With no padding, between two surface
   /// meshes, the pair of triangles of the last overlap FCL found is tested first, with FCL's own
   /// triangle test: while it still intersects, it proves the overlap without a BVH traversal
   /// (queries a few millimetres apart, as in ray scans and marches through a collision interval,

@@ -70,6 +70,10 @@ struct PairAnalysis {
   bool closed_form = false;         //!< the region came from the disc closed form
   RegionStats region_stats;         //!< queries made for the original region
   ChosenAvoidance chosen;           //!< the avoidance the low robot takes (analyze_scenario)
+  /// m, the clearance the pair must keep: the sum of the robots' paddings. Every region, answer
+  /// and certificate of the pair is for it (a certificate's min_clearance is the smallest
+  /// distance minus the clearance required from each body: add this to read the distance).
+  double required_clearance = 0.0;
 };
 
 /// Analyses the pair (high, low) of built robots on grid; the low robot must also avoid the
@@ -101,12 +105,14 @@ struct RobotSummary {
   std::vector<Vec2> footprint;  //!< convex outline in the body frame (xy), m
   /// Pose at every servo sample of the scenario grid: t (s), x, y, z (m), yaw (rad).
   std::vector<std::array<double, 5>> trajectory;
+  double padding = 0.0;    //!< m, the robot's padding
 };
 
 /// A static obstacle's outline in the world (xy), m.
 struct ObstacleSummary {
   std::string name;              //!< name
   std::vector<Vec2> footprint;   //!< convex outline in the world frame (xy), m
+  double padding = 0.0;          //!< m, the obstacle's padding
 };
 
 /// A whole scenario's analysis: every pair (i, j), i < j, in priority order.

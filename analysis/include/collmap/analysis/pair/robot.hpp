@@ -25,8 +25,10 @@ namespace collmap::analysis {
 /// within the limits of `profile`, starting no earlier than it starts).
 struct Robot {
   std::string name;                                //!< unique name
-  std::optional<shapes::Disc> disc;                //!< the body as a disc, when it is one
-  shapes::Body body;                               //!< the collision body (any shape)
+  /// The body as a disc, when it is one, grown by the robot's padding (shapes::padded): the disc
+  /// closed forms answer for the padded pair.
+  std::optional<shapes::Disc> disc;
+  shapes::Body body;  //!< the collision body (any shape), with the robot's padding
   paths::PathPtr path;                             //!< path
   /// The speed limits (vmax, accel) as the fastest rest-to-rest profile from the start time of
   /// the robot's timing; also its timing when `timing` is null (a trapezoidal profile).
@@ -53,7 +55,7 @@ std::optional<ProfileSpec> profile_spec(const Timing& timing, const ProfileSpec&
 /// A static obstacle of a scenario, built.
 struct Obstacle {
   std::string name;              //!< name
-  shapes::Body body;             //!< collision body
+  shapes::Body body;             //!< collision body, with the obstacle's padding
   shapes::Placement placement;   //!< where it stands
 };
 

@@ -34,7 +34,12 @@ struct PlanCertificate {
   std::size_t pairs_checked = 0;   //!< pairs the broad phase kept
   std::size_t pairs_certified = 0; //!< of those, certified collision-free
   bool all_certified = false;      //!< every robot resolved and every kept pair certified
-  double min_clearance = 0.0;      //!< m, smallest certified clearance over the kept pairs
+  /// m, smallest distance achieved over the kept, certified pairs (with paddings: each pair's
+  /// certified margin plus its required clearance)
+  double min_clearance = 0.0;
+  /// m, smallest certified margin over a pair's required clearance (the sum of its robots'
+  /// paddings); equal to min_clearance when no robot has a padding
+  double min_margin = 0.0;
   /// "high/low" names of the pairs that were not certified.
   std::vector<std::string> failures;
 };
