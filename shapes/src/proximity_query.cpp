@@ -196,15 +196,12 @@ struct ProximityQuery::State {
     return std::min(d, separation(a, b, d, *bound_a, *bound_b));
   }
 
-  // True when the bodies are closer than `threshold` (> 0, m). The hulls' proven distance
-  // settles it when it reaches the threshold; between convex bodies GJK's distance (an upper
-  // bound: the length of a point of their difference) proves a conflict and a separating
-  // direction freedom, and where neither does it counts as a conflict; otherwise FCL's distance
-  // traversal starts from the threshold as its best distance, so that it prunes every pair of
-  // tree nodes at least that far apart and reports a distance only below it.
+  // True when the bodies are closer than `threshold` (> 0, m): between convex bodies GJK's
+  // distance (an upper bound: the length of a point of their difference) proves a conflict and a
+  // separating direction freedom, and where neither does it counts as a conflict; otherwise FCL's
+  // distance traversal starts from the threshold as its best distance, so that it prunes every
+  // pair of tree nodes at least that far apart and reports a distance only below it.
   bool closer_than(const Placement& a, const Placement& b, double threshold) {
-    if (bound_a && hull_distance(a, b) >= threshold) return false;
-    if (mesh_a != nullptr && mesh_b != nullptr && witness_within(a, b, threshold)) return true;
     place(a, b);
     if (overlap_before_distance && collide()) return true;
     distance_result.clear();
@@ -445,7 +442,17 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   ++collision_queries_;
   State& s = *state_;
-  if (s.required > 0.0) return s.closer_than(a, b, s.required);
+  if (s.required > 0.0) {
+    // Cheapest first: the hulls' proven distance, the triangles of the last conflict, the
+    // pieces' lower bound (two surface meshes), then the threshold query.
+    if (s.bound_a && s.hull_distance(a, b) >= s.required) return false;
+    if (s.mesh_a != nullptr && s.mesh_b != nullptr && s.witness_within(a, b, s.required)) {
+      ++witness_overlaps_;
+      return true;
+    }
+    if (has_pieces() && piece_clearance(a, b) > 0.0) return false;
+    return s.closer_than(a, b, s.required);
+  }
   if (s.witness_holds(a, b)) {
     ++witness_overlaps_;
     return true;

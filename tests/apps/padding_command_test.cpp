@@ -71,7 +71,7 @@ TEST(PaddingCommandTest, AnalyzeReportsTheRequiredAndTheAchievedClearance) {
   const json& pair = report["pairs"][0];
   EXPECT_DOUBLE_EQ(pair["required_clearance"].get<double>(), 0.1);
   const auto certified = certified_clearances(pair);
-  EXPECT_GE(certified.size(), 3u);
+  EXPECT_GE(certified.size(), 2u);  // the delay and the speed reduction here
   for (const auto& [where, c] : certified) {
     // Certified: the distance achieved is at least the one required (to the 1e-6 m tolerance).
     EXPECT_GE(c, 0.1 - 1e-6) << where;

@@ -75,9 +75,10 @@ class ProximityQuery {
   long piece_queries() const { return piece_queries_; }
   /// True when the bodies conflict: their distance is below required_clearance() (with no
   /// padding: they touch or overlap). With padding it is a distance query stopped at the
-  /// threshold: the hulls' distance proves freedom when it reaches it, GJK's distance (an upper
-  /// bound) or the triangles of the last conflict prove a conflict, else FCL's traversal prunes
-  /// at the threshold. Counts one collision query. With no padding, between two surface
+  /// threshold: the hulls' distance or (two surface meshes) the pieces' bound prove freedom when
+  /// they reach it, GJK's distance (an upper bound) or the triangles of the last conflict prove a
+  /// conflict, else FCL's traversal prunes at the threshold (the pieces' bound then counts as a
+  /// distance query). Counts one collision query. With no padding, between two surface
   /// meshes, the pair of triangles of the last overlap FCL found is tested first, with FCL's own
   /// triangle test: while it still intersects, it proves the overlap without a BVH traversal
   /// (queries a few millimetres apart, as in ray scans and marches through a collision interval,
