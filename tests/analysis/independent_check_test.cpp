@@ -1253,7 +1253,9 @@ void expect_clean(const Tally& tally, const std::string& what) {
     EXPECT_GT(tally.region_overlap_points, 0) << what;
   }
   // The padded scenarios' answers were checked against their required clearance.
-  if (tally.padded_scenarios > 0) EXPECT_GT(tally.padded_claims, tally.padded_scenarios) << what;
+  if (tally.padded_scenarios > 0) {
+    EXPECT_GT(tally.padded_claims, tally.padded_scenarios) << what;
+  }
   std::printf(
       "%s: %ld scenarios in %.1f s of CPU; %ld collide (false \"collides\": %ld); %ld "
       "collision-free answers, %ld certified: false \"free\" at samples %ld, between samples %ld "

@@ -78,9 +78,13 @@ TEST(PaddingTest, DiscPairMatchesDiscsGrownByThePaddings) {
     const TranslationAvoidance& t = q.translations[c];
     EXPECT_NEAR(s.paper_distance, t.paper_distance, 1e-9);
     ASSERT_EQ(s.exact_distance.has_value(), t.exact_distance.has_value());
-    if (s.exact_distance) EXPECT_NEAR(*s.exact_distance, *t.exact_distance, 1e-9);
+    if (s.exact_distance) {
+      EXPECT_NEAR(*s.exact_distance, *t.exact_distance, 1e-9);
+    }
     ASSERT_EQ(s.certified_distance.has_value(), t.certified_distance.has_value());
-    if (s.certified_distance) EXPECT_NEAR(*s.certified_distance, *t.certified_distance, 1e-9);
+    if (s.certified_distance) {
+      EXPECT_NEAR(*s.certified_distance, *t.certified_distance, 1e-9);
+    }
   }
   ASSERT_TRUE(p.optimal.found && q.optimal.found);
   EXPECT_NEAR((p.optimal.vector - q.optimal.vector).norm(), 0.0, 1e-9);

@@ -85,6 +85,31 @@ TEST(PaddingCommandTest, AnalyzeReportsTheRequiredAndTheAchievedClearance) {
   EXPECT_THAT(plain.out, ::testing::Not(HasSubstr("required")));
 }
 
+TEST(PaddingCommandTest, TheFigureAndTheViewerDrawThePaddedOutline) {
+  const TempFolder dir("apps_padding_draw");
+  const std::string file = dir.write("s.yaml", two_robots("{type: box, size: [0.4, 0.3, 1]}"));
+  for (const std::string padding : {"0", "0.05"}) {
+    SCOPED_TRACE("padding " + padding);
+    const std::string out = dir.file("out" + padding);
+    ASSERT_EQ(run_collmap({"analyze", file, "--padding", padding, "--out", out}).code, kExitDone);
+    const std::string report = out + "/report.json";
+    ASSERT_EQ(run_collmap({"plot", report, "--figure", "paths", "-o", out + "/paths.svg"}).code,
+              kExitDone);
+    ASSERT_EQ(run_collmap({"view", report, "-o", out + "/view.html"}).code, kExitDone);
+    const std::string svg = read_text_file(out + "/paths.svg");
+    const std::string html = read_text_file(out + "/view.html");
+    // A dashed outline per robot and drawn pose with padding; none without.
+    if (padding == "0") {
+      EXPECT_EQ(svg.find("class=\"padding"), std::string::npos);
+      EXPECT_EQ(html.find("\"padding\":"), std::string::npos);
+    } else {
+      EXPECT_THAT(svg, HasSubstr("class=\"padding robot-r1\""));
+      EXPECT_THAT(svg, HasSubstr("class=\"padding robot-r2\""));
+      EXPECT_THAT(html, HasSubstr("\"padding\":0.05"));
+    }
+  }
+}
+
 TEST(PaddingCommandTest, BadPaddingOptionsAreRefused) {
   const TempFolder dir("apps_padding_bad");
   const std::string file = dir.write("s.yaml", two_robots());
