@@ -2,6 +2,7 @@
 collmap_add_library(core
   SOURCES
     src/error.cpp
+    src/spec_checks.cpp
     src/input_file.cpp
     src/interval_set.cpp
     src/time_grid.cpp

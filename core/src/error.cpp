@@ -3,6 +3,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <string>
 
 namespace collmap {
 
@@ -25,6 +26,14 @@ std::string number_text(double x) {
   char buffer[64];
   const auto result = std::to_chars(buffer, buffer + sizeof buffer, x);
   return std::string(buffer, result.ptr);
+}
+
+std::string limit_text(double limit) {
+  const double e = std::round(std::log10(limit));
+  if (std::abs(e) >= 4.0 && limit == std::pow(10.0, e)) {
+    return "1e" + std::to_string(static_cast<int>(e));
+  }
+  return number_text(limit);
 }
 
 void throw_invalid(const SourceRef& where, const std::string& what) {

@@ -2,6 +2,7 @@
 // Reads scenario files (version 1, see docs/scenario-format.md). Every value is checked here, so
 // later code can trust a Scenario; every error names the file, line, dotted key and bad value.
 #include <collmap/core/scenario.hpp>
+#include <collmap/core/spec_checks.hpp>
 
 #include <collmap/core/input_file.hpp>
 
@@ -108,18 +109,6 @@ std::string number_text(double value, const std::string& written) {
   return written;
 }
 
-/// A limit for messages: "1e6", "1e-9" for powers of ten beyond 1e±4, else the shortest text
-/// ("0.001", "3600").
-std::string limit_text(double limit) {
-  const double e = std::round(std::log10(limit));
-  if (std::abs(e) >= 4.0 && limit == std::pow(10.0, e)) {
-    return "1e" + std::to_string(static_cast<int>(e));
-  }
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, limit);
-  return std::string(buffer, result.ptr);
-}
-
 const char* path_phrase(PathSpec::Type type) {
   switch (type) {
     case PathSpec::Type::Line: return "a line";
@@ -211,6 +200,9 @@ class Reader {
   [[noreturn]] void fail(const Value& v, const std::string& what) const {
     throw_invalid(ref(v), what);
   }
+  /// Where the fields of a spec written as the map v (its entries found) are, for the checks of
+  /// spec_checks.hpp: "points[2]" is the line of points' value, key "...points[2]".
+  FieldWhere fields(const Value& v, const std::vector<Entry>& found) const;
 
   // Maps: entries in document order, with unknown and duplicate keys refused.
   std::vector<Entry> entries(const Value& map) const;
@@ -255,7 +247,6 @@ class Reader {
 
   // Sections.
   ShapeSpec shape(const Value& v) const;
-  void check_polygon(const Value& points_value, const std::vector<Vec2>& points) const;
   PathSpec path(const Value& v) const;
   ProfileSpec profile(const Value& v) const;
   HeadingSpec heading(const Value& v) const;
@@ -469,6 +460,20 @@ std::vector<Vec3> Reader::points(const Value& v) const {
   return out;
 }
 
+FieldWhere Reader::fields(const Value& v, const std::vector<Entry>& found) const {
+  return [this, v, found](const std::string& field) {
+    const std::string base = field.substr(0, field.find('['));
+    for (const Entry& e : found) {
+      if (e.name == base) {
+        SourceRef at = ref(e.value);
+        at.key += field.substr(base.size());
+        return at;
+      }
+    }
+    return ref(v).with_key(field);
+  };
+}
+
 ShapeSpec Reader::shape(const Value& v) const {
   const std::vector<Entry> found = entries(v);
   ShapeSpec s;
@@ -529,7 +534,6 @@ ShapeSpec Reader::shape(const Value& v) const {
       for (const Value& item : bounded_list(pts, ScenarioLimits::kMaxPolygonPoints, "points")) {
         s.points.push_back(point2(item, &Reader::body_coordinate));
       }
-      check_polygon(pts, s.points);
       break;
     }
     case ShapeSpec::Type::Mesh: {
@@ -551,65 +555,8 @@ ShapeSpec Reader::shape(const Value& v) const {
     }
   }
   if (const Entry* e = find(found, "height")) s.height = body_length(e->value);
+  check_shape_spec(s, fields(v, found));
   return s;
-}
-
-void Reader::check_polygon(const Value& points_value, const std::vector<Vec2>& pts) const {
-  const std::size_t n = pts.size();
-  if (n < 3) {
-    fail(points_value, "a polygon needs at least 3 points, got " + std::to_string(n));
-  }
-  const auto cross = [](const Vec2& a, const Vec2& b) { return a.x() * b.y() - a.y() * b.x(); };
-  double area2 = 0.0;
-  double extent = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = pts[i];
-    const Vec2& b = pts[(i + 1) % n];
-    if (a == b) {
-      fail(points_value, "polygon points[" + std::to_string((i + 1) % n) + "] repeats points[" +
-                             std::to_string(i) + "]");
-    }
-    area2 += cross(a, b);
-    extent = std::max(extent, (b - a).norm());
-  }
-  const double eps = 1e-12 * extent * extent;
-  if (std::abs(area2) <= eps) fail(points_value, "polygon has zero area");
-  if (area2 < 0.0) {
-    fail(points_value, "polygon points are clockwise; list them counter-clockwise");
-  }
-  // Convex: every turn is to the left (straight allowed) and the turns add up to one revolution.
-  double turning = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 e1 = pts[(i + 1) % n] - pts[i];
-    const Vec2 e2 = pts[(i + 2) % n] - pts[(i + 1) % n];
-    const double c = cross(e1, e2);
-    if (c < -eps) {
-      fail(points_value, "polygon is not convex at points[" + std::to_string((i + 1) % n) + "]");
-    }
-    turning += std::atan2(c, e1.dot(e2));
-  }
-  if (turning > 3.0 * kPi) fail(points_value, "polygon is not simple: its edges cross");
-  // Its width (the smallest, over the edges, of the farthest vertex from the edge's line): a
-  // body thinner than kMinBodyExtent makes the region builder's steps too small to finish.
-  double width = std::numeric_limits<double>::infinity();
-  std::size_t narrow = 0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 edge = pts[(i + 1) % n] - pts[i];
-    const double len = edge.norm();
-    double far = 0.0;
-    for (const Vec2& p : pts) far = std::max(far, std::abs(cross(edge, p - pts[i])) / len);
-    if (far < width) {
-      width = far;
-      narrow = i;
-    }
-  }
-  if (width < ScenarioLimits::kMinBodyExtent) {
-    std::ostringstream os;
-    os << "polygon is " << width << " m wide across points[" << narrow << "]-points["
-       << (narrow + 1) % n << "]; the thinnest body collmap takes is "
-       << limit_text(ScenarioLimits::kMinBodyExtent) << " m";
-    fail(points_value, os.str());
-  }
 }
 
 PathSpec Reader::path(const Value& v) const {
@@ -640,46 +587,14 @@ PathSpec Reader::path(const Value& v) const {
     p.center = point(require(v, found, "center"));
     p.radius = positive_at_most(require(v, found, "radius"), ScenarioLimits::kMaxCoordinate, "m");
     p.start_deg = angle(require(v, found, "start_deg"));
-    const Value& end = require(v, found, "end_deg");
-    p.end_deg = angle(end);
-    if (p.end_deg == p.start_deg) {
-      fail(end, "must differ from start_deg, got " + end.node.Scalar() + " for both");
-    }
-    if (std::abs(p.end_deg - p.start_deg) > ScenarioLimits::kMaxArcSweepDeg) {
-      fail(end, "the arc sweeps " + limit_text(std::abs(p.end_deg - p.start_deg)) +
-                    " degrees from start_deg " + limit_text(p.start_deg) + "; the limit is " +
-                    limit_text(ScenarioLimits::kMaxArcSweepDeg) + " (ten turns)");
-    }
+    p.end_deg = angle(require(v, found, "end_deg"));
+    check_path_spec(p, fields(v, found));
     return p;
   }
 
   check_keys(v, found, {"type", "points"}, kKnown, path_phrase(p.type));
-  const Value& pts = require(v, found, "points");
-  p.points = points(pts);
-  const std::size_t n = p.points.size();
-  const std::string got = ", got " + std::to_string(n);
-  switch (p.type) {
-    case PathSpec::Type::Line:
-      if (n != 2) fail(pts, "a line needs exactly 2 points" + got);
-      break;
-    case PathSpec::Type::Bezier:
-      if (n != 4) fail(pts, "a bezier needs exactly 4 points" + got);
-      break;
-    default:
-      if (n < 2) fail(pts, std::string(path_phrase(p.type)) + " needs at least 2 points" + got);
-      break;
-  }
-  const bool all_same = std::all_of(p.points.begin(), p.points.end(),
-                                    [&](const Vec3& q) { return q == p.points.front(); });
-  if (all_same) fail(pts, "path has zero length: all points coincide");
-  if (p.type == PathSpec::Type::Spline) {
-    for (std::size_t i = 1; i < n; ++i) {
-      if (p.points[i] == p.points[i - 1]) {
-        fail(pts, "spline points[" + std::to_string(i) + "] repeats points[" +
-                      std::to_string(i - 1) + "]; a spline needs distinct consecutive points");
-      }
-    }
-  }
+  p.points = points(require(v, found, "points"));
+  check_path_spec(p, fields(v, found));
   return p;
 }
 

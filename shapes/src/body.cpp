@@ -5,6 +5,8 @@
 #include "convex_hull_internal.hpp"
 #include "mesh_loader_internal.hpp"
 
+#include <collmap/core/spec_checks.hpp>
+
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
 #include <fcl/geometry/shape/capsule.h>
@@ -26,21 +28,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr int kRoundSides = 64;
-
-/// spec.<key> as a length: a finite number > 0, within the sizes of bodies collmap takes.
-double positive_length(const ShapeSpec& spec, const std::string& key, double value) {
-  if (!(std::isfinite(value) && value > 0.0)) {
-    throw_invalid(spec.where.with_key(key), "must be a number > 0 m, got " + number_text(value));
-  }
-  if (!(value >= ScenarioLimits::kMinBodyExtent && value <= ScenarioLimits::kMaxBodyExtent)) {
-    throw_invalid(spec.where.with_key(key), "must be a number from " +
-                                          number_text(ScenarioLimits::kMinBodyExtent) + " to " +
-                                          number_text(ScenarioLimits::kMaxBodyExtent) +
-                                          " m (the sizes of bodies collmap takes), got " +
-                                          number_text(value));
-  }
-  return value;
-}
 
 /// Refuses a mesh thinner than ScenarioLimits::kMinBodyExtent in x, y or z (other than flat: 0)
 /// or larger than kMaxBodyExtent: the region builder's steps follow the thinnest body.
@@ -102,74 +89,10 @@ std::shared_ptr<fcl::Convexd> make_convex(const std::vector<Vec3>& vertices,
 }
 
 void build_polygon(const ShapeSpec& spec, Body::Impl& impl) {
-  const double height = positive_length(spec, "height", spec.height);
-  const std::size_t n = spec.points.size();
-  if (n < 3) {
-    throw_invalid(spec.where.with_key("points"),
-                  "a polygon needs at least 3 points, got " + std::to_string(n));
-  }
-  for (std::size_t i = 0; i < n; ++i) {
-    if (!spec.points[i].allFinite()) {
-      throw_invalid(spec.where.with_key("points[" + std::to_string(i) + "]"),
-                    "must be finite numbers");
-    }
-  }
-  double area2 = 0.0;
-  double extent = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2& a = spec.points[i];
-    const Vec2& b = spec.points[(i + 1) % n];
-    area2 += a.x() * b.y() - a.y() * b.x();
-    extent = std::max(extent, (b - a).norm());
-  }
-  const double eps = 1e-12 * extent * extent;
-  if (!(area2 > eps)) {
-    throw_invalid(spec.where.with_key("points"),
-                  area2 < -eps ? "polygon points are clockwise; list them counter-clockwise"
-                               : "polygon has zero area");
-  }
-  // Convex: every turn is to the left (straight allowed) and the turns add up to one revolution.
-  double turning = 0.0;
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec2 e1 = spec.points[(i + 1) % n] - spec.points[i];
-    const Vec2 e2 = spec.points[(i + 2) % n] - spec.points[(i + 1) % n];
-    const double turn = e1.x() * e2.y() - e1.y() * e2.x();
-    if (turn < -eps) {
-      throw_invalid(spec.where.with_key("points"),
-                    "polygon is not convex at points[" + std::to_string((i + 1) % n) + "]");
-    }
-    turning += std::atan2(turn, e1.dot(e2));
-  }
-  if (turning > 3.0 * kPi) {
-    throw_invalid(spec.where.with_key("points"), "polygon is not simple: its edges cross");
-  }
-  // The hull drops repeated and collinear points; the polygon is convex, so nothing else.
+  const double height = spec.height;
+  // The hull drops collinear points; the polygon is convex (check_shape_spec), so nothing else.
   const std::vector<Vec2> outline = internal::convex_hull_2d(spec.points);
   const std::size_t m = outline.size();
-  // Its width: the smallest, over the edges, of the farthest vertex from the edge's line.
-  double width = std::numeric_limits<double>::infinity();
-  double reach = 0.0;
-  for (std::size_t i = 0; i < m; ++i) {
-    const Vec2 edge = outline[(i + 1) % m] - outline[i];
-    double far = 0.0;
-    for (const Vec2& p : outline) {
-      far = std::max(far, std::abs(edge.x() * (p - outline[i]).y() -
-                                   edge.y() * (p - outline[i]).x()) / edge.norm());
-    }
-    width = std::min(width, far);
-    reach = std::max(reach, outline[i].cwiseAbs().maxCoeff());
-  }
-  if (!(width >= ScenarioLimits::kMinBodyExtent)) {
-    throw_invalid(spec.where.with_key("points"),
-                  "polygon is " + number_text(width) +
-                      " m wide; the thinnest body collmap takes is " +
-                      number_text(ScenarioLimits::kMinBodyExtent) + " m");
-  }
-  if (reach > ScenarioLimits::kMaxBodyExtent) {
-    throw_invalid(spec.where.with_key("points"),
-                  "polygon reaches " + number_text(reach) + " m from its frame; the limit is " +
-                      number_text(ScenarioLimits::kMaxBodyExtent) + " m");
-  }
   std::vector<Vec3> vertices;
   for (const Vec2& p : outline) vertices.emplace_back(p.x(), p.y(), 0.0);
   for (const Vec2& p : outline) vertices.emplace_back(p.x(), p.y(), height);
@@ -415,26 +338,22 @@ Placement placement(const Vec3& position, double yaw) {
 }
 
 Body Body::from_spec(const ShapeSpec& spec) {
+  check_shape_spec(spec);
   auto impl = std::make_shared<Impl>();
   impl->type = spec.type;
   switch (spec.type) {
     case ShapeSpec::Type::Disc:
     case ShapeSpec::Type::Cylinder: {
-      const double r = positive_length(spec, "radius", spec.radius);
-      const double h = positive_length(spec, "height", spec.height);
+      const double r = spec.radius;
+      const double h = spec.height;
       impl->geometry = std::make_shared<fcl::Cylinderd>(r, h);
       set_round(*impl, r, h);
       impl->support.kind = Impl::Support::Kind::Cylinder;
       break;
     }
     case ShapeSpec::Type::Capsule: {
-      const double r = positive_length(spec, "radius", spec.radius);
-      const double h = positive_length(spec, "height", spec.height);
-      if (h < 2.0 * r) {
-        throw_invalid(spec.where.with_key("height"),
-                      "a capsule's height includes both caps and must be at least 2 * radius = " +
-                          number_text(2.0 * r) + " m, got " + number_text(h));
-      }
+      const double r = spec.radius;
+      const double h = spec.height;
       if (h == 2.0 * r) {
         impl->geometry = std::make_shared<fcl::Sphered>(r);
       } else {
@@ -445,7 +364,7 @@ Body Body::from_spec(const ShapeSpec& spec) {
       break;
     }
     case ShapeSpec::Type::Sphere: {
-      const double r = positive_length(spec, "radius", spec.radius);
+      const double r = spec.radius;
       impl->geometry = std::make_shared<fcl::Sphered>(r);
       impl->bounds = Bounds{Vec3::Constant(-r), Vec3::Constant(r)};
       impl->radius_about_z = r;
@@ -457,7 +376,7 @@ Body Body::from_spec(const ShapeSpec& spec) {
     case ShapeSpec::Type::Box: {
       Vec3 size;
       for (Eigen::Index i = 0; i < 3; ++i) {
-        size[i] = positive_length(spec, "size[" + std::to_string(i) + "]", spec.size[i]);
+        size[i] = spec.size[i];
       }
       impl->geometry = std::make_shared<fcl::Boxd>(size);
       const Vec2 half = 0.5 * size.head<2>();

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #include <collmap/shapes/disc.hpp>
 
+#include <collmap/core/spec_checks.hpp>
+
 #include <cmath>
 #include <string>
 
@@ -11,14 +13,7 @@ Disc make_disc(const ShapeSpec& spec) {
     throw_invalid(spec.where, std::string("expected a disc, got shape type '") +
                                   to_string(spec.type) + "'");
   }
-  if (!(std::isfinite(spec.radius) && spec.radius > 0.0)) {
-    throw_invalid(spec.where.with_key("radius"),
-                  "must be a number > 0 m, got " + std::to_string(spec.radius));
-  }
-  if (!(std::isfinite(spec.height) && spec.height > 0.0)) {
-    throw_invalid(spec.where.with_key("height"),
-                  "must be a number > 0 m, got " + std::to_string(spec.height));
-  }
+  check_shape_spec(spec);
   return Disc{spec.radius, spec.height};
 }
 

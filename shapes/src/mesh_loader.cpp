@@ -2,6 +2,7 @@
 #include "mesh_loader_internal.hpp"
 
 #include <collmap/core/input_file.hpp>
+#include <collmap/core/spec_checks.hpp>
 
 #include <assimp/BaseImporter.h>
 #include <assimp/Importer.hpp>
@@ -31,16 +32,6 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 constexpr std::size_t kMaxReason = 200;  // characters of assimp's error kept in messages
-
-void check_finite(const ShapeSpec& spec, const char* key, const Vec3& v) {
-  for (Eigen::Index i = 0; i < 3; ++i) {
-    if (!std::isfinite(v[i])) {
-      const std::string indexed = std::string(key) + "[" + std::to_string(i) + "]";
-      throw_invalid(spec.where.with_key(indexed),
-                    "must be a finite number, got " + number_text(v[i]));
-    }
-  }
-}
 
 /// Appends the triangles of `node` and its children, with their transforms, to `out`; stops
 /// (returns false) once there are more than max_triangles.
@@ -272,12 +263,7 @@ void check_faces(const aiScene& scene, const Fail& fail) {
 }  // namespace
 
 TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
-  if (!(std::isfinite(spec.scale) && spec.scale > 0.0)) {
-    throw_invalid(spec.where.with_key("scale"),
-                  "must be a number > 0, got " + number_text(spec.scale));
-  }
-  check_finite(spec, "offset", spec.offset);
-  check_finite(spec, "rpy_deg", spec.rpy_deg);
+  check_shape_spec(spec);
 
   const SourceRef file_ref = spec.where.with_key("file");
   const std::string named = "mesh file '" + spec.file + "'";

@@ -260,7 +260,7 @@ TEST(MeshScenariosTest, BadScaleAndZeroLengthPathsAreRefused) {
   Scenario same_points = sc;
   same_points.robots[1].path.points.assign(3, Vec3(2.0, 1.0, 0.0));
   EXPECT_EQ(robot_error(same_points),
-            yaml + ":10: robots[1].path: path has zero length: all points coincide");
+            yaml + ":10: robots[1].path.points: path has zero length: all points coincide");
 }
 
 }  // namespace

@@ -9,4 +9,5 @@ collmap_add_test_suite(collmap_core_tests
     delayed_timing_test.cpp
     plane_geometry_test.cpp
     scenario_test.cpp
+    spec_checks_test.cpp
   LIBS collmap::core)

@@ -689,7 +689,7 @@ TEST(ScenarioTest, RefusesBadPathPointCounts) {
 TEST(ScenarioTest, RefusesBadArc) {
   EXPECT_EQ(invalid_message(
                 with_path("{type: arc, center: [0, 0], radius: 1, start_deg: 30, end_deg: 30.0}")),
-            "tests/x.yaml:5: robots[0].path.end_deg: must differ from start_deg, got 30.0 for "
+            "tests/x.yaml:5: robots[0].path.end_deg: must differ from start_deg, got 30 for "
             "both");
   EXPECT_EQ(invalid_message(with_path("{type: arc, center: [0, 0], radius: 1, start_deg: 30}")),
             "tests/x.yaml:5: robots[0].path: missing required key 'end_deg'");

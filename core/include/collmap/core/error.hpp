@@ -42,6 +42,10 @@ struct SourceRef {
 /// for those: numbers in messages.
 std::string number_text(double x);
 
+/// A limit in messages: "1e6", "1e-9" for powers of ten beyond 1e±4, else as number_text
+/// ("0.001", "3600").
+std::string limit_text(double limit);
+
 /// Throws InvalidInput with "<where>: <what>".
 [[noreturn]] void throw_invalid(const SourceRef& where, const std::string& what);
 
