@@ -313,61 +313,65 @@ TEST(PlotTest, FiguresOfEveryDataScenarioAreWellFormed) {
 
 // --- the region outline ---------------------------------------------------------------------------
 
-double area(const std::vector<std::array<double, 2>>& poly) {
-  double a = 0.0;
-  for (std::size_t i = 0; i < poly.size(); ++i) {
-    const auto& p = poly[i];
-    const auto& q = poly[(i + 1) % poly.size()];
-    a += p[0] * q[1] - q[0] * p[1];
+/// The subpaths of an SVG path's d="M x,y L x,y ... Z M ..." (as SvgPathData writes it).
+std::vector<std::vector<Vec2>> parse_subpaths(const char* d) {
+  std::vector<std::vector<Vec2>> out;
+  std::istringstream is(d ? d : "");
+  for (std::string item; is >> item;) {
+    if (item == "Z") continue;
+    if (item[0] == 'M') out.emplace_back();
+    const auto comma = item.find(',');
+    out.back().emplace_back(std::stod(item.substr(1, comma - 1)), std::stod(item.substr(comma + 1)));
   }
-  return a / 2;
+  return out;
 }
 
-TEST(RegionOutlineTest, TwoOverlappingSamplesMakeOneStaircase) {
-  const auto polys = region_outlines({{0.0, {{1.0, 2.0}}}, {0.01, {{1.5, 2.5}}}}, 0.01);
-  ASSERT_EQ(polys.size(), 1U);
-  const std::vector<std::array<double, 2>> expected = {{-0.005, 1.0}, {0.005, 1.0}, {0.005, 1.5},
-                                                       {0.015, 1.5},  {0.015, 2.5}, {0.005, 2.5},
-                                                       {0.005, 2.0},  {-0.005, 2.0}};
-  ASSERT_EQ(polys[0].size(), expected.size());
-  for (std::size_t i = 0; i < expected.size(); ++i) {
-    EXPECT_NEAR(polys[0][i][0], expected[i][0], 1e-12) << i;
-    EXPECT_NEAR(polys[0][i][1], expected[i][1], 1e-12) << i;
-  }
-  EXPECT_NEAR(area(polys[0]), 0.02, 1e-12);  // two bars of 0.01 s x 1 m
-}
-
-TEST(RegionOutlineTest, GapsInTimeAndSplitsStartNewPolygons) {
-  // t = 0: two intervals; t = 0.01: one interval over both (a merge); t = 0.03: after a gap.
-  const auto polys = region_outlines(
-      {{0.0, {{0.0, 1.0}, {2.0, 3.0}}}, {0.01, {{0.5, 2.5}}}, {0.03, {{0.0, 1.0}}}}, 0.01);
-  EXPECT_EQ(polys.size(), 4U);
-  for (const auto& p : polys) EXPECT_GT(area(p), 0.0);  // all counter-clockwise in (t, s)
-}
-
-TEST(RegionOutlineTest, AreaOfTheOutlinesIsTheAreaOfTheBars) {
-  std::mt19937 rng(20240611);
-  std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int trial = 0; trial < 50; ++trial) {
-    std::vector<ReportRegionSample> region;
-    double bars = 0.0;
-    for (int k = 0; k < 60; ++k) {
-      if (u(rng) < 0.1) continue;  // empty samples leave gaps
-      ReportRegionSample s;
-      s.t = k * 0.01;
-      double at = u(rng);
-      const int n = 1 + static_cast<int>(u(rng) * 3);
-      for (int i = 0; i < n; ++i) {
-        const double lo = at + u(rng) * 0.5, hi = lo + u(rng);
-        s.intervals.push_back({lo, hi});
-        bars += (hi - lo) * 0.01;
-        at = hi + 0.01;
-      }
-      region.push_back(s);
+// The map draws the report's region polygons: a subpath per ring, as many vertices as the ring
+// (one more for a point), and their pixel bounds are the collision box's rectangle (the schema:
+// the bounding box of the polygons' vertices is the box, which the library computes from the
+// samples, not from the polygons).
+TEST(PlotTest, MapFigureDrawsTheReportsRegionPolygonsWithinTheBox) {
+  const TempFolder dir("apps_plot_region");
+  for (const char* name : {"paper_table1", "detour_around_box", "mir100_vs_jackal"}) {
+    SCOPED_TRACE(name);
+    const std::string out = dir.file(name);
+    ASSERT_EQ(run_collmap({"analyze", scenario_file(std::string(name) + ".yaml"), "--out", out}).code,
+              kExitDone);
+    const Report report = read_report(out + "/report.json");
+    ASSERT_FALSE(report.pairs.empty());
+    const ReportPair& pair = report.pairs[0];
+    ASSERT_FALSE(pair.region_polygons.empty());
+    ASSERT_TRUE(pair.box.has_value());
+    const std::string svg_path = out + "/map.svg";
+    ASSERT_EQ(run_collmap({"plot", out + "/report.json", "--figure", "map", "-o", svg_path}).code,
+              kExitDone);
+    const SvgFile svg(svg_path);
+    const auto region = find_all(svg, "path", "region");
+    ASSERT_EQ(region.size(), 1U);
+    const std::vector<std::vector<Vec2>> drawn = parse_subpaths(region[0]->Attribute("d"));
+    std::vector<std::size_t> expected;
+    for (const ReportPolygon& p : pair.region_polygons) {
+      expected.push_back(p.outer.size() == 1 ? 2 : p.outer.size());
+      for (const auto& hole : p.holes) expected.push_back(hole.size());
     }
-    double sum = 0.0;
-    for (const auto& p : region_outlines(region, 0.01)) sum += area(p);
-    EXPECT_NEAR(sum, bars, 1e-9) << "trial " << trial;
+    ASSERT_EQ(drawn.size(), expected.size());
+    Vec2 lo(1e300, 1e300), hi(-1e300, -1e300);
+    for (std::size_t i = 0; i < drawn.size(); ++i) {
+      EXPECT_EQ(drawn[i].size(), expected[i]) << "ring " << i;
+      for (const Vec2& v : drawn[i]) {
+        lo = lo.cwiseMin(v);
+        hi = hi.cwiseMax(v);
+      }
+    }
+    const auto box = find_all(svg, "rect", "box");
+    ASSERT_EQ(box.size(), 1U);
+    const double x = box[0]->DoubleAttribute("x"), y = box[0]->DoubleAttribute("y");
+    const double w = box[0]->DoubleAttribute("width"), h = box[0]->DoubleAttribute("height");
+    // Pixel numbers are written to 0.01 px; the rectangle is at least 1 px wide and high.
+    EXPECT_NEAR(lo.x(), x, 0.02);
+    EXPECT_NEAR(lo.y(), y, 0.02);
+    if (w > 1.0) EXPECT_NEAR(hi.x(), x + w, 0.03);
+    if (h > 1.0) EXPECT_NEAR(hi.y(), y + h, 0.03);
   }
 }
 

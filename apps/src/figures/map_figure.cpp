@@ -67,78 +67,6 @@ double max_gap(const std::vector<std::array<double, 2>>& a,
 
 }  // namespace
 
-std::vector<std::vector<std::array<double, 2>>> region_outlines(
-    const std::vector<ReportRegionSample>& region, double servo_period) {
-  const double h = servo_period / 2;
-  const std::size_t n = region.size();
-  // next[c][i]: the interval of column c + 1 that interval i of column c continues into, when
-  // the two overlap and neither overlaps anything else across the two columns.
-  auto overlap = [](const std::array<double, 2>& a, const std::array<double, 2>& b) {
-    return a[0] <= b[1] && b[0] <= a[1];
-  };
-  std::vector<std::vector<int>> next(n), prev_count(n);
-  for (std::size_t c = 0; c < n; ++c) {
-    next[c].assign(region[c].intervals.size(), -1);
-    prev_count[c].assign(region[c].intervals.size(), 0);
-  }
-  for (std::size_t c = 0; c + 1 < n; ++c) {
-    if (std::abs(region[c + 1].t - region[c].t - servo_period) > h) continue;
-    const auto& a = region[c].intervals;
-    const auto& b = region[c + 1].intervals;
-    std::vector<int> forward(a.size(), 0);
-    std::vector<int> target(a.size(), -1);
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      for (std::size_t j = 0; j < b.size(); ++j) {
-        if (!overlap(a[i], b[j])) continue;
-        ++forward[i];
-        target[i] = static_cast<int>(j);
-        ++prev_count[c + 1][j];
-      }
-    }
-    for (std::size_t i = 0; i < a.size(); ++i) {
-      if (forward[i] == 1) next[c][i] = target[i];
-    }
-  }
-  std::vector<std::vector<bool>> used(n);
-  for (std::size_t c = 0; c < n; ++c) used[c].assign(region[c].intervals.size(), false);
-  std::vector<std::vector<std::array<double, 2>>> out;
-  for (std::size_t c = 0; c < n; ++c) {
-    for (std::size_t i = 0; i < region[c].intervals.size(); ++i) {
-      if (used[c][i]) continue;
-      // Follow the chain while the links are one-to-one.
-      std::vector<std::pair<std::size_t, std::size_t>> chain{{c, i}};
-      used[c][i] = true;
-      std::size_t cc = c, ii = i;
-      while (cc + 1 < n && next[cc][ii] >= 0 &&
-             prev_count[cc + 1][static_cast<std::size_t>(next[cc][ii])] == 1) {
-        const std::size_t jj = static_cast<std::size_t>(next[cc][ii]);
-        ++cc;
-        ii = jj;
-        used[cc][ii] = true;
-        chain.emplace_back(cc, ii);
-      }
-      std::vector<std::array<double, 2>> poly;
-      auto add = [&poly](double t, double s) {
-        if (poly.empty() || poly.back()[0] != t || poly.back()[1] != s) poly.push_back({t, s});
-      };
-      for (const auto& [col, k] : chain) {
-        const double t = region[col].t;
-        const double lo = region[col].intervals[k][0];
-        add(t - h, lo);
-        add(t + h, lo);
-      }
-      for (auto it = chain.rbegin(); it != chain.rend(); ++it) {
-        const double t = region[it->first].t;
-        const double hi = region[it->first].intervals[it->second][1];
-        add(t + h, hi);
-        add(t - h, hi);
-      }
-      out.push_back(std::move(poly));
-    }
-  }
-  return out;
-}
-
 std::string map_figure(const Report& report, std::size_t pair_index) {
   const ReportPair& pair = report.pairs.at(pair_index);
   const ReportRobot& high = report.robots[pair.high_index];
@@ -259,33 +187,32 @@ std::string map_figure(const Report& report, std::size_t pair_index) {
   draw_axes(svg, f, "servo time t (s)", "traveled length s (m)", 10, 6);
   svg.open("g", {{"class", "map"}});
 
-  // Region: one path, a subpath per chain; a bar is at least one pixel high so that samples
-  // where the robots only touch stay visible.
-  std::vector<ReportRegionSample> bars = pair.region;
-  const double min_height = yr.span() / h;
-  for (ReportRegionSample& sample : bars) {
-    for (std::array<double, 2>& iv : sample.intervals) {
-      if (iv[1] - iv[0] < min_height) {
-        const double c = (iv[0] + iv[1]) / 2;
-        iv = {c - min_height / 2, c + min_height / 2};
-      }
-    }
-  }
+  // Region: the report's outline, one path with a subpath per ring (holes by the even-odd
+  // rule). Its stroke, one pixel in the fill colour, keeps the parts where the robots only touch
+  // visible: segments (2 vertices) and points (1 vertex, a square cap) as well as slivers.
   SvgPathData region;
-  for (const auto& poly : region_outlines(bars, dt)) {
-    for (std::size_t i = 0; i < poly.size(); ++i) {
-      const Vec2 p = f.px(poly[i][0], poly[i][1]);
+  const auto ring = [&](const std::vector<Vec2>& points, bool closed) {
+    for (std::size_t i = 0; i < points.size(); ++i) {
+      const Vec2 p = f.px(points[i].x(), points[i].y());
       if (i == 0) {
         region.move_to(p);
       } else {
         region.line_to(p);
       }
     }
-    region.close();
+    if (points.size() == 1) region.line_to(f.px(points[0].x(), points[0].y()));
+    if (closed) region.close();
+  };
+  for (const ReportPolygon& polygon : pair.region_polygons) {
+    const bool closed = polygon.outer.size() >= 3;
+    ring(polygon.outer, closed);
+    for (const std::vector<Vec2>& hole : polygon.holes) ring(hole, true);
   }
   if (!region.empty()) {
     svg.element("path", {{"class", "region"}, {"d", region.str()}, {"fill", kRegionColour},
-                         {"fill-rule", "nonzero"}, {"stroke", "none"}});
+                         {"fill-rule", "evenodd"}, {"stroke", kRegionColour},
+                         {"stroke-width", "1"}, {"stroke-linecap", "square"},
+                         {"stroke-linejoin", "round"}});
   }
   if (pair.box) {
     const Vec2 a = f.px(pair.box->t_start, pair.box->s_max);

@@ -37,12 +37,6 @@ std::string areas_figure(const Report& report, std::size_t pair);
 /// translation cases against the high robot's speed factor f.
 std::string study_figure(const Study& study);
 
-/// The outline of the collision region: one closed staircase polygon [[t, s], ...] per chain of
-/// overlapping intervals in consecutive samples; each sample's interval is a bar from
-/// t - servo_period / 2 to t + servo_period / 2. The polygons' union is the union of the bars.
-std::vector<std::vector<std::array<double, 2>>> region_outlines(
-    const std::vector<ReportRegionSample>& region, double servo_period);
-
 /// The pose [x, y, yaw] of a trajectory at time t, linear between samples (yaw the short way
 /// round), held at the first and last sample outside them; trajectory must not be empty.
 std::array<double, 3> pose_at(const std::vector<std::array<double, 5>>& trajectory, double t);

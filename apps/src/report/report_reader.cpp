@@ -317,6 +317,12 @@ ReportPair read_pair(const Report& report, const Node& n) {
     }
     p.region.push_back(std::move(s));
   }
+  for (const Node& polygon : n.at("region").at("polygons").items()) {
+    ReportPolygon outline;
+    outline.outer = polygon.at("outer").points(1);
+    for (const Node& hole : polygon.at("holes").items()) outline.holes.push_back(hole.points(3));
+    p.region_polygons.push_back(std::move(outline));
+  }
   p.tlvstc = read_curve(n.at("tlvstc"));
 
   const Node avoidance = n.at("avoidance");

@@ -88,6 +88,9 @@ struct ReportPair {
   bool collides = false;                            //!< L's TLVSTC meets the region
   std::optional<ReportBox> box;                     //!< none when the region is empty
   std::vector<ReportRegionSample> region;           //!< non-empty samples, time order
+  /// The region's outline (region.polygons): points (t, s); rings of 1 or 2 vertices are a
+  /// point or a segment of the region.
+  std::vector<ReportPolygon> region_polygons;
   std::vector<std::array<double, 2>> tlvstc;        //!< [t, s] of L's original timing
   double paper_delay = 0.0;                         //!< s
   std::optional<double> minimal_delay;              //!< s
