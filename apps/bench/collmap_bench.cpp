@@ -285,7 +285,7 @@ void plan_warehouse(benchmark::State& state) {
     checked = plan.certificate.pairs_checked;
     all = plan.certificate.all_certified;
     changed = 0;
-    for (const auto& r : plan.robots) changed += r.resolution.method != "none" ? 1 : 0;
+    for (const auto& r : plan.robots) changed += r.resolution.method != analysis::Method::None ? 1 : 0;
   }
   state.counters["pairs_checked"] = static_cast<double>(checked);
   state.counters["robots_changed"] = static_cast<double>(changed);

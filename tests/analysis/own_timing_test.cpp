@@ -228,8 +228,8 @@ TEST(OwnTimingTest, AnalysisOfAServoLowRobotMatchesHandComputedAnswers) {
   ASSERT_TRUE(p.optimal.found) << p.optimal.reason;
   EXPECT_NEAR(p.optimal.distance, kReach, 1e-6);
   // A method is chosen, and no accepted method costs less than nothing.
-  EXPECT_FALSE(p.chosen.method.empty());
-  EXPECT_NE(p.chosen.method, "none");
+  EXPECT_TRUE(p.chosen.method.has_value());
+  EXPECT_NE(p.chosen.method, Method::None);
   for (const MethodOutcome& o : p.chosen.outcomes) {
     if (o.accepted) {
       EXPECT_GE(o.cost, 0.0) << o.method;
@@ -317,9 +317,9 @@ TEST(OwnTimingTest, EveryMethodOnAServoInputIsFreeAtTheSamplesByTheOracle) {
 std::string why_not(const Plan& plan) {
   std::string out;
   for (const PlannedRobot& r : plan.robots) {
-    out += r.name + ": " + r.resolution.method + " (" + r.resolution.reason + ");";
+    out += r.name + ": " + (r.resolution.method ? to_string(*r.resolution.method) : "unresolved") + " (" + r.resolution.reason + ");";
     for (const MethodOutcome& o : r.resolution.outcomes) {
-      out += " [" + o.method + ": " + o.reason + "]";
+      out += std::string(" [") + to_string(o.method) + ": " + o.reason + "]";
     }
     out += "\n";
   }
@@ -337,14 +337,14 @@ TEST(OwnTimingTest, EveryPolicyPlansFromTheServoTimingAndWritesIt) {
     const Resolution& r = plan.robots[1].resolution;
     EXPECT_TRUE(r.collided);
     ASSERT_TRUE(r.resolved) << why_not(plan);
-    EXPECT_NE(r.method, "none");
+    EXPECT_NE(r.method, Method::None);
     EXPECT_GE(r.cost, 0.0);
     // Never earlier than the own timing: it is the fastest from its start.
     EXPECT_GE(r.timing->arrival_time(), 5.0 - 1e-9);
     const ProfileSpec& out = plan.resolved.robots[1].profile;
     const ProfileSpec& in = sc.robots[1].profile;
-    if (policy == Policy::Delay || r.method == "delay") {
-      EXPECT_EQ(r.method, "delay");
+    if (policy == Policy::Delay || r.method == Method::Delay) {
+      EXPECT_EQ(r.method, Method::Delay);
       ASSERT_EQ(out.type, ProfileSpec::Type::Servo);
       EXPECT_EQ(out.s, in.s);
       EXPECT_EQ(out.v, in.v);
@@ -352,14 +352,14 @@ TEST(OwnTimingTest, EveryPolicyPlansFromTheServoTimingAndWritesIt) {
       EXPECT_DOUBLE_EQ(out.start_delay, r.delay);
       EXPECT_GE(r.delay, 0.7 - 1e-9);  // the minimal delay at the samples
       EXPECT_NEAR(r.timing->arrival_time(), 5.0 + r.delay, 1e-9);
-    } else if (r.method.rfind("translation", 0) == 0 || r.method == "optimal_translation") {
+    } else if (r.method >= Method::TranslationCase1 && r.method <= Method::OptimalTranslation) {
       ASSERT_EQ(out.type, ProfileSpec::Type::Servo);  // the own timing, kept
       EXPECT_EQ(out.s, in.s);
       EXPECT_EQ(out.v, in.v);
       EXPECT_EQ(out.start_delay, 0.0);
       EXPECT_NEAR(r.translation.norm(), r.cost, 1e-12);  // |delta| / vmax, vmax = 1
     } else {
-      EXPECT_EQ(r.method, "speed_reduction");
+      EXPECT_EQ(r.method, Method::SpeedReduction);
       EXPECT_NEAR(r.cost, r.timing->arrival_time() - 5.0, 1e-9);
     }
     // The resolved scenario as written, read back, is free at every sample and, being
@@ -377,7 +377,7 @@ TEST(OwnTimingTest, PlanningAResolvedScenarioAgainChangesNothing) {
     sc.robots[1].policy = policy;
     const std::string first = format_scenario(plan_scenario(sc).resolved);
     const Plan again = plan_scenario(parse_scenario(first, "resolved.yaml"));
-    for (const PlannedRobot& r : again.robots) EXPECT_EQ(r.resolution.method, "none") << r.name;
+    for (const PlannedRobot& r : again.robots) EXPECT_EQ(r.resolution.method, Method::None) << r.name;
     EXPECT_EQ(format_scenario(again.resolved), first);
   }
 }
@@ -393,7 +393,7 @@ TEST(OwnTimingTest, TheSpaceTimeFallbackStartsWhenTheServoTimingStarts) {
   const Plan plan = plan_scenario(sc, options);
   const Resolution& r = plan.robots[1].resolution;
   ASSERT_TRUE(r.resolved) << why_not(plan);
-  EXPECT_EQ(r.method, "space_time_plan");
+  EXPECT_EQ(r.method, Method::SpaceTimePlan);
   ASSERT_EQ(r.outcomes.size(), 5u);
   for (std::size_t i = 0; i < 4; ++i) {
     EXPECT_FALSE(r.outcomes[i].accepted);
@@ -427,7 +427,7 @@ TEST(OwnTimingTest, MethodsThatCannotApplyToATimingAreRejectedWithTheReason) {
     const Resolution d = resolve_robot(low, around, sc.servo_period, Policy::Delay, limits);
     EXPECT_FALSE(d.resolved);
     ASSERT_EQ(d.outcomes.size(), 2u);
-    EXPECT_EQ(d.outcomes[0].method, "delay");
+    EXPECT_EQ(d.outcomes[0].method, Method::Delay);
     EXPECT_FALSE(d.outcomes[0].accepted);
     EXPECT_EQ(d.outcomes[0].reason,
               "a scenario cannot hold its timing: only a trapezoidal or a servo profile, each "
@@ -435,7 +435,7 @@ TEST(OwnTimingTest, MethodsThatCannotApplyToATimingAreRejectedWithTheReason) {
     EXPECT_EQ(d.outcomes[1].reason, "no fallback planner configured");
     const Resolution s = resolve_robot(low, around, sc.servo_period, Policy::Speed, limits);
     ASSERT_TRUE(s.resolved) << s.reason;
-    EXPECT_EQ(s.method, "speed_reduction");
+    EXPECT_EQ(s.method, Method::SpeedReduction);
     EXPECT_TRUE(profile_spec(*s.timing, sc.robots[1].profile).has_value());
     EXPECT_EQ(s.timing->position(2.0), 0.0);
   }
@@ -450,7 +450,7 @@ TEST(OwnTimingTest, MethodsThatCannotApplyToATimingAreRejectedWithTheReason) {
                                        limits, {}, early);
     EXPECT_FALSE(r.resolved);
     ASSERT_EQ(r.outcomes.size(), 5u);
-    EXPECT_EQ(r.outcomes[4].method, "space_time_plan");
+    EXPECT_EQ(r.outcomes[4].method, Method::SpaceTimePlan);
     EXPECT_EQ(r.outcomes[4].reason,
               "the planned motion starts at 0 s, before the robot's own timing starts (2 s)");
     // Unresolved: the robot keeps its own timing.

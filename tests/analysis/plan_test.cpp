@@ -72,7 +72,7 @@ std::string why_not(const Plan& plan) {
   for (const PlannedRobot& r : plan.robots) {
     if (r.resolution.resolved) continue;
     out += r.name + ": " + r.resolution.reason + ";";
-    for (const MethodOutcome& o : r.resolution.outcomes) out += " [" + o.method + ": " + o.reason + "]";
+    for (const MethodOutcome& o : r.resolution.outcomes) out += std::string(" [") + to_string(o.method) + ": " + o.reason + "]";
     out += "\n";
   }
   for (const std::string& f : plan.certificate.failures) out += "pair " + f + " not certified\n";
@@ -153,17 +153,18 @@ TEST(PlanTest, EveryPolicyGivesItsMethodAndAnIndependentlyFreeResult) {
     ASSERT_TRUE(plan.certificate.all_certified) << why_not(plan);
     std::size_t changed = 0;
     for (const PlannedRobot& r : plan.robots) {
-      const std::string& m = r.resolution.method;
-      if (m == "none") continue;
+      ASSERT_TRUE(r.resolution.method.has_value()) << r.name;
+      const Method m = *r.resolution.method;
+      if (m == Method::None) continue;
       ++changed;
       if (p == Policy::Delay) {
-        EXPECT_EQ(m, "delay");
+        EXPECT_EQ(m, Method::Delay);
       } else if (p == Policy::Speed) {
-        EXPECT_EQ(m, "speed_reduction");
+        EXPECT_EQ(m, Method::SpeedReduction);
       } else if (p == Policy::Translate) {
-        EXPECT_EQ(m.rfind("translation_case", 0), 0u) << m;
+        EXPECT_TRUE(m >= Method::TranslationCase1 && m <= Method::TranslationCase4) << m;
       } else if (p == Policy::Optimal) {
-        EXPECT_EQ(m, "optimal_translation");
+        EXPECT_EQ(m, Method::OptimalTranslation);
       } else {
         // Least cost among the accepted outcomes.
         for (const MethodOutcome& o : r.resolution.outcomes) {
@@ -195,7 +196,7 @@ TEST(PlanTest, ALowRobotAvoidsTwoHigherRobotsAtOnce) {
   const Plan plan = plan_scenario(s);
   const Resolution& r3 = plan.robots[2].resolution;
   ASSERT_TRUE(r3.resolved) << r3.reason;
-  EXPECT_EQ(r3.method, "delay");
+  EXPECT_EQ(r3.method, Method::Delay);
   EXPECT_EQ(plan.robots[2].avoided, (std::vector<std::size_t>{0, 1}));
   EXPECT_EQ(first_contact(plan.resolved), "");
   // Against r1 alone its delay is smaller and meets r2: both had to be in the one map.
@@ -221,9 +222,9 @@ TEST(PlanTest, LimitsRejectMethodsWithReasons) {
   EXPECT_EQ(r3.reason, "no method was accepted");
   ASSERT_FALSE(r3.outcomes.empty());
   for (const MethodOutcome& o : r3.outcomes) EXPECT_FALSE(o.accepted) << o.method;
-  EXPECT_EQ(r3.outcomes.front().method, "delay");
+  EXPECT_EQ(r3.outcomes.front().method, Method::Delay);
   EXPECT_NE(r3.outcomes.front().reason.find("0.5"), std::string::npos) << r3.outcomes.front().reason;
-  EXPECT_EQ(r3.outcomes.back().method, "space_time_plan");
+  EXPECT_EQ(r3.outcomes.back().method, Method::SpaceTimePlan);
   EXPECT_EQ(r3.outcomes.back().reason, "no fallback planner configured");
 }
 
@@ -307,7 +308,7 @@ TEST(ChooseAvoidanceTest, PaperPairTakesTheCheapestCertifiedMethodWithinItsLimit
     const ScenarioAnalysis a = analyze_scenario(s);
     const ChosenAvoidance& c = a.pairs[0].chosen;
     // Costs: minimal delay 0.71 s; optimal translation 0.566 m / 1.5 m/s = 0.377 s.
-    EXPECT_EQ(c.method, "optimal_translation");
+    EXPECT_EQ(c.method, Method::OptimalTranslation);
     ASSERT_EQ(c.outcomes.size(), 7u);
     for (const MethodOutcome& o : c.outcomes) {
       if (o.accepted) {
@@ -319,10 +320,10 @@ TEST(ChooseAvoidanceTest, PaperPairTakesTheCheapestCertifiedMethodWithinItsLimit
   s.robots[1].limits.max_translation = 0.5;  // every translation needs more
   {
     const ScenarioAnalysis a = analyze_scenario(s);
-    EXPECT_EQ(a.pairs[0].chosen.method, "delay");
+    EXPECT_EQ(a.pairs[0].chosen.method, Method::Delay);
     for (const MethodOutcome& o : a.pairs[0].chosen.outcomes) {
-      if (o.method.find("translation") != std::string::npos) {
-        EXPECT_FALSE(o.accepted) << o.method;
+      if (o.method >= Method::TranslationCase1 && o.method <= Method::OptimalTranslation) {
+        EXPECT_FALSE(o.accepted) << to_string(o.method);
         EXPECT_EQ(o.reason, "no collision-free translation up to 0.5 m");
       }
     }
@@ -331,13 +332,13 @@ TEST(ChooseAvoidanceTest, PaperPairTakesTheCheapestCertifiedMethodWithinItsLimit
   {
     const ScenarioAnalysis a = analyze_scenario(s);
     const ChosenAvoidance& c = a.pairs[0].chosen;
-    EXPECT_EQ(c.method, "");
+    EXPECT_FALSE(c.method.has_value());
     EXPECT_EQ(c.reason, "no collision-map method was accepted");
     EXPECT_FALSE(c.outcomes[0].accepted);
   }
   s.robots[1].limits = LimitsSpec{};
   s.robots[1].policy = Policy::Delay;
-  EXPECT_EQ(analyze_scenario(s).pairs[0].chosen.method, "delay");
+  EXPECT_EQ(analyze_scenario(s).pairs[0].chosen.method, Method::Delay);
 }
 
 }  // namespace
@@ -354,7 +355,7 @@ TEST(PlanTest, TheSpaceTimeFallbackResolvesTheCorridorAndIsIndependentlyFree) {
   const Plan plan = plan_scenario(s, options);
   const Resolution& l = plan.robots[1].resolution;
   ASSERT_TRUE(l.resolved) << why_not(plan);
-  EXPECT_EQ(l.method, "space_time_plan");
+  EXPECT_EQ(l.method, Method::SpaceTimePlan);
   // Every collision-map method was tried first and rejected with its reason.
   ASSERT_EQ(l.outcomes.size(), 8u);
   for (std::size_t i = 0; i + 1 < l.outcomes.size(); ++i) {
@@ -373,7 +374,7 @@ TEST(PlanTest, TheSpaceTimeFallbackResolvesTheCorridorAndIsIndependentlyFree) {
   EXPECT_LT((r.trajectory().position(1e6) - Vec3(10, 0, 0)).norm(), 1e-9);
   // analyze chooses the same fallback for the pair.
   const ScenarioAnalysis a = analyze_scenario(s, {}, space_time_fallback());
-  EXPECT_EQ(a.pairs[0].chosen.method, "space_time_plan");
+  EXPECT_EQ(a.pairs[0].chosen.method, Method::SpaceTimePlan);
   ASSERT_TRUE(a.pairs[0].chosen.certificate);
   EXPECT_TRUE(a.pairs[0].chosen.certificate->certified);
 }

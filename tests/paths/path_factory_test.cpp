@@ -75,13 +75,13 @@ TEST(PathFactoryTest, ArcAnglesAreInDegrees) {
 TEST(PathFactoryTest, NamesTheWrongPointCount) {
   const std::vector<Vec3> three = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(2, 1, 0)};
   EXPECT_EQ(error_of(spec_of(PathSpec::Type::Bezier, three)),
-            "s.yaml:7: robots[0].path: a bezier needs exactly 4 points, got 3");
+            "s.yaml:7: robots[0].path.points: a bezier needs exactly 4 points, got 3");
   EXPECT_EQ(error_of(spec_of(PathSpec::Type::Line, three)),
-            "s.yaml:7: robots[0].path: a line needs exactly 2 points, got 3");
+            "s.yaml:7: robots[0].path.points: a line needs exactly 2 points, got 3");
   EXPECT_EQ(error_of(spec_of(PathSpec::Type::Polyline, {Vec3(0, 0, 0)})),
-            "s.yaml:7: robots[0].path: a polyline needs at least 2 points, got 1");
+            "s.yaml:7: robots[0].path.points: a polyline needs at least 2 points, got 1");
   EXPECT_EQ(error_of(spec_of(PathSpec::Type::Spline, {})),
-            "s.yaml:7: robots[0].path: a spline needs at least 2 points, got 0");
+            "s.yaml:7: robots[0].path.points: a spline needs at least 2 points, got 0");
 }
 
 TEST(PathFactoryTest, RefusesZeroLength) {
@@ -91,29 +91,29 @@ TEST(PathFactoryTest, RefusesZeroLength) {
                                     {PathSpec::Type::Spline, 2},
                                     {PathSpec::Type::Bezier, 4}}) {
     EXPECT_EQ(error_of(spec_of(type, std::vector<Vec3>(static_cast<std::size_t>(count), p))),
-              "s.yaml:7: robots[0].path: path has zero length: all points coincide")
+              "s.yaml:7: robots[0].path.points: path has zero length: all points coincide")
         << to_string(type);
   }
   EXPECT_EQ(error_of(arc_spec(1.0, 30.0, 30.0)),
-            "s.yaml:7: robots[0].path: path has zero length: start_deg equals end_deg");
+            "s.yaml:7: robots[0].path.end_deg: must differ from start_deg, got 30 for both");
 }
 
 TEST(PathFactoryTest, NamesTheBadValue) {
   EXPECT_EQ(error_of(arc_spec(0.0, 0.0, 90.0)),
-            "s.yaml:7: robots[0].path.radius: must be a number > 0 m, got 0.000000");
+            "s.yaml:7: robots[0].path.radius: must be a number > 0 and at most 1e6 m, got 0");
   EXPECT_EQ(error_of(arc_spec(-1.5, 0.0, 90.0)),
-            "s.yaml:7: robots[0].path.radius: must be a number > 0 m, got -1.500000");
+            "s.yaml:7: robots[0].path.radius: must be a number > 0 and at most 1e6 m, got -1.5");
   const double nan = std::numeric_limits<double>::quiet_NaN();
   EXPECT_EQ(error_of(arc_spec(1.0, nan, 90.0)),
-            "s.yaml:7: robots[0].path.start_deg: must be a finite number of degrees");
+            "s.yaml:7: robots[0].path.start_deg: must be a finite number, got nan");
   EXPECT_EQ(error_of(spec_of(PathSpec::Type::Polyline, {Vec3(0, 0, 0), Vec3(nan, 0, 0)})),
             "s.yaml:7: robots[0].path.points[1]: coordinates must be finite numbers");
 }
 
-TEST(PathFactoryTest, MessagesWithoutASourceAreBare) {
+TEST(PathFactoryTest, MessagesWithoutASourceNameTheField) {
   PathSpec spec = spec_of(PathSpec::Type::Bezier, {Vec3(0, 0, 0)});
   spec.where = {};
-  EXPECT_EQ(error_of(spec), "a bezier needs exactly 4 points, got 1");
+  EXPECT_EQ(error_of(spec), "points: a bezier needs exactly 4 points, got 1");
 }
 
 }  // namespace

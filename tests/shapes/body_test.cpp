@@ -201,7 +201,7 @@ TEST(BodyTest, RefusesBadPolygons) {
             "s.yaml:7: robots[1].shape.points: polygon is not simple: its edges cross");
   EXPECT_EQ(invalid_message(polygon_spec(
                 {Vec2(0, 0), Vec2(1, 0), Vec2(std::numeric_limits<double>::quiet_NaN(), 1)})),
-            "s.yaml:7: robots[1].shape.points[2]: must be finite numbers");
+            "s.yaml:7: robots[1].shape.points[2]: coordinates must be finite numbers");
 }
 
 }  // namespace

@@ -43,11 +43,11 @@ TEST(DiscTest, RefusesAnotherShapeType) {
 
 TEST(DiscTest, RefusesBadDimensions) {
   EXPECT_EQ(invalid_message(disc_spec(0.0)),
-            "s.yaml:4: robots[0].shape.radius: must be a number > 0 m, got 0.000000");
+            "s.yaml:4: robots[0].shape.radius: must be a number > 0 m, got 0");
   EXPECT_EQ(invalid_message(disc_spec(std::numeric_limits<double>::quiet_NaN())),
             "s.yaml:4: robots[0].shape.radius: must be a number > 0 m, got nan");
   EXPECT_EQ(invalid_message(disc_spec(0.3, -1.0)),
-            "s.yaml:4: robots[0].shape.height: must be a number > 0 m, got -1.000000");
+            "s.yaml:4: robots[0].shape.height: must be a number > 0 m, got -1");
 }
 
 }  // namespace

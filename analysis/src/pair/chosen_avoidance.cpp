@@ -8,6 +8,9 @@
 #include <collmap/paths/translated_path.hpp>
 
 #include <algorithm>
+#include <ostream>
+#include <stdexcept>
+#include <string>
 
 namespace collmap::analysis {
 
@@ -17,19 +20,47 @@ using internal::reason_number;
 
 }  // namespace
 
+const char* to_string(Method method) {
+  switch (method) {
+    case Method::None: return "none";
+    case Method::Delay: return "delay";
+    case Method::SpeedReduction: return "speed_reduction";
+    case Method::TranslationCase1: return "translation_case1";
+    case Method::TranslationCase2: return "translation_case2";
+    case Method::TranslationCase3: return "translation_case3";
+    case Method::TranslationCase4: return "translation_case4";
+    case Method::OptimalTranslation: return "optimal_translation";
+    case Method::SpaceTimePlan: return "space_time_plan";
+  }
+  return "unknown";
+}
+
+std::ostream& operator<<(std::ostream& out, Method method) { return out << to_string(method); }
+
+Method translation_case(int which) {
+  switch (which) {
+    case 1: return Method::TranslationCase1;
+    case 2: return Method::TranslationCase2;
+    case 3: return Method::TranslationCase3;
+    case 4: return Method::TranslationCase4;
+  }
+  throw std::invalid_argument("translation_case: expected a case 1..4, got " +
+                              std::to_string(which));
+}
+
 ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Policy policy,
                                  const LimitsSpec& limits,
                                  const std::optional<WorkspaceSpec>& workspace) {
   ChosenAvoidance out;
   if (!pair.collides && pair.certificate.certified) {
-    out.method = "none";
+    out.method = Method::None;
     out.reason = "no collision: the original trajectory is certified collision-free";
     return out;
   }
   const double vmax = low.profile->vmax();
   const double arrival = low.motion_timing()->arrival_time();
-  auto outcome = [](std::string method, bool ok, double cost, std::string why) {
-    return MethodOutcome{std::move(method), ok, cost, std::move(why)};
+  auto outcome = [](Method method, bool ok, double cost, std::string why) {
+    return MethodOutcome{method, ok, cost, std::move(why)};
   };
   auto late = [&](double a) { return a - arrival; };
   std::vector<MethodOutcome> tried;
@@ -37,35 +68,35 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
   if (all || policy == Policy::Delay) {
     const DelayAvoidance& d = pair.delay;
     if (!d.minimal) {
-      tried.push_back(outcome("delay", false, 0.0, d.reason));
+      tried.push_back(outcome(Method::Delay, false, 0.0, d.reason));
     } else if (*d.minimal > limits.max_delay) {
-      tried.push_back(outcome("delay", false, 0.0,
+      tried.push_back(outcome(Method::Delay, false, 0.0,
                               "needs " + reason_number(*d.minimal) + " s, more than max_delay " +
                                   reason_number(limits.max_delay) + " s"));
     } else if (!d.certificate || !d.certificate->certified) {
-      tried.push_back(outcome("delay", false, 0.0, "the minimal delay touches between samples"));
+      tried.push_back(outcome(Method::Delay, false, 0.0, "the minimal delay touches between samples"));
     } else {
-      tried.push_back(outcome("delay", true, *d.minimal, "start " + reason_number(*d.minimal) + " s later"));
+      tried.push_back(outcome(Method::Delay, true, *d.minimal, "start " + reason_number(*d.minimal) + " s later"));
     }
   }
   if (all || policy == Policy::Speed) {
     const SpeedReduction& sr = pair.speed_reduction;
     if (!sr.found) {
-      tried.push_back(outcome("speed_reduction", false, 0.0, sr.reason));
+      tried.push_back(outcome(Method::SpeedReduction, false, 0.0, sr.reason));
     } else if (late(sr.arrival_time) > limits.max_delay) {
-      tried.push_back(outcome("speed_reduction", false, 0.0,
+      tried.push_back(outcome(Method::SpeedReduction, false, 0.0,
                               "arrives " + reason_number(late(sr.arrival_time)) +
                                   " s late, more than max_delay " + reason_number(limits.max_delay) + " s"));
     } else if (!pair.speed_reduction_certificate || !pair.speed_reduction_certificate->certified) {
-      tried.push_back(outcome("speed_reduction", false, 0.0,
+      tried.push_back(outcome(Method::SpeedReduction, false, 0.0,
                               "the speed reduction touches between samples"));
     } else {
-      tried.push_back(outcome("speed_reduction", true, late(sr.arrival_time),
+      tried.push_back(outcome(Method::SpeedReduction, true, late(sr.arrival_time),
                               "slows down along the path, arrives " + reason_number(late(sr.arrival_time)) +
                                   " s late"));
     }
   }
-  auto translation = [&](const std::string& method, const std::optional<Vec2>& delta,
+  auto translation = [&](Method method, const std::optional<Vec2>& delta,
                          const std::string& none) {
     if (!delta) return outcome(method, false, 0.0, none);
     const double d = delta->norm();
@@ -84,7 +115,7 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
   };
   if (all || policy == Policy::Translate) {
     for (const TranslationAvoidance& t : pair.translations) {
-      const std::string name = "translation_case" + std::to_string(static_cast<int>(t.which));
+      const Method name = translation_case(static_cast<int>(t.which));
       std::optional<Vec2> delta;
       if (t.certified_distance) delta = *t.certified_distance * t.direction;
       tried.push_back(translation(name, delta,
@@ -94,7 +125,7 @@ ChosenAvoidance choose_avoidance(const PairAnalysis& pair, const Robot& low, Pol
     }
   }
   if (all || policy == Policy::Optimal) {
-    tried.push_back(translation("optimal_translation", pair.optimal.certified_vector,
+    tried.push_back(translation(Method::OptimalTranslation, pair.optimal.certified_vector,
                                 pair.optimal.found ? "no certified optimal translation"
                                                    : pair.optimal.reason));
   }

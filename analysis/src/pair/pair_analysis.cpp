@@ -507,8 +507,13 @@ OptimalTranslation optimal_translation(const std::vector<Robot>& robots,
 }
 
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options) {
-  const std::vector<Robot> robots = make_robots(scenario);
-  const std::vector<Obstacle> obstacles = make_obstacles(scenario);
+  return analyze_scenario(scenario, make_world(scenario), options);
+}
+
+ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
+                                  const AnalysisOptions& options) {
+  const std::vector<Robot>& robots = world.robots;
+  const std::vector<Obstacle>& obstacles = world.obstacles;
   check_analysis_work(scenario, robots, all_pairs(robots.size()));
   const TimeGrid grid = scenario_grid(scenario, robots);
   AnalysisOptions opts = options;

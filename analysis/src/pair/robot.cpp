@@ -156,6 +156,13 @@ std::vector<Obstacle> make_obstacles(const Scenario& scenario) {
   return out;
 }
 
+World make_world(const Scenario& scenario) {
+  World world;
+  world.robots = make_robots(scenario);
+  world.obstacles = make_obstacles(scenario);
+  return world;
+}
+
 TimeGrid scenario_grid(const Scenario& scenario, const std::vector<Robot>& robots) {
   double t_end = 0.0;
   for (const Robot& r : robots) t_end = std::max(t_end, r.motion_timing()->arrival_time());

@@ -92,7 +92,7 @@ class Resolver {
 
   Candidate delay() {
     Candidate c;
-    c.outcome.method = "delay";
+    c.outcome.method = Method::Delay;
     c.path = low_.path;
     // On the region grown by a sample and vmax * period (see dilated), so that it usually
     // certifies at once; then the next few servo multiples.
@@ -117,7 +117,7 @@ class Resolver {
 
   Candidate speed() {
     Candidate c;
-    c.outcome.method = "speed_reduction";
+    c.outcome.method = Method::SpeedReduction;
     c.path = low_.path;
     const SpeedReduction sr = reduce_speed(safe_region(), own_, *low_.profile, nullptr);
     if (!sr.found) return reject(c, sr.reason);
@@ -136,7 +136,7 @@ class Resolver {
     return accept(c, late, "slows down along the path, arrives " + reason_number(late) + " s late");
   }
 
-  Candidate translate(const std::string& method, const Vec2& dir, const std::optional<double>& d) {
+  Candidate translate(Method method, const Vec2& dir, const std::optional<double>& d) {
     Candidate c;
     c.outcome.method = method;
     c.timing = own_;
@@ -181,19 +181,19 @@ class Resolver {
       const std::array<Vec2, 4> dirs =
           translation_directions(around_.higher[*first]->trajectory(), *low_.path, *box);
       for (std::size_t i = 0; i < 4; ++i) {
-        out.push_back(translate("translation_case" + std::to_string(i + 1), dirs[i],
+        out.push_back(translate(translation_case(static_cast<int>(i) + 1), dirs[i],
                                 oracle.ray_exit(dirs[i], limit, step)));
       }
     }
     const auto best = oracle.shortest_exit(limit, step);
-    out.push_back(translate("optimal_translation", best ? best->first : Vec2(1.0, 0.0),
+    out.push_back(translate(Method::OptimalTranslation, best ? best->first : Vec2(1.0, 0.0),
                             best ? std::optional<double>(best->second) : std::nullopt));
     return out;
   }
 
   Candidate plan(const Fallback& fallback) {
     Candidate c;
-    c.outcome.method = "space_time_plan";
+    c.outcome.method = Method::SpaceTimePlan;
     if (!fallback) return reject(c, "no fallback planner configured");
     std::string why;
     const double latest = own_->arrival_time() + limits_.max_delay;
@@ -308,7 +308,7 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
     out.certificate = resolver.certify(low.path, out.timing);
     if (out.certificate.certified) {
       out.resolved = true;
-      out.method = "none";
+      out.method = Method::None;
       out.reason = "no collision: the original trajectory is certified collision-free";
       return out;
     }
@@ -359,12 +359,17 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
 
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options,
                                   const Fallback& fallback) {
-  ScenarioAnalysis out = analyze_scenario(scenario, options);
+  return analyze_scenario(scenario, make_world(scenario), options, fallback);
+}
+
+ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
+                                  const AnalysisOptions& options, const Fallback& fallback) {
+  ScenarioAnalysis out = analyze_scenario(scenario, world, options);
   if (!fallback) return out;
-  const std::vector<Robot> robots = make_robots(scenario);
-  const std::vector<Obstacle> obstacles = make_obstacles(scenario);
+  const std::vector<Robot>& robots = world.robots;
+  const std::vector<Obstacle>& obstacles = world.obstacles;
   for (PairAnalysis& p : out.pairs) {
-    if (!p.chosen.method.empty()) continue;
+    if (p.chosen.method) continue;
     const LimitsSpec& limits = scenario.robots[p.low].limits;
     const Surroundings around{{&robots[p.high]}, &obstacles, scenario.workspace};
     AnalysisOptions o = options;

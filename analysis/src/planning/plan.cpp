@@ -112,7 +112,7 @@ void parallel_for(std::size_t n, unsigned jobs, const F& f) {
 // The robot's final trajectory written into its scenario entry.
 void write_back(RobotSpec& spec, const Robot& original, const Resolution& r) {
   if (r.path != original.path) {
-    if (r.method == "space_time_plan") {
+    if (r.method == Method::SpaceTimePlan) {
       spec.path = PathSpec{};
       spec.path.type = PathSpec::Type::Polyline;
       spec.path.points = r.path->linear_vertices();

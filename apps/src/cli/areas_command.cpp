@@ -109,9 +109,10 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
       throw InvalidInput(os.str());
     }
   }
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  const analysis::World world = analysis::make_world(scenario);
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario, world, {});
   print_warnings(err, result.warnings);
-  const ScenarioAreas areas = compute_scenario_areas(scenario, result, options);
+  const ScenarioAreas areas = compute_scenario_areas(scenario, world, result, options);
   out << areas_summary(result, areas);
   const std::string path =
       write_output(o.out, "report.json", report_json_with_areas(scenario, result, areas));
@@ -121,11 +122,11 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-ScenarioAreas compute_scenario_areas(const Scenario& scenario,
+ScenarioAreas compute_scenario_areas(const Scenario& scenario, const analysis::World& world,
                                      const analysis::ScenarioAnalysis& result,
                                      const analysis::AreaOptions& options) {
-  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-  const std::vector<analysis::Obstacle> obstacles = analysis::make_obstacles(scenario);
+  const std::vector<analysis::Robot>& robots = world.robots;
+  const std::vector<analysis::Obstacle>& obstacles = world.obstacles;
   const TimeGrid grid = analysis::scenario_grid(scenario, robots);
   ScenarioAreas out;
   for (const analysis::PairAnalysis& p : result.pairs) {

@@ -26,10 +26,11 @@ struct ScenarioAreas {
   std::vector<Vec2> low_starts;
 };
 
-/// Computes the areas of every pair of result (the analysis of scenario) with options, each
-/// with the scenario's static obstacles, which the low robot must also avoid.
-/// Throws InvalidInput for bad options (see analysis::compute_collision_area).
-ScenarioAreas compute_scenario_areas(const Scenario& scenario,
+/// Computes the areas of every pair of result (the analysis of scenario, whose robots and
+/// obstacles world holds) with options, each with the scenario's static obstacles, which the
+/// low robot must also avoid. Throws InvalidInput for bad options (see
+/// analysis::compute_collision_area).
+ScenarioAreas compute_scenario_areas(const Scenario& scenario, const analysis::World& world,
                                      const analysis::ScenarioAnalysis& result,
                                      const analysis::AreaOptions& options = {});
 

@@ -88,14 +88,14 @@ std::vector<double> parse_factors(const std::string& text) {
 
 // The velocity study of the pair (high, low) of scenario at the speed factors of its high robot.
 std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
-                                                   const std::vector<analysis::Robot>& robots,
+                                                   const analysis::World& world,
                                                    std::size_t high, std::size_t low,
                                                    const std::vector<double>& factors) {
   // The scenario's own work first, so that a servo period or timing that asks for too many
   // samples is refused as `analyze` refuses it, naming file, line and key.
-  analysis::check_analysis_work(scenario, robots, {{high, low}});
-  return analysis::velocity_study(robots, high, low, scenario.servo_period, factors, 10.0,
-                                  analysis::make_obstacles(scenario));
+  analysis::check_analysis_work(scenario, world.robots, {{high, low}});
+  return analysis::velocity_study(world.robots, high, low, scenario.servo_period, factors, 10.0,
+                                  world.obstacles);
 }
 
 // The speed factors of the demo's velocity study: around the paper's standard situation (f = 1),
@@ -163,9 +163,10 @@ int Commands::run_selected() { return selected_ ? selected_() : kExitBadInput; }
 
 int Commands::analyze() {
   const Scenario scenario = read_scenario(scenario_);
+  const analysis::World world = analysis::make_world(scenario);
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
   const analysis::ScenarioAnalysis result =
-      analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
+      analysis::analyze_scenario(scenario, world, {}, analysis::space_time_fallback());
   print_warnings(err_, result.warnings);
   const std::string report = report_json(scenario, result);
   const std::string path = write_output(analyze_out_, "report.json", report);
@@ -179,26 +180,27 @@ int Commands::analyze() {
 
 int Commands::demo() {
   const Scenario scenario = parse_scenario(default_scenario_text(), "paper_table1.yaml");
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  const analysis::World world = analysis::make_world(scenario);
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario, world, {});
   // The report holds the areas of the pair, as `collmap areas` writes them.
-  const ScenarioAreas areas = compute_scenario_areas(scenario, result);
-  const std::string path =
-      write_output(demo_out_, "report.json", report_json_with_areas(scenario, result, areas));
+  const ScenarioAreas areas = compute_scenario_areas(scenario, world, result);
+  const std::string report_text = report_json_with_areas(scenario, result, areas);
+  const std::string path = write_output(demo_out_, "report.json", report_text);
   write_output(demo_out_, "scenario.yaml", default_scenario_text());
   // The velocity study of the pair, as `collmap study velocity` writes it.
-  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
   const auto [high, low] = pick_pair(scenario, "");
-  const std::string study_path = write_output(
-      demo_out_, "study.json",
-      study_json(scenario, robots[high].name, robots[low].name,
-                 study_rows(scenario, robots, high, low, kDemoFactors)));
-  // The figures and the viewer are drawn from the files as written, as `plot` and `view` do.
-  const Report report = read_report(path);
+  const std::string study_text_json =
+      study_json(scenario, world.robots[high].name, world.robots[low].name,
+                 study_rows(scenario, world, high, low, kDemoFactors));
+  const std::string study_path = write_output(demo_out_, "study.json", study_text_json);
+  // The figures and the viewer draw the report and the study as written (the model that `plot`
+  // and `view` read from the files), here from the text in memory.
+  const Report report = parse_report(report_text, path);
   const std::string paths = write_output(demo_out_, "paths.svg", paths_figure(report, 0));
   const std::string map = write_output(demo_out_, "map.svg", map_figure(report, 0));
   const std::string areas_svg = write_output(demo_out_, "areas.svg", areas_figure(report, 0));
-  const std::string study_svg =
-      write_output(demo_out_, "study.svg", study_figure(read_study(study_path)));
+  const std::string study_svg = write_output(demo_out_, "study.svg",
+                                             study_figure(parse_study(study_text_json, study_path)));
   const std::string page = write_output(demo_out_, "view.html", view_page(report, 0));
   out_ << "collmap demo: the paper's simulation (Table 1), built in\n\n"
        << summary_text(scenario, result) << "\n"
@@ -225,12 +227,11 @@ int Commands::study_velocity() {
   const Scenario scenario = read_scenario(scenario_);
   const std::vector<double> factors = parse_factors(factors_);
   const auto [high, low] = pick_pair(scenario, pair_);
-  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-  print_warnings(err_, analysis::scenario_warnings(scenario, robots,
-                                                   analysis::make_obstacles(scenario)));
-  const auto rows = study_rows(scenario, robots, high, low, factors);
-  const std::string& hn = robots[high].name;
-  const std::string& ln = robots[low].name;
+  const analysis::World world = analysis::make_world(scenario);
+  print_warnings(err_, analysis::scenario_warnings(scenario, world.robots, world.obstacles));
+  const auto rows = study_rows(scenario, world, high, low, factors);
+  const std::string& hn = world.robots[high].name;
+  const std::string& ln = world.robots[low].name;
   const std::string csv = write_output(study_out_, "study.csv", study_csv(rows));
   write_output(study_out_, "study.json", study_json(scenario, hn, ln, rows));
   out_ << study_text(hn, ln, rows) << "\nstudy: " << csv << "\n";

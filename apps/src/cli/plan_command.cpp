@@ -34,7 +34,7 @@ json robot_plan_json(const analysis::PlannedRobot& r, const std::vector<RobotSpe
   const analysis::Resolution& res = r.resolution;
   json outcomes = json::array();
   for (const analysis::MethodOutcome& o : res.outcomes) {
-    json j = {{"method", o.method}, {"accepted", o.accepted}, {"reason", o.reason}};
+    json j = {{"method", analysis::to_string(o.method)}, {"accepted", o.accepted}, {"reason", o.reason}};
     j["cost"] = o.accepted ? json(o.cost) : json(nullptr);
     outcomes.push_back(std::move(j));
   }
@@ -42,7 +42,7 @@ json robot_plan_json(const analysis::PlannedRobot& r, const std::vector<RobotSpe
   for (std::size_t j : r.avoided) avoided.push_back(specs[j].name);
   return {{"collided", res.collided},
           {"resolved", res.resolved},
-          {"chosen", {{"method", res.method.empty() ? json(nullptr) : json(res.method)},
+          {"chosen", {{"method", res.method ? json(analysis::to_string(*res.method)) : json(nullptr)},
                       {"reason", res.reason}}},
           {"cost", res.resolved ? json(res.cost) : json(nullptr)},
           {"delay", res.delay},
@@ -59,13 +59,15 @@ std::string plan_report_json(const analysis::Plan& plan) {
   json report;
   // The pair analyses when there are few robots and they fit the work budget.
   std::optional<std::string> too_much;
+  std::optional<analysis::World> world;
   if (plan.resolved.robots.size() <= kPlanPairsLimit) {
-    const std::vector<analysis::Robot> robots = analysis::make_robots(plan.resolved);
-    too_much = analysis::analysis_work_problem(plan.resolved, robots,
-                                               analysis::all_pairs(robots.size()));
+    world = analysis::make_world(plan.resolved);
+    too_much = analysis::analysis_work_problem(plan.resolved, world->robots,
+                                               analysis::all_pairs(world->robots.size()));
   }
-  if (plan.resolved.robots.size() <= kPlanPairsLimit && !too_much) {
-    const analysis::ScenarioAnalysis result = analysis::analyze_scenario(plan.resolved);
+  if (world && !too_much) {
+    const analysis::ScenarioAnalysis result =
+        analysis::analyze_scenario(plan.resolved, *world, {});
     report = json::parse(report_json(plan.resolved, result));
   } else {
     report["schema"] = "collmap.report/1";
@@ -159,7 +161,7 @@ int run_plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
   for (const analysis::PlannedRobot& r : plan.robots) {
     if (!r.resolution.resolved) {
       ++unresolved;
-    } else if (r.resolution.method != "none") {
+    } else if (r.resolution.method != analysis::Method::None) {
       ++changed;
     }
   }
@@ -167,9 +169,9 @@ int run_plan(const PlanArgs& a, std::ostream& out, std::ostream& err) {
   out << "plan of " << plan.robots.size() << " robots in " << seconds << " s: " << changed
       << " changed, " << unresolved << " unresolved\n";
   for (const analysis::PlannedRobot& r : plan.robots) {
-    if (plan.robots.size() > 20 && (r.resolution.method == "none")) continue;
+    if (plan.robots.size() > 20 && r.resolution.method == analysis::Method::None) continue;
     out << "  " << r.name << ": "
-        << (r.resolution.resolved ? r.resolution.method : std::string("UNRESOLVED")) << " ("
+        << (r.resolution.method ? analysis::to_string(*r.resolution.method) : "UNRESOLVED") << " ("
         << r.resolution.reason << ")\n";
   }
   out << "certificate: " << c.pairs_certified << " of " << c.pairs_checked

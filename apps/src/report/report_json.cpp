@@ -120,13 +120,13 @@ json pair_json(const PairAnalysis& p) {
 
   json outcomes = json::array();
   for (const MethodOutcome& o : p.chosen.outcomes) {
-    outcomes.push_back({{"method", o.method},
+    outcomes.push_back({{"method", to_string(o.method)},
                         {"accepted", o.accepted},
                         {"cost", o.accepted ? json(o.cost) : json(nullptr)},
                         {"reason", o.reason}});
   }
-  const bool chose = !p.chosen.method.empty();
-  json chosen = {{"method", chose ? json(p.chosen.method) : json(nullptr)},
+  const bool chose = p.chosen.method.has_value();
+  json chosen = {{"method", chose ? json(to_string(*p.chosen.method)) : json(nullptr)},
                  {"reason", p.chosen.reason},
                  {"cost", chose ? json(p.chosen.cost) : json(nullptr)},
                  {"outcomes", std::move(outcomes)}};

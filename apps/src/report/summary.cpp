@@ -98,7 +98,7 @@ std::string summary_text(const Scenario& scenario, const ScenarioAnalysis& resul
       os << "  optimal translation  none (" << p.optimal.reason << ")\n";
     }
     os << "  chosen               "
-       << (p.chosen.method.empty() ? std::string("nothing") : p.chosen.method) << " ("
+       << (p.chosen.method ? to_string(*p.chosen.method) : "nothing") << " ("
        << p.chosen.reason << ")\n";
   }
   return os.str();

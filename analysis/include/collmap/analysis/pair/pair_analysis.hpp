@@ -123,4 +123,8 @@ struct ScenarioAnalysis {
 /// scenarios beyond the work budget (check_analysis_work, before the work starts).
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options = {});
 
+/// The same on the scenario's robots and obstacles as built by make_world(scenario).
+ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
+                                  const AnalysisOptions& options);
+
 }  // namespace collmap::analysis

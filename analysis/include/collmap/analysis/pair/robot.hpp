@@ -67,6 +67,16 @@ std::vector<Obstacle> make_obstacles(const Scenario& scenario);
 /// workspace, or meshes of more than WorkBudget::kMaxRobotMeshTriangles triangles together.
 std::vector<Robot> make_robots(const Scenario& scenario);
 
+/// A scenario's robots and static obstacles, built once (make_world): every analysis of the
+/// scenario can take them, so that a command loads each mesh once.
+struct World {
+  std::vector<Robot> robots;        //!< in priority order
+  std::vector<Obstacle> obstacles;  //!< the static obstacles
+};
+
+/// make_robots and make_obstacles of the scenario, with their errors.
+World make_world(const Scenario& scenario);
+
 /// The scenario's time grid: servo_period over the latest arrival of all robots.
 TimeGrid scenario_grid(const Scenario& scenario, const std::vector<Robot>& robots);
 

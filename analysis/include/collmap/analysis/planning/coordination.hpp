@@ -45,7 +45,7 @@ using Fallback = std::function<std::optional<FallbackMotion>(
 struct Resolution {
   bool collided = false;  //!< the original motion met something at a sample
   bool resolved = false;  //!< the final motion is certified collision-free
-  std::string method;     //!< "none" (no change needed) or the chosen method; "" if unresolved
+  std::optional<Method> method;  //!< Method::None (no change needed) or the chosen method; empty if unresolved
   std::string reason;     //!< why this method (or why nothing worked)
   std::vector<MethodOutcome> outcomes;  //!< every method considered, in the order tried
   paths::PathPtr path;                   //!< the final path (the original when not moved)
@@ -74,5 +74,9 @@ Resolution resolve_robot(const Robot& low, const Surroundings& around, double pe
 /// within the limits and certified; chosen.method "space_time_plan" with its path and timing).
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options,
                                   const Fallback& fallback);
+
+/// The same on the scenario's robots and obstacles as built by make_world(scenario).
+ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
+                                  const AnalysisOptions& options, const Fallback& fallback);
 
 }  // namespace collmap::analysis
