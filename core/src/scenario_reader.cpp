@@ -109,17 +109,6 @@ std::string number_text(double value, const std::string& written) {
   return written;
 }
 
-const char* path_phrase(PathSpec::Type type) {
-  switch (type) {
-    case PathSpec::Type::Line: return "a line";
-    case PathSpec::Type::Polyline: return "a polyline";
-    case PathSpec::Type::Spline: return "a spline";
-    case PathSpec::Type::Bezier: return "a bezier";
-    case PathSpec::Type::Arc: return "an arc";
-  }
-  return "a path";
-}
-
 /// Thrown by DocumentStarts from inside the parser when a file holds more than the reader takes.
 struct TooMuch {
   int line = 0;

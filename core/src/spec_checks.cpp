@@ -30,17 +30,6 @@ class Fields {
   const FieldWhere& where_;
 };
 
-const char* path_phrase(PathSpec::Type type) {
-  switch (type) {
-    case PathSpec::Type::Line: return "a line";
-    case PathSpec::Type::Polyline: return "a polyline";
-    case PathSpec::Type::Spline: return "a spline";
-    case PathSpec::Type::Bezier: return "a bezier";
-    case PathSpec::Type::Arc: return "an arc";
-  }
-  return "a path";
-}
-
 void check_coordinates(const Fields& at, const std::string& field, const Vec3& p, double limit) {
   if (!p.allFinite()) at.fail(field, "coordinates must be finite numbers");
   if (!(p.cwiseAbs().maxCoeff() <= limit)) {
@@ -158,6 +147,17 @@ void check_polygon(const std::vector<Vec2>& pts, const Fields& at) {
 }
 
 }  // namespace
+
+const char* path_phrase(PathSpec::Type type) {
+  switch (type) {
+    case PathSpec::Type::Line: return "a line";
+    case PathSpec::Type::Polyline: return "a polyline";
+    case PathSpec::Type::Spline: return "a spline";
+    case PathSpec::Type::Bezier: return "a bezier";
+    case PathSpec::Type::Arc: return "an arc";
+  }
+  return "a path";
+}
 
 void check_path_spec(const PathSpec& spec, const FieldWhere& where) {
   const Fields at(spec.where, where);

@@ -15,6 +15,9 @@ namespace collmap {
 /// `where` with the field's key.
 using FieldWhere = std::function<SourceRef(const std::string& field)>;
 
+/// A path type in messages: "a line", "a polyline", "a spline", "a bezier", "an arc".
+const char* path_phrase(PathSpec::Type type);
+
 /// Throws InvalidInput naming the field unless the spec is a path collmap takes: the number of
 /// points of its type (line 2, bezier 4, polyline and spline at least 2 and at most
 /// ScenarioLimits::kMaxPathPoints), finite coordinates within kMaxCoordinate, not all points the
