@@ -18,6 +18,10 @@ collmap_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/src/viewer/view_page.js view_page
   viewer/page_assets.hpp COLLMAP_VIEW_SCRIPT_CPP)
 collmap_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/src/viewer/view_page.css view_page_style
   viewer/page_assets.hpp COLLMAP_VIEW_STYLE_CPP)
+collmap_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/src/viewer/fleet_page.js fleet_page_script
+  viewer/page_assets.hpp COLLMAP_FLEET_SCRIPT_CPP)
+collmap_embed_text(${CMAKE_CURRENT_SOURCE_DIR}/src/viewer/fleet_page.css fleet_page_style
+  viewer/page_assets.hpp COLLMAP_FLEET_STYLE_CPP)
 
 add_library(collmap_cli STATIC
   src/cli/areas_command.cpp
@@ -27,6 +31,7 @@ add_library(collmap_cli STATIC
   src/cli/output_files.cpp
   src/cli/plan_command.cpp
   src/cli/plot_command.cpp
+  src/cli/progress.cpp
   src/figures/areas_figure.cpp
   src/figures/figure_kit.cpp
   src/figures/map_figure.cpp
@@ -39,12 +44,18 @@ add_library(collmap_cli STATIC
   src/studies/compare_scenarios.cpp
   src/studies/compare_study.cpp
   src/studies/warehouse_generator.cpp
+  src/viewer/fleet_page.cpp
   src/viewer/view_page.cpp
   ${COLLMAP_DEFAULT_SCENARIO_CPP}
   ${COLLMAP_VIEW_SCRIPT_CPP}
   ${COLLMAP_VIEW_STYLE_CPP}
+  ${COLLMAP_FLEET_SCRIPT_CPP}
+  ${COLLMAP_FLEET_STYLE_CPP}
 )
 target_include_directories(collmap_cli PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# Where `collmap generate warehouse --mix` finds the shipped meshes by default.
+set_property(SOURCE src/cli/plan_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  COLLMAP_MESH_DIR="${PROJECT_SOURCE_DIR}/data/meshes")
 target_link_libraries(collmap_cli PUBLIC collmap::collmap
   PRIVATE CLI11::CLI11 nlohmann_json::nlohmann_json Threads::Threads collmap_warnings)
 

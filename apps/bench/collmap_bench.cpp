@@ -291,7 +291,53 @@ void plan_warehouse(benchmark::State& state) {
   state.counters["robots_changed"] = static_cast<double>(changed);
   state.counters["all_certified"] = all ? 1.0 : 0.0;
 }
-BENCHMARK(plan_warehouse)->Name("plan/warehouse")->Arg(100)->Arg(300)->Arg(1000)
+BENCHMARK(plan_warehouse)->Name("plan/warehouse")->Arg(100)->Arg(300)->Arg(1000)->Arg(10000)
     ->Unit(benchmark::kMillisecond)->Iterations(1);
+
+// A mixed fleet of the shipped meshes (collmap generate warehouse --robots N --seed 1 --mix
+// mir100,jackal,turtlebot3): resolution and the final certificate with FCL queries.
+void plan_mesh_fleet(benchmark::State& state) {
+  collmap::cli::WarehouseOptions w;
+  w.robots = static_cast<std::size_t>(state.range(0));
+  w.seed = 1;
+  w.mix = {collmap::cli::RobotKind::Mir100, collmap::cli::RobotKind::Jackal,
+           collmap::cli::RobotKind::Turtlebot3};
+  w.mesh_folder = COLLMAP_DATA_DIR "/meshes";
+  const collmap::Scenario s = collmap::cli::generate_warehouse(w);
+  collmap::analysis::PlanOptions options;
+  options.jobs = 2;
+  std::size_t checked = 0, changed = 0, unresolved = 0;
+  bool all = true;
+  for (auto _ : state) {
+    const collmap::analysis::Plan plan = collmap::analysis::plan_scenario(s, options);
+    checked = plan.certificate.pairs_checked;
+    all = plan.certificate.all_certified;
+    changed = unresolved = 0;
+    for (const auto& r : plan.robots) {
+      changed += r.resolution.method != "none" ? 1 : 0;
+      unresolved += r.resolution.resolved ? 0 : 1;
+    }
+  }
+  state.counters["pairs_checked"] = static_cast<double>(checked);
+  state.counters["robots_changed"] = static_cast<double>(changed);
+  state.counters["unresolved"] = static_cast<double>(unresolved);
+  state.counters["all_certified"] = all ? 1.0 : 0.0;
+}
+BENCHMARK(plan_mesh_fleet)->Name("plan/mesh_fleet")->Arg(100)->Unit(benchmark::kMillisecond)
+    ->Iterations(1);
+
+// Reading a generated warehouse file (format_scenario of collmap generate warehouse --robots N):
+// parsing, validation, the scenario model.
+void read_warehouse(benchmark::State& state) {
+  collmap::cli::WarehouseOptions w;
+  w.robots = static_cast<std::size_t>(state.range(0));
+  const std::string text = collmap::format_scenario(collmap::cli::generate_warehouse(w));
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(collmap::parse_scenario(text, "warehouse.yaml"));
+  }
+  state.counters["bytes"] = static_cast<double>(text.size());
+}
+BENCHMARK(read_warehouse)->Name("read/warehouse")->Arg(1000)->Arg(10000)->Arg(100000)
+    ->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -6,11 +6,13 @@
 #include <collmap/core/input_file.hpp>
 
 #include <yaml-cpp/eventhandler.h>
-#include <yaml-cpp/yaml.h>
+#include <yaml-cpp/parser.h>
+#include <yaml-cpp/exceptions.h>
 
 #include <algorithm>
 #include <cerrno>
 #include <charconv>
+#include <cstdint>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -31,9 +33,55 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxServoSamples = 10'000'000;  // a servo profile's samples
 constexpr double kPi = 3.14159265358979323846;
 
+/// The document as a flat tree built from the parser's events: one item per node (maps hold
+/// their keys and values alternately, an alias refers to its anchored item). About 80 bytes per
+/// value, built in one pass; yaml-cpp's own node graph takes ~500 bytes and ~20 us per value.
+class Tree {
+ public:
+  enum class Kind : std::uint8_t { Null, Scalar, Sequence, Map };
+  struct Item {
+    Kind kind = Kind::Null;
+    int line = 0;                 // 1-based, 0 when the parser gave no mark
+    std::uint32_t first_kid = 0;  // into kids
+    std::uint32_t kid_count = 0;
+    std::string text;             // scalars
+    std::string tag;              // as the parser gave it ("?" plain, "!" quoted)
+  };
+  std::vector<Item> items;
+  std::vector<std::uint32_t> kids;
+};
+
+/// A node of the Tree: the part of yaml-cpp's Node interface the reader needs.
+class Node {
+ public:
+  Node() = default;
+  Node(const Tree* tree, std::uint32_t index) : tree_(tree), index_(index) {}
+  bool IsNull() const { return tree_ == nullptr || item().kind == Tree::Kind::Null; }
+  bool IsScalar() const { return tree_ != nullptr && item().kind == Tree::Kind::Scalar; }
+  bool IsSequence() const { return tree_ != nullptr && item().kind == Tree::Kind::Sequence; }
+  bool IsMap() const { return tree_ != nullptr && item().kind == Tree::Kind::Map; }
+  const std::string& Scalar() const { return item().text; }
+  const std::string& Tag() const { return item().tag; }
+  int line() const { return tree_ == nullptr ? 0 : item().line; }
+  /// Items of a list; entries (key, value) of a map.
+  std::size_t size() const {
+    if (tree_ == nullptr) return 0;
+    return item().kind == Tree::Kind::Map ? item().kid_count / 2 : item().kid_count;
+  }
+  /// The k-th child: of a list its k-th item, of a map keys at 2i, values at 2i + 1.
+  Node kid(std::size_t k) const {
+    return Node(tree_, tree_->kids[item().first_kid + k]);
+  }
+
+ private:
+  const Tree::Item& item() const { return tree_->items[index_]; }
+  const Tree* tree_ = nullptr;
+  std::uint32_t index_ = 0;
+};
+
 /// A node of the document with the dotted key that leads to it and its 1-based line.
 struct Value {
-  YAML::Node node;
+  Node node;
   std::string key;
   int line = 0;
 };
@@ -45,9 +93,9 @@ struct Entry {
   Value value;
 };
 
-int line_of(const YAML::Node& node, int fallback) {
-  const YAML::Mark mark = node.Mark();
-  return mark.is_null() ? fallback : mark.line + 1;
+int line_of(const Node& node, int fallback) {
+  const int line = node.line();
+  return line == 0 ? fallback : line;
 }
 
 std::string child_key(const std::string& parent, const std::string& name) {
@@ -55,7 +103,7 @@ std::string child_key(const std::string& parent, const std::string& name) {
 }
 
 /// What a node holds, for "expected ..., got ..." messages.
-std::string describe_node(const YAML::Node& node) {
+std::string describe_node(const Node& node) {
   if (node.IsScalar()) return "'" + node.Scalar() + "'";
   if (node.IsMap()) return "a map";
   if (node.IsSequence()) return "a list";
@@ -137,41 +185,60 @@ struct TooMuch {
   std::string what;
 };
 
-/// The 1-based line of the first node of every document (of the document's start when it has
-/// none), from the parser's events (nothing is built). Counts the values and the nesting on the
-/// way, and stops the parse (throws TooMuch) past ScenarioLimits::kMaxYamlValues values or
-/// kMaxNesting levels: yaml-cpp builds ~500 bytes per value, and refuses deep nesting with the
-/// bare message "bad file".
-class DocumentStarts : public YAML::EventHandler {
+/// Builds the Tree of the first document from the parser's events, and notes the 1-based line
+/// of the first node of every document (of the document's start when it has none). Counts the
+/// values and the nesting on the way, and stops the parse (throws TooMuch) past
+/// ScenarioLimits::kMaxYamlValues values or kMaxNesting levels: yaml-cpp refuses deep nesting
+/// with the bare message "bad file".
+class TreeBuilder : public YAML::EventHandler {
  public:
   std::vector<int> lines;
+  Tree tree;
+
+  /// The root of the first document (a null node when there is none).
+  Node root() const {
+    return tree.items.empty() ? Node() : Node(&tree, root_);
+  }
 
   void OnDocumentStart(const YAML::Mark& mark) override {
     lines.push_back(mark.is_null() ? 0 : mark.line + 1);
     fresh_ = true;
   }
   void OnDocumentEnd() override {}
-  void OnNull(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnAlias(const YAML::Mark& mark, YAML::anchor_t) override { node(mark); }
-  void OnScalar(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
-                const std::string&) override {
+  void OnNull(const YAML::Mark& mark, YAML::anchor_t anchor) override {
     node(mark);
+    add(Tree::Kind::Null, mark, anchor, {}, {});
   }
-  void OnSequenceStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnAlias(const YAML::Mark& mark, YAML::anchor_t anchor) override {
+    node(mark);
+    if (!building()) return;
+    const auto found = anchors_.find(anchor);
+    if (found == anchors_.end()) throw TooMuch{line_of_mark(mark), "an alias of no anchor"};
+    attach(found->second);
+  }
+  void OnScalar(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
+                const std::string& value) override {
+    node(mark);
+    add(Tree::Kind::Scalar, mark, anchor, tag, value);
+  }
+  void OnSequenceStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                        YAML::EmitterStyle::value) override {
     node(mark);
     open(mark);
+    start(Tree::Kind::Sequence, mark, anchor, tag);
   }
-  void OnSequenceEnd() override { --depth_; }
-  void OnMapStart(const YAML::Mark& mark, const std::string&, YAML::anchor_t,
+  void OnSequenceEnd() override { close(); }
+  void OnMapStart(const YAML::Mark& mark, const std::string& tag, YAML::anchor_t anchor,
                   YAML::EmitterStyle::value) override {
     node(mark);
     open(mark);
+    start(Tree::Kind::Map, mark, anchor, tag);
   }
-  void OnMapEnd() override { --depth_; }
+  void OnMapEnd() override { close(); }
 
  private:
   static int line_of_mark(const YAML::Mark& mark) { return mark.is_null() ? 0 : mark.line + 1; }
+  bool building() const { return lines.size() == 1; }
   void node(const YAML::Mark& mark) {
     if (++values_ > ScenarioLimits::kMaxYamlValues) {
       throw TooMuch{line_of_mark(mark),
@@ -191,9 +258,56 @@ class DocumentStarts : public YAML::EventHandler {
                         " levels deep (a scenario nests at most 6)"};
     }
   }
+  std::uint32_t make(Tree::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor,
+                     const std::string& tag, const std::string& text) {
+    const auto index = static_cast<std::uint32_t>(tree.items.size());
+    Tree::Item item;
+    item.kind = kind;
+    item.line = line_of_mark(mark);
+    item.tag = tag;
+    item.text = text;
+    tree.items.push_back(std::move(item));
+    if (anchor != YAML::NullAnchor) anchors_[anchor] = index;
+    return index;
+  }
+  void attach(std::uint32_t index) {
+    if (open_.empty()) {
+      root_ = index;
+    } else {
+      pending_.push_back(index);
+    }
+  }
+  void add(Tree::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor,
+           const std::string& tag, const std::string& text) {
+    if (building()) attach(make(kind, mark, anchor, tag, text));
+  }
+  void start(Tree::Kind kind, const YAML::Mark& mark, YAML::anchor_t anchor,
+             const std::string& tag) {
+    if (!building()) return;
+    const std::uint32_t index = make(kind, mark, anchor, tag, {});
+    open_.push_back({index, pending_.size()});
+  }
+  void close() {
+    --depth_;
+    if (!building() || open_.empty()) return;
+    const auto [index, from] = open_.back();
+    open_.pop_back();
+    Tree::Item& item = tree.items[index];
+    item.first_kid = static_cast<std::uint32_t>(tree.kids.size());
+    item.kid_count = static_cast<std::uint32_t>(pending_.size() - from);
+    tree.kids.insert(tree.kids.end(), pending_.begin() + static_cast<std::ptrdiff_t>(from),
+                     pending_.end());
+    pending_.resize(from);
+    attach(index);
+  }
+
   bool fresh_ = false;
   std::size_t values_ = 0;
   std::size_t depth_ = 0;
+  std::uint32_t root_ = 0;
+  std::vector<std::pair<std::uint32_t, std::size_t>> open_;  // open containers, their first kid
+  std::vector<std::uint32_t> pending_;  // finished children of the open containers
+  std::unordered_map<YAML::anchor_t, std::uint32_t> anchors_;
 };
 
 /// Reads one document; holds the file name for messages and mesh paths.
@@ -203,7 +317,7 @@ class Reader {
     folder_ = std::filesystem::path(name_).parent_path();
   }
 
-  Scenario scenario(const YAML::Node& root) const;
+  Scenario scenario(const Node& root) const;
 
  private:
   SourceRef ref(const Value& v) const { return SourceRef{name_, v.line, v.key}; }
@@ -267,22 +381,32 @@ class Reader {
 };
 
 std::vector<Entry> Reader::entries(const Value& map) const {
+  constexpr std::size_t kScanKeys = 16;
   if (!map.node.IsMap()) fail(map, "expected a map, got " + describe_node(map.node));
   std::vector<Entry> out;
   std::unordered_map<std::string, int> first_line;  // key -> its line: linear in the keys
-  for (auto it = map.node.begin(); it != map.node.end(); ++it) {
-    const YAML::Node key = it->first;
+  out.reserve(map.node.size());
+  for (std::size_t i = 0; i < map.node.size(); ++i) {
+    const Node key = map.node.kid(2 * i);
     const int key_line = line_of(key, map.line);
     if (!key.IsScalar()) {
       throw_invalid(ref(key_line, map.key), "expected a key name, got " + describe_node(key));
     }
-    const std::string name = key.Scalar();
-    const auto [seen, fresh] = first_line.emplace(name, key_line);
-    if (!fresh) {
-      throw_invalid(ref(key_line, map.key), "duplicate key '" + name + "' (first at line " +
-                                                std::to_string(seen->second) + ")");
+    const std::string& name = key.Scalar();
+    // Small maps (every map of a scenario) are checked by a scan, larger ones by a hash: linear.
+    std::optional<int> first;
+    if (map.node.size() <= kScanKeys) {
+      for (const Entry& e : out) {
+        if (e.name == name) first = e.key_line;
+      }
+    } else if (const auto [seen, fresh] = first_line.emplace(name, key_line); !fresh) {
+      first = seen->second;
     }
-    const YAML::Node value = it->second;
+    if (first) {
+      throw_invalid(ref(key_line, map.key), "duplicate key '" + name + "' (first at line " +
+                                                std::to_string(*first) + ")");
+    }
+    const Node value = map.node.kid(2 * i + 1);
     // An empty value ("radius:") is marked on the next line; cite the key's line instead.
     const int value_line = value.IsNull() ? key_line : line_of(value, key_line);
     out.push_back(Entry{name, key_line, Value{value, child_key(map.key, name), value_line}});
@@ -413,9 +537,9 @@ double Reader::at_most_non_negative(const Value& v, double limit, const char* un
 std::vector<Value> Reader::list(const Value& v) const {
   if (!v.node.IsSequence()) fail(v, "expected a list, got " + describe_node(v.node));
   std::vector<Value> out;
-  std::size_t i = 0;
-  for (auto it = v.node.begin(); it != v.node.end(); ++it, ++i) {
-    const YAML::Node item = *it;
+  out.reserve(v.node.size());
+  for (std::size_t i = 0; i < v.node.size(); ++i) {
+    const Node item = v.node.kid(i);
     out.push_back(Value{item, v.key + "[" + std::to_string(i) + "]", line_of(item, v.line)});
   }
   return out;
@@ -535,6 +659,7 @@ ShapeSpec Reader::shape(const Value& v) const {
     case ShapeSpec::Type::Mesh: {
       const std::filesystem::path file(text(require(v, found, "file")));
       s.file = file.is_absolute() ? file.string() : (folder_ / file).string();
+      s.file_absolute = file.is_absolute();
       if (const Entry* e = find(found, "scale")) s.scale = positive(e->value, "");
       if (const Entry* e = find(found, "offset")) {
         s.offset = triple(e->value, &Reader::body_coordinate);
@@ -804,7 +929,7 @@ ObstacleSpec Reader::obstacle(const Value& v) const {
   return o;
 }
 
-Scenario Reader::scenario(const YAML::Node& root) const {
+Scenario Reader::scenario(const Node& root) const {
   const Value top{root, "", line_of(root, 1)};
   const std::vector<Entry> found = entries(top);
   check_keys(top, found,
@@ -942,18 +1067,17 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
                   "the file is larger than " + std::to_string(ScenarioLimits::kMaxFileBytes) +
                       " bytes, the limit for a scenario file");
   }
-  // Count the documents first, up to a bound, from the parser's events: yaml-cpp 0.7's LoadAll
-  // never returns for some malformed texts (its parser yields empty documents without end; found
-  // by the scenario fuzzer, tests/fuzz/regressions/scenario/endless_documents.yaml).
+  // One pass of the parser's events builds the first document and counts the documents, up to a
+  // bound: yaml-cpp 0.7's LoadAll never returns for some malformed texts (its parser yields empty
+  // documents without end; found by the scenario fuzzer,
+  // tests/fuzz/regressions/scenario/endless_documents.yaml).
   constexpr std::size_t kMaxDocuments = 100;
-  DocumentStarts starts;
-  YAML::Node root;
+  TreeBuilder starts;
   try {
     std::istringstream in(text);
     YAML::Parser parser(in);
     while (starts.lines.size() <= kMaxDocuments && parser.HandleNextDocument(starts)) {
     }
-    if (starts.lines.size() == 1) root = YAML::Load(text);
   } catch (const TooMuch& e) {
     throw_invalid(SourceRef{name, e.line, ""}, e.what);
   } catch (const YAML::Exception& e) {
@@ -968,6 +1092,7 @@ Scenario parse_scenario(const std::string& text, const std::string& name) {
                            : std::to_string(starts.lines.size())) +
                       " YAML documents; a scenario is one document");
   }
+  const Node root = starts.root();
   if (starts.lines.empty() || root.IsNull()) {
     throw_invalid(SourceRef{name, 0, ""}, "the file is empty; a scenario starts with 'collmap: 1'");
   }

@@ -6,6 +6,8 @@
 
 #include <cmath>
 #include <cstdio>
+#include <optional>
+#include <filesystem>
 #include <string>
 #include <system_error>
 
@@ -83,7 +85,17 @@ std::string point(const Vec3& p) {
   return xyz(p);
 }
 
-std::string shape(const ShapeSpec& s) {
+/// The mesh file as written into a file in `folder`: relative to that folder, unless it was
+/// written as an absolute path or no folder is given (then as stored).
+std::string mesh_file(const ShapeSpec& s, const std::optional<std::filesystem::path>& folder) {
+  namespace fs = std::filesystem;
+  if (!folder || s.file_absolute) return s.file;
+  const fs::path file = fs::absolute(fs::path(s.file)).lexically_normal();
+  const fs::path rel = file.lexically_relative(fs::absolute(*folder).lexically_normal());
+  return rel.empty() ? file.string() : rel.generic_string();
+}
+
+std::string shape(const ShapeSpec& s, const std::optional<std::filesystem::path>& folder) {
   std::string out = std::string("{type: ") + to_string(s.type);
   const std::string height = ", height: " + number(s.height);
   switch (s.type) {
@@ -107,7 +119,7 @@ std::string shape(const ShapeSpec& s) {
       break;
     }
     case ShapeSpec::Type::Mesh:
-      out += ", file: " + quoted(s.file) + ", scale: " + number(s.scale) +
+      out += ", file: " + quoted(mesh_file(s, folder)) + ", scale: " + number(s.scale) +
              ", offset: " + xyz(s.offset) + ", rpy_deg: " + xyz(s.rpy_deg);
       if (s.convex_hull_model) out += ", collision: convex_hull";
       break;
@@ -155,8 +167,13 @@ std::string heading(const HeadingSpec& h) {
 
 }  // namespace
 
-std::string format_scenario(const Scenario& scenario) {
+namespace {
+
+// The scenario's text, mesh files relative to `folder` (see mesh_file).
+std::string scenario_text(const Scenario& scenario,
+                          const std::optional<std::filesystem::path>& folder) {
   std::string out;
+  out.reserve(400 * scenario.robots.size() + 200 * scenario.obstacles.size() + 200);
   out += "collmap: 1\n";
   out += "servo_period: " + number(scenario.servo_period) + "\n";
   out += "tolerance: " + number(scenario.tolerance) + "\n";
@@ -169,7 +186,7 @@ std::string format_scenario(const Scenario& scenario) {
                                  : "robots:  # priority order: first = highest\n";
   for (const RobotSpec& r : scenario.robots) {
     out += "  - name: " + quoted(r.name) + "\n";
-    out += "    shape: " + shape(r.shape) + "\n";
+    out += "    shape: " + shape(r.shape, folder) + "\n";
     out += "    path: " + path(r.path) + "\n";
     out += "    profile: " + profile(r.profile) + "\n";
     out += "    heading: " + heading(r.heading) + "\n";
@@ -187,12 +204,22 @@ std::string format_scenario(const Scenario& scenario) {
     out += "obstacles:\n";
     for (const ObstacleSpec& o : scenario.obstacles) {
       out += "  - name: " + quoted(o.name) + "\n";
-      out += "    shape: " + shape(o.shape) + "\n";
+      out += "    shape: " + shape(o.shape, folder) + "\n";
       out += "    position: " + point(o.position) + "\n";
       out += "    yaw_deg: " + number(o.yaw_deg) + "\n";
     }
   }
   return out;
+}
+
+}  // namespace
+
+std::string format_scenario(const Scenario& scenario) {
+  return scenario_text(scenario, std::nullopt);
+}
+
+std::string format_scenario_for(const Scenario& scenario, const std::string& file) {
+  return scenario_text(scenario, std::filesystem::path(file).parent_path());
 }
 
 }  // namespace collmap

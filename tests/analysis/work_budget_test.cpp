@@ -137,19 +137,19 @@ TEST(WorkBudgetTest, CountsThePairsOfAnAnalysisButNotOfAPlan) {
 }
 
 TEST(WorkBudgetTest, HoldsAPlanToThePosesItWrites) {
-  // 100 robots over 200 001 samples (2000 s at 0.01 s): 2e7 poses and one more.
+  // 500 robots over 200 002 samples (2000 s at 0.01 s): 1e8 poses and a thousand more.
   std::string yaml = "collmap: 1\nrobots:\n";
-  for (int i = 0; i < 100; ++i) {
+  for (int i = 0; i < 500; ++i) {
     const std::string x = std::to_string(2 * i);
     yaml += "  - {name: r" + std::to_string(i) +
             ", shape: {type: disc, radius: 0.3}, path: {type: line, points: [[" + x +
             ", 0], [" + x + ", 2]]}, profile: {vmax: 1, accel: 0.5, start_delay: " +
-            (i == 99 ? "1996.01" : "0") + "}}\n";
+            (i == 499 ? "1996.01" : "0") + "}}\n";
   }
   EXPECT_EQ(problem(yaml, false),
-            "x.yaml:3: robots: 100 robots over 200002 samples make 20000200 trajectory rows (one "
-            "pose per robot and sample), over the budget of 20000000 (what fits in 2 GB and about "
-            "a minute): plan fewer robots at once or lengthen servo_period");
+            "x.yaml:3: robots: 500 robots over 200002 samples make 100001000 trajectory rows "
+            "(one pose per robot and sample), over the budget of 100000000 (about 5 GB of "
+            "trajectories.csv): plan fewer robots at once or lengthen servo_period");
 }
 
 TEST(WorkBudgetTest, RefusesManyPathPiecesAtManySamples) {

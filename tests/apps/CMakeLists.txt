@@ -7,6 +7,7 @@ collmap_add_test_suite(collmap_apps_tests
     cli_test.cpp
     limits_test.cpp
     plan_command_test.cpp
+    fleet_test.cpp
     compare_test.cpp
     report_schema_test.cpp
     json_schema_check_test.cpp

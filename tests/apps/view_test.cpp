@@ -12,6 +12,9 @@
 #include <nlohmann/json.hpp>
 
 #include <array>
+#include <chrono>
+#include <fstream>
+#include <set>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
@@ -303,6 +306,185 @@ TEST(ViewTest, InChromiumAScreenshotIsWrittenToTheBuildFolder) {
   const std::string bytes = read_text_file(png);
   EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
   EXPECT_GT(bytes.size(), 20000U);  // a page with two panels and a table, not a blank one
+}
+
+// --- the fleet viewer of a plan ------------------------------------------------------------------
+
+/// A plan of 1000 generated robots and its fleet page, made once for the suite.
+struct FleetOutputs {
+  TempFolder dir{"apps_fleet_view"};
+  CliRun generate, plan, view;
+  double view_seconds = 0.0;
+  std::string page() const { return dir.file("fleet.html"); }
+};
+
+const FleetOutputs& fleet() {
+  static const std::unique_ptr<FleetOutputs> o = [] {
+    auto v = std::make_unique<FleetOutputs>();
+    const std::string w = v->dir.file("w.yaml");
+    v->generate = run_collmap({"generate", "warehouse", "--robots", "1000", "--seed", "1", "-o", w});
+    v->plan = run_collmap({"plan", w, "--out", v->dir.file("plan"), "--jobs", "2"});
+    const auto t0 = std::chrono::steady_clock::now();
+    v->view = run_collmap({"view", v->dir.file("plan/report.json"), "-o", v->page()});
+    v->view_seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    return v;
+  }();
+  return *o;
+}
+
+TEST(FleetViewTest, APlanReportOfAnySizeIsShownAsAFleet) {
+  const FleetOutputs& o = fleet();
+  ASSERT_EQ(o.generate.code, kExitDone) << o.generate.err;
+  ASSERT_EQ(o.plan.code, kExitDone) << o.plan.err;
+  ASSERT_EQ(o.view.code, kExitDone) << o.view.err;
+  EXPECT_EQ(o.view.out, "viewer: " + o.page() + "\n");
+  const std::string html = read_text_file(o.page());
+  EXPECT_THAT(html, HasSubstr("<canvas id=\"floor\""));
+  EXPECT_THAT(html, HasSubstr("<canvas id=\"map\""));
+  EXPECT_THAT(html, Not(HasSubstr("<script src")));
+  EXPECT_THAT(html, Not(HasSubstr("http://")));
+  // One pose per robot and frame (0.1 s) as float32: 1000 robots fit in a few MB.
+  EXPECT_LT(html.size(), 40u << 20);
+  EXPECT_LT(o.view_seconds, 60.0);
+}
+
+TEST(FleetViewTest, APlanReportWithoutItsResolvedScenarioIsRefused) {
+  const TempFolder dir("apps_fleet_view_missing");
+  const std::string w = dir.file("w.yaml");
+  ASSERT_EQ(run_collmap({"generate", "warehouse", "--robots", "20", "-o", w}).code, kExitDone);
+  ASSERT_EQ(run_collmap({"plan", w, "--out", dir.file("p"), "--trajectories", "none"}).code,
+            kExitDone);
+  const CliRun pair = run_collmap({"view", dir.file("p/report.json"), "--pair", "r1,r2"});
+  EXPECT_EQ(pair.code, kExitBadInput);
+  EXPECT_EQ(pair.err, "collmap: --pair: a plan report is shown as a fleet; pick a robot on the "
+                      "page\n");
+  fs::remove(dir.file("p/resolved.yaml"));
+  const CliRun r = run_collmap({"view", dir.file("p/report.json"), "-o", dir.file("v.html")});
+  EXPECT_EQ(r.code, kExitBadInput);
+  EXPECT_EQ(r.err, "collmap: " + dir.file("p/report.json") +
+                       ": a plan report; the resolved scenario beside it (" +
+                       dir.file("p/resolved.yaml") +
+                       ") is missing: the fleet viewer draws the robots from it\n");
+}
+
+TEST(FleetViewTest, InChromiumThe1000RobotsAreDrawnWhereTrajectoriesCsvPutsThem) {
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "chromium is not installed (./build.sh test installs Debian's chromium)";
+  }
+  const FleetOutputs& o = fleet();
+  ASSERT_EQ(o.view.code, kExitDone) << o.view.err;
+  // Probe times on the page's frames (0.1 s), which are servo samples of trajectories.csv.
+  const std::vector<double> times = {0.0, 4.0, 9.3, 15.0, 22.7};
+  std::string probe;
+  for (double t : times) probe += std::to_string(t) + ",";
+  const std::string url = "file://" + fs::absolute(o.page()).string() + "#probe=" + probe +
+                          "&robot=r2&t=9.3";
+  const TempFolder dir("apps_fleet_view_chromium");
+  const auto t0 = std::chrono::steady_clock::now();
+  ASSERT_EQ(run_chromium(chromium, dir, "--enable-logging=stderr --dump-dom", url, "dom"), 0)
+      << read_text_file(dir.file("dom.err"));
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  const std::string dom = read_text_file(dir.file("dom.out"));
+  const std::string log = read_text_file(dir.file("dom.err"));
+  EXPECT_THAT(dom, HasSubstr("data-ready=\"true\""));
+  EXPECT_THAT(log, Not(HasSubstr(":CONSOLE"))) << log;
+  const auto errors = between(dom, "<pre id=\"errors\" hidden=\"\">", "</pre>");
+  ASSERT_TRUE(errors.has_value()) << "the error box is shown";
+  EXPECT_EQ(*errors, "");
+  // Loaded, decoded and drawn (five probes included) within a few seconds, on a shared machine.
+  const auto draw_ms = between(dom, "data-draw-ms=\"", "\"");
+  ASSERT_TRUE(draw_ms.has_value());
+  EXPECT_LT(std::stod(*draw_ms), 5000.0);
+  EXPECT_LT(seconds, 30.0);
+
+  const auto records_text = between(dom, "<output id=\"probe-results\" hidden=\"\">", "</output>");
+  ASSERT_TRUE(records_text.has_value());
+  const json records = json::parse(html_unescape(*records_text));
+  ASSERT_EQ(records.size(), times.size());
+  // Every 37th robot at every probe time, against the rows of trajectories.csv.
+  std::map<std::string, std::map<long, std::array<double, 2>>> expected;  // name -> t in ms -> xy
+  std::set<std::string> sampled;
+  for (int i = 1; i <= 1000; i += 37) sampled.insert("r" + std::to_string(i));
+  std::ifstream csv(o.dir.file("plan/trajectories.csv"));
+  ASSERT_TRUE(csv.good());
+  std::string line;
+  std::getline(csv, line);
+  while (std::getline(csv, line)) {
+    const auto c1 = line.find(',');
+    const std::string name = line.substr(0, c1);
+    if (sampled.count(name) == 0) continue;
+    std::istringstream fields(line.substr(c1 + 1));
+    std::array<double, 5> v{};
+    char comma = 0;
+    fields >> v[0] >> comma >> v[1] >> comma >> v[2];
+    const long ms = std::lround(v[0] * 1000.0);
+    for (double t : times) {
+      if (std::abs(v[0] - t) < 1e-9) expected[name][ms] = {v[1], v[2]};
+    }
+  }
+  ASSERT_EQ(expected.size(), sampled.size());
+  std::size_t compared = 0;
+  double moved = 0.0;
+  for (std::size_t k = 0; k < times.size(); ++k) {
+    EXPECT_NEAR(records[k].at("t").get<double>(), times[k], 1e-12);
+    const json& pos = records[k].at("positions");
+    ASSERT_EQ(pos.size(), 1000u);
+    for (const std::string& name : sampled) {
+      const auto& want = expected.at(name).at(std::lround(times[k] * 1000.0));
+      const double x = pos.at(name)[0].get<double>(), y = pos.at(name)[1].get<double>();
+      EXPECT_NEAR(x, want[0], 1e-3) << name << " at " << times[k];
+      EXPECT_NEAR(y, want[1], 1e-3) << name << " at " << times[k];
+      if (k > 0) {
+        const json& before = records[k - 1].at("positions").at(name);
+        moved += std::hypot(x - before[0].get<double>(), y - before[1].get<double>());
+      }
+      ++compared;
+    }
+  }
+  EXPECT_EQ(compared, times.size() * sampled.size());
+  EXPECT_GT(moved, 10.0);  // the robots move between the probes
+  // The fragment's robot and time were applied after the probes.
+  const auto state_text = between(dom, "<output id=\"state\" hidden=\"\">", "</output>");
+  ASSERT_TRUE(state_text.has_value());
+  const json state = json::parse(html_unescape(*state_text));
+  EXPECT_NEAR(state.at("t").get<double>(), 9.3, 1e-12);
+  EXPECT_EQ(state.at("robot"), "r2");
+}
+
+TEST(FleetViewTest, InChromiumAScreenshotOfTheFleetIsWritten) {
+  const std::string chromium = find_chromium();
+  if (chromium.empty()) {
+    GTEST_SKIP() << "chromium is not installed (./build.sh test installs Debian's chromium)";
+  }
+  const FleetOutputs& o = fleet();
+  ASSERT_EQ(o.view.code, kExitDone) << o.view.err;
+  const std::string png = COLLMAP_TEST_OUTPUT_DIR "/fleet_screenshot.png";
+  std::error_code ec;
+  fs::remove(png, ec);
+  const TempFolder dir("apps_fleet_screenshot");
+  // A delayed robot picked, so that the map panel shows its region and curves.
+  const json report = json::parse(read_text_file(o.dir.file("plan/report.json")));
+  std::string delayed;
+  for (const json& r : report.at("robots")) {
+    if (r.at("plan").at("chosen").at("method") == "delay") {
+      delayed = r.at("name").get<std::string>();
+      break;
+    }
+  }
+  ASSERT_FALSE(delayed.empty());
+  const std::string url = "file://" + fs::absolute(o.page()).string() + "#robot=" + delayed +
+                          "&t=10";
+  ASSERT_EQ(run_chromium(chromium, dir,
+                         "--hide-scrollbars --window-size=1400,1000 --screenshot='" + png + "'",
+                         url, "shot"),
+            0)
+      << read_text_file(dir.file("shot.err"));
+  ASSERT_TRUE(fs::exists(png));
+  const std::string bytes = read_text_file(png);
+  EXPECT_EQ(bytes.substr(0, 8), std::string("\x89PNG\r\n\x1a\n", 8));
+  EXPECT_GT(bytes.size(), 20000U);
 }
 
 }  // namespace

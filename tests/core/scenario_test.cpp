@@ -599,7 +599,7 @@ TEST(ScenarioTest, RefusesAFileLargerThanTheLimitBeforeReadingIt) {
     FAIL() << "no InvalidInput thrown";
   } catch (const InvalidInput& e) {
     EXPECT_EQ(std::string(e.what()),
-              file + ": the file is larger than 16777216 bytes, the limit for a scenario file");
+              file + ": the file is larger than 67108864 bytes, the limit for a scenario file");
   }
 }
 
@@ -740,7 +740,7 @@ TEST(ScenarioTest, RefusesMoreRobotsThanTheLimit) {
               "profile: {vmax: 1, accel: 1}}\n";
   }
   EXPECT_EQ(invalid_message("collmap: 1\nrobots:\n" + robots),
-            "tests/x.yaml:3: robots: holds 101 robots; the limit is 100");
+            "tests/x.yaml:3: robots: holds 100001 robots; the limit is 100000");
   // At the limit the file is read.
   const std::size_t at_limit = robots.rfind("  - ");
   EXPECT_EQ(parse_scenario("collmap: 1\nrobots:\n" + robots.substr(0, at_limit), "x.yaml")
@@ -752,7 +752,7 @@ TEST(ScenarioTest, RefusesMoreObstaclesThanTheLimit) {
   const std::string obstacle = "{shape: {type: sphere, radius: 0.1}, position: [5, 5]}";
   EXPECT_EQ(invalid_message(with_robot(robot_lines()) + "obstacles: " +
                             repeated(obstacle, ScenarioLimits::kMaxObstacles + 1) + "\n"),
-            "tests/x.yaml:7: obstacles: holds 101 obstacles; the limit is 100");
+            "tests/x.yaml:7: obstacles: holds 100001 obstacles; the limit is 100000");
   EXPECT_EQ(parse_scenario(with_robot(robot_lines()) + "obstacles: " +
                                repeated(obstacle, ScenarioLimits::kMaxObstacles) + "\n",
                            "x.yaml")
@@ -776,19 +776,19 @@ TEST(ScenarioTest, RefusesPathsAndPolygonsWithMorePointsThanTheLimit) {
 TEST(ScenarioTest, RefusesATextLargerThanTheFileLimit) {
   const std::string text = "collmap: 1\n#" + std::string(ScenarioLimits::kMaxFileBytes, 'x');
   EXPECT_EQ(invalid_message(text),
-            "tests/x.yaml: the file is larger than 16777216 bytes, the limit for a scenario file");
+            "tests/x.yaml: the file is larger than 67108864 bytes, the limit for a scenario file");
 }
 
 TEST(ScenarioTest, RefusesMoreYamlValuesThanTheLimitBeforeBuildingThem) {
-  // yaml-cpp holds ~500 bytes per value: a 16 MiB file of "0," took 3.9 GB and 84 s. The values
-  // are counted from the parser's events first.
+  // The values are counted from the parser's events as the tree is built: a file of "0," stops
+  // at the limit, whatever its size.
   std::string many = "collmap: 1\nrobots: [";
   many.reserve(2 * ScenarioLimits::kMaxYamlValues + 40);
   for (std::size_t i = 0; i < ScenarioLimits::kMaxYamlValues; ++i) many += "0,";
   many += "0]\n";
   EXPECT_EQ(invalid_message(many),
-            "tests/x.yaml:2: the file holds more than 500000 YAML values (numbers, strings, lists "
-            "and maps), the limit for a scenario file");
+            "tests/x.yaml:2: the file holds more than 8000000 YAML values (numbers, strings, "
+            "lists and maps), the limit for a scenario file");
 }
 
 TEST(ScenarioTest, RefusesDeepNestingWithItsOwnMessage) {

@@ -544,8 +544,10 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
     }
     out.obstacles.push_back(std::move(summary));
   }
+  const std::size_t pair_count = robots.size() * (robots.size() - 1) / 2;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (std::size_t j = i + 1; j < robots.size(); ++j) {
+      if (options.progress) options.progress(Progress{"pairs", out.pairs.size(), pair_count});
       const RobotSpec& low = scenario.robots[j];
       AnalysisOptions pair_options = opts;
       pair_options.max_delay = std::min(opts.max_delay, low.limits.max_delay);
@@ -555,6 +557,7 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOption
       out.pairs.push_back(std::move(p));
     }
   }
+  if (options.progress) options.progress(Progress{"pairs", out.pairs.size(), pair_count});
   return out;
 }
 

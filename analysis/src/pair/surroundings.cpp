@@ -102,15 +102,55 @@ Certificate certify_among(const Robot& low, const paths::Trajectory& motion,
     motions.push_back(highs[i]);
     turn_radius.push_back(around.higher[i]->disc ? 0.0 : around.higher[i]->body.radius_about_z());
   }
+  // A disc pair's clearance is the distance of the two discs: it changes at most at the sum of
+  // their speeds. Along the time (not over the yaw of a turn, where the motions passed differ
+  // from `motions`), a disc pair whose last clearance, less that speed times the time since,
+  // is still above the least clearance found at this time cannot be the least: it is skipped,
+  // and the value is the same as with every pair evaluated.
+  const bool any_query = !fixed.empty() ||
+                         std::any_of(queries.begin(), queries.end(),
+                                     [](const auto& q) { return q.has_value(); });
+  const double low_speed =
+      motion.timing()->max_speed() * point_speed_per_length(*motion.path(), motion.heading(), low.body);
+  std::vector<double> pair_speed(highs.size());
+  for (std::size_t i = 0; i < highs.size(); ++i) {
+    pair_speed[i] = highs[i].timing()->max_speed() * point_speed_per_length(*around.higher[i]->path,
+                                                                            around.higher[i]->heading,
+                                                                            around.higher[i]->body) +
+                    low_speed;
+  }
+  std::vector<double> last_t(highs.size(), 0.0);
+  std::vector<double> last_c(highs.size(), -std::numeric_limits<double>::infinity());
+  std::size_t nearest = 0;  // the pair that gave the least clearance last time
   return certify_motions(
       [&](const std::vector<paths::Trajectory>& m, double t) {
-        const shapes::Placement pl = place(m[0], t);
+        const bool in_time = &m == &motions;
+        const shapes::Placement pl = any_query ? place(m[0], t) : shapes::Placement::Identity();
         const Vec3 low_position = m[0].position(t);
         double c = std::numeric_limits<double>::infinity();
+        const auto pair_clearance = [&](std::size_t i) {
+          if (queries[i]) return queries[i]->clearance_bound(place(m[i + 1], t), pl);
+          const double d = disc_clearance(m[i + 1].position(t), *around.higher[i]->disc,
+                                          low_position, *low.disc);
+          if (in_time) {
+            last_t[i] = t;
+            last_c[i] = d;
+          }
+          return d;
+        };
+        const auto bound_above = [&](std::size_t i) {
+          if (!in_time || queries[i]) return false;
+          const double lower = last_c[i] - pair_speed[i] * std::abs(t - last_t[i]);
+          return lower - 1e-9 * (1.0 + std::abs(lower)) > c;
+        };
+        if (nearest < highs.size()) c = std::min(c, pair_clearance(nearest));
         for (std::size_t i = 0; i < highs.size(); ++i) {
-          c = std::min(c, queries[i] ? queries[i]->clearance_bound(place(m[i + 1], t), pl)
-                                     : disc_clearance(m[i + 1].position(t), *around.higher[i]->disc,
-                                                      low_position, *low.disc));
+          if (i == nearest || bound_above(i)) continue;
+          const double d = pair_clearance(i);
+          if (d < c) {
+            c = d;
+            if (in_time) nearest = i;
+          }
         }
         for (std::size_t i = 0; i < fixed.size(); ++i) {
           c = std::min(c, fixed[i].clearance_bound((*around.obstacles)[i].placement, pl));

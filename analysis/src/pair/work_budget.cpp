@@ -196,8 +196,8 @@ std::optional<std::string> analysis_work_problem(
       if (where.key.empty()) where = SourceRef{scenario.source, 0, "robots"};
       return where.describe() + ": " + std::to_string(robots.size()) + " robots over " +
              count(samples) + " samples make " + count(poses) +
-             " trajectory rows (one pose per robot and sample), " +
-             budget_note(WorkBudget::kMaxTrajectoryRows) +
+             " trajectory rows (one pose per robot and sample), over the budget of " +
+             count(WorkBudget::kMaxTrajectoryRows) + " (about 5 GB of trajectories.csv)" +
              ": plan fewer robots at once or lengthen servo_period";
     }
   }

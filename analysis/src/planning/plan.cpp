@@ -8,6 +8,7 @@
 #include <cmath>
 #include <limits>
 #include <mutex>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -144,6 +145,158 @@ Box swept_box(const Robot& robot, const paths::Path& path) {
   return grown(box_of(pts), robot.body.radius_about_z() + chord);
 }
 
+namespace {
+
+// One robot's resolution, computed against the robots that were final when it started.
+struct Attempt {
+  Resolution resolution;
+  std::vector<std::size_t> avoided;
+  std::vector<Box> looked_up;  // the swept boxes whose higher robots it looked for
+  std::size_t known = 0;       // robots [0, known) were final when it started
+};
+
+// Resolves the robots in priority order. Robot i looks for the higher robots j < i whose final
+// swept boxes meet its own (and those of its moved paths). With several threads, robot i may
+// start while robots [known, i) are still being resolved: it then ignores them, and when it is
+// committed (in order, after all of them) it is kept only if none of their final boxes meets a
+// box it looked up, so that it saw exactly what the sequential order shows it; otherwise it is
+// resolved again. The plan is the same as with one thread.
+class PriorityResolution {
+ public:
+  PriorityResolution(const Scenario& scenario, const PlanOptions& options,
+                   const std::vector<Robot>& robots, const std::vector<Obstacle>& obstacles,
+                   Plan& plan)
+      : scenario_(scenario), options_(options), robots_(robots), obstacles_(obstacles),
+        plan_(plan), final_(robots), final_boxes_(robots.size()) {}
+
+  // The robots' final motions after resolution.
+  std::vector<Robot> run() {
+    const std::size_t n = robots_.size();
+    plan_.robots.reserve(n);
+    report(0);
+    const unsigned jobs = std::max(1u, std::min<unsigned>(options_.jobs, static_cast<unsigned>(
+                                                                            std::max<std::size_t>(n, 1))));
+    if (jobs <= 1) {
+      for (std::size_t i = 0; i < n; ++i) commit(i, attempt(i, i));
+      return std::move(final_);
+    }
+    std::vector<std::optional<Attempt>> ready(n);
+    std::atomic<std::size_t> next{0};
+    std::mutex mutex;
+    std::exception_ptr error;
+    std::vector<std::thread> threads;
+    for (unsigned t = 0; t < jobs; ++t) {
+      threads.emplace_back([&] {
+        for (std::size_t i = next++; i < n; i = next++) {
+          try {
+            Attempt a = attempt(i, committed_.load(std::memory_order_acquire));
+            std::lock_guard<std::mutex> lock(mutex);
+            if (error) return;
+            ready[i] = std::move(a);
+            for (std::size_t c = committed_.load(std::memory_order_relaxed);
+                 c < n && ready[c]; ++c) {
+              commit(c, std::move(*ready[c]));
+              ready[c].reset();
+            }
+          } catch (...) {
+            std::lock_guard<std::mutex> lock(mutex);
+            if (!error) error = std::current_exception();
+            next = n;
+            return;
+          }
+        }
+      });
+    }
+    for (std::thread& t : threads) t.join();
+    if (error) std::rethrow_exception(error);
+    return std::move(final_);
+  }
+
+ private:
+  // Resolves robot i against the final robots among [0, known).
+  Attempt attempt(std::size_t i, std::size_t known) const {
+    const Robot& low = robots_[i];
+    AnalysisOptions analysis = options_.analysis;
+    analysis.region.tolerance = scenario_.tolerance;
+    const LimitsSpec& limits = scenario_.robots[i].limits;
+    analysis.max_delay = limits.max_delay;
+    analysis.max_translation = limits.max_translation;
+    Attempt a;
+    a.known = std::min(known, i);
+    auto candidates_for = [&](const paths::Path& path) {
+      const Box mine = swept_box(low, path);
+      a.looked_up.push_back(mine);
+      std::vector<std::size_t> out;
+      for (std::size_t j = 0; j < a.known; ++j) {
+        if (meet(mine, final_boxes_[j])) out.push_back(j);
+      }
+      return out;
+    };
+    std::vector<std::size_t> avoided = candidates_for(*low.path);
+    Resolution res;
+    // A moved path may reach robots the original could not: resolve again against them too.
+    for (int round = 0; round < 4; ++round) {
+      Surroundings around;
+      for (std::size_t j : avoided) around.higher.push_back(&final_[j]);
+      around.obstacles = &obstacles_;
+      around.workspace = scenario_.workspace;
+      res = resolve_robot(low, around, scenario_.servo_period, scenario_.robots[i].policy, limits,
+                          analysis, options_.fallback);
+      if (!res.resolved || res.path == low.path) break;
+      std::vector<std::size_t> more = candidates_for(*res.path);
+      std::vector<std::size_t> joined;
+      std::set_union(avoided.begin(), avoided.end(), more.begin(), more.end(),
+                     std::back_inserter(joined));
+      if (joined == avoided) break;
+      avoided = std::move(joined);
+    }
+    a.resolution = std::move(res);
+    a.avoided = std::move(avoided);
+    return a;
+  }
+
+  // True when a robot in [a.known, i) that a's boxes meet is final now: a missed it.
+  bool missed(std::size_t i, const Attempt& a) const {
+    for (std::size_t j = a.known; j < i; ++j) {
+      for (const Box& b : a.looked_up) {
+        if (meet(b, final_boxes_[j])) return true;
+      }
+    }
+    return false;
+  }
+
+  // Makes robot i final; every robot above it is.
+  void commit(std::size_t i, Attempt a) {
+    if (a.known < i && missed(i, a)) a = attempt(i, i);
+    Resolution& res = a.resolution;
+    plan_.broad_phase_pairs += a.avoided.size();
+    if (res.resolved) {
+      final_[i].path = res.path;
+      final_[i].timing = res.timing;
+      write_back(plan_.resolved.robots[i], robots_[i], res);
+    }
+    final_boxes_[i] = swept_box(final_[i], *final_[i].path);
+    plan_.robots.push_back(PlannedRobot{robots_[i].name, std::move(res), std::move(a.avoided)});
+    committed_.store(i + 1, std::memory_order_release);
+    report(i + 1);
+  }
+
+  void report(std::size_t done) const {
+    if (options_.progress) options_.progress(Progress{"robots", done, robots_.size()});
+  }
+
+  const Scenario& scenario_;
+  const PlanOptions& options_;
+  const std::vector<Robot>& robots_;
+  const std::vector<Obstacle>& obstacles_;
+  Plan& plan_;
+  std::vector<Robot> final_;
+  std::vector<Box> final_boxes_;
+  std::atomic<std::size_t> committed_{0};
+};
+
+}  // namespace
+
 Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
   PlanOptions options = options_in;
   if (options.analysis.certificate_step <= 0.0) options.analysis.certificate_step = 0.25;
@@ -154,52 +307,7 @@ Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
   Plan plan;
   plan.warnings = scenario_warnings(scenario, robots, obstacles);
   plan.resolved = scenario;
-  std::vector<Robot> final = robots;
-  std::vector<Box> final_boxes(robots.size());
-
-  for (std::size_t i = 0; i < robots.size(); ++i) {
-    const Robot& low = robots[i];
-    AnalysisOptions analysis = options.analysis;
-    analysis.region.tolerance = scenario.tolerance;
-    const LimitsSpec& limits = scenario.robots[i].limits;
-    analysis.max_delay = limits.max_delay;
-    analysis.max_translation = limits.max_translation;
-
-    auto candidates_for = [&](const paths::Path& path) {
-      const Box mine = swept_box(low, path);
-      std::vector<std::size_t> out;
-      for (std::size_t j = 0; j < i; ++j) {
-        if (meet(mine, final_boxes[j])) out.push_back(j);
-      }
-      return out;
-    };
-    std::vector<std::size_t> avoided = candidates_for(*low.path);
-    Resolution res;
-    // A moved path may reach robots the original could not: resolve again against them too.
-    for (int round = 0; round < 4; ++round) {
-      Surroundings around;
-      for (std::size_t j : avoided) around.higher.push_back(&final[j]);
-      around.obstacles = &obstacles;
-      around.workspace = scenario.workspace;
-      res = resolve_robot(low, around, scenario.servo_period, scenario.robots[i].policy, limits,
-                          analysis, options.fallback);
-      if (!res.resolved || res.path == low.path) break;
-      std::vector<std::size_t> more = candidates_for(*res.path);
-      std::vector<std::size_t> joined;
-      std::set_union(avoided.begin(), avoided.end(), more.begin(), more.end(),
-                     std::back_inserter(joined));
-      if (joined == avoided) break;
-      avoided = std::move(joined);
-    }
-    plan.broad_phase_pairs += avoided.size();
-    if (res.resolved) {
-      final[i].path = res.path;
-      final[i].timing = res.timing;
-      write_back(plan.resolved.robots[i], low, res);
-    }
-    final_boxes[i] = swept_box(final[i], *final[i].path);
-    plan.robots.push_back(PlannedRobot{low.name, std::move(res), std::move(avoided)});
-  }
+  const std::vector<Robot> final = PriorityResolution(scenario, options, robots, obstacles, plan).run();
 
   // Final check: every pair of final trajectories that can meet in a time window.
   const auto pairs = meeting_pairs(final, options.window);
@@ -210,10 +318,23 @@ Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
   std::vector<Certificate> checks(pairs.size());
   AnalysisOptions analysis = options.analysis;
   analysis.region.tolerance = scenario.tolerance;
+  std::atomic<std::size_t> certified{0};
+  std::mutex progress_mutex;
+  std::size_t reported = 0;
+  const auto report = [&](std::size_t done) {
+    if (!options.progress) return;
+    std::lock_guard<std::mutex> lock(progress_mutex);
+    if (done < reported) return;  // another thread reported more
+    reported = done;
+    options.progress(Progress{"final check", done, pairs.size()});
+  };
+  report(0);
   parallel_for(pairs.size(), options.jobs, [&](std::size_t k) {
     const auto [hi, lo] = pairs[k];
     Surroundings one{{&final[hi]}, nullptr, std::nullopt};
     checks[k] = certify_among(final[lo], final[lo].trajectory(), one, scenario.servo_period, analysis);
+    const std::size_t done = ++certified;
+    if (done % 64 == 0 || done == pairs.size()) report(done);
   });
   cert.min_clearance = std::numeric_limits<double>::infinity();
   bool all = true;

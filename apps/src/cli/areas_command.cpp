@@ -3,6 +3,7 @@
 
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
+#include "cli/progress.hpp"
 #include "report/report_json.hpp"
 
 #include <collmap/analysis/areas/collision_area.hpp>
@@ -31,6 +32,7 @@ struct AreasOptions {
   double tolerance = 1e-3;
   std::string footprint = "projection";
   std::string out = "collmap-out";
+  bool quiet = false;
 };
 
 // "xmin,ymin,xmax,ymax" -> the four numbers.
@@ -109,9 +111,18 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
       throw InvalidInput(os.str());
     }
   }
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+  ProgressBar bar(err, "areas", is_terminal(err), o.quiet);
+  const analysis::ProgressCallback progress = [&bar](const analysis::Progress& p) {
+    bar.update(p.stage, p.done, p.total);
+  };
+  analysis::AnalysisOptions analysis_options;
+  analysis_options.progress = progress;
+  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario, analysis_options);
   print_warnings(err, result.warnings);
-  const ScenarioAreas areas = compute_scenario_areas(scenario, result, options);
+  const ScenarioAreas areas = compute_scenario_areas(
+      scenario, result, options, [&bar](const analysis::Progress& p) {
+        bar.update("areas", p.done, p.total);
+      });
   out << areas_summary(result, areas);
   const std::string path =
       write_output(o.out, "report.json", report_json_with_areas(scenario, result, areas));
@@ -123,17 +134,20 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
 
 ScenarioAreas compute_scenario_areas(const Scenario& scenario,
                                      const analysis::ScenarioAnalysis& result,
-                                     const analysis::AreaOptions& options) {
+                                     const analysis::AreaOptions& options,
+                                     const analysis::ProgressCallback& progress) {
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
   const std::vector<analysis::Obstacle> obstacles = analysis::make_obstacles(scenario);
   const TimeGrid grid = analysis::scenario_grid(scenario, robots);
   ScenarioAreas out;
   for (const analysis::PairAnalysis& p : result.pairs) {
+    if (progress) progress(analysis::Progress{"areas", out.areas.size(), result.pairs.size()});
     out.areas.push_back(
         analysis::compute_collision_area(robots[p.high], robots[p.low], obstacles, grid, options));
     const Vec3 s = robots[p.low].path->point(0.0);
     out.low_starts.emplace_back(s.x(), s.y());
   }
+  if (progress) progress(analysis::Progress{"areas", out.areas.size(), result.pairs.size()});
   return out;
 }
 
@@ -190,6 +204,7 @@ void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> 
                     "outlines, faster)")
       ->capture_default_str();
   areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
+  areas->add_flag("--quiet", options->quiet, "No progress on stderr");
   areas->callback([options, select, &out, &err] {
     select([options, &out, &err] { return run_areas(*options, out, err); });
   });

@@ -29,9 +29,11 @@ struct ScenarioAreas {
 /// Computes the areas of every pair of result (the analysis of scenario) with options, each
 /// with the scenario's static obstacles, which the low robot must also avoid.
 /// Throws InvalidInput for bad options (see analysis::compute_collision_area).
+/// progress (may be empty) is called with the pairs done.
 ScenarioAreas compute_scenario_areas(const Scenario& scenario,
                                      const analysis::ScenarioAnalysis& result,
-                                     const analysis::AreaOptions& options = {});
+                                     const analysis::AreaOptions& options = {},
+                                     const analysis::ProgressCallback& progress = {});
 
 /// One line per pair: the sizes (m^2) and components of the collision and free areas, which
 /// robot passes first in each free area, and the optimal translation; or why there are none.

@@ -7,6 +7,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
 #include "cli/plan_command.hpp"
+#include "cli/progress.hpp"
 #include "figures/plot_figures.hpp"
 #include "report/report_json.hpp"
 #include "report/report_reader.hpp"
@@ -115,6 +116,7 @@ void Commands::add_to(CLI::App& app) {
   analyze->add_option("scenario", scenario_, "Scenario file (YAML, collmap: 1)")->required();
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();
   analyze->add_flag("--json", json_, "Print the report as JSON instead of the summary");
+  analyze->add_flag("--quiet", quiet_, "No progress on stderr");
   analyze->callback([this] { selected_ = [this] { return this->analyze(); }; });
 
   auto* demo = app.add_subcommand("demo", "Analyse the paper's simulation (embedded scenario)");
@@ -164,8 +166,11 @@ int Commands::run_selected() { return selected_ ? selected_() : kExitBadInput; }
 int Commands::analyze() {
   const Scenario scenario = read_scenario(scenario_);
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
+  ProgressBar bar(err_, "analyze", is_terminal(err_), quiet_);
+  analysis::AnalysisOptions options;
+  options.progress = [&bar](const analysis::Progress& p) { bar.update(p.stage, p.done, p.total); };
   const analysis::ScenarioAnalysis result =
-      analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
+      analysis::analyze_scenario(scenario, options, analysis::space_time_fallback());
   print_warnings(err_, result.warnings);
   const std::string report = report_json(scenario, result);
   const std::string path = write_output(analyze_out_, "report.json", report);

@@ -42,6 +42,7 @@ class Commands {
   std::string demo_out_ = "collmap-demo";
   std::string study_out_ = "collmap-out";
   bool json_ = false;
+  bool quiet_ = false;
   std::string factors_ = "0.5,0.75,1,1.25,1.5";
   std::string pair_;
   PlotOptions plot_;

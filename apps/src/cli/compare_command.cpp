@@ -3,6 +3,7 @@
 
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
+#include "cli/progress.hpp"
 #include "studies/compare_scenarios.hpp"
 #include "studies/compare_study.hpp"
 
@@ -12,13 +13,11 @@
 
 #include <CLI/CLI.hpp>
 
-#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
-#include <iostream>
 #include <memory>
 #include <ostream>
 #include <string>
@@ -37,6 +36,7 @@ struct CompareArgs {
   std::string jobs = "1";
   std::string shard = "1/1";
   std::string out = "collmap-compare";
+  bool quiet = false;
 };
 
 // A whole-string integer in [lo, hi], else InvalidInput naming the option and the value.
@@ -131,14 +131,9 @@ int run_compare(const CompareArgs& a, std::ostream& out, std::ostream& err) {
                    format_scenario(st.scenario));
     }
   }
-  const bool bar = &err == &std::cerr && isatty(STDERR_FILENO) != 0;
-  auto progress = [&](std::size_t done, std::size_t total) {
-    if (!bar) return;
-    const int width = 40;
-    const int filled = static_cast<int>(width * done / std::max<std::size_t>(total, 1));
-    err << "\r[" << std::string(static_cast<std::size_t>(filled), '#')
-        << std::string(static_cast<std::size_t>(width - filled), ' ') << "] " << done << "/"
-        << total << (done == total ? "\n" : "") << std::flush;
+  ProgressBar bar(err, "compare", is_terminal(err), a.quiet);
+  auto progress = [&bar](std::size_t done, std::size_t total) {
+    bar.update("scenarios", done, total);
   };
   const auto t0 = std::chrono::steady_clock::now();
   const std::vector<MethodResult> rows = run_study(mine, indices, options, progress);
@@ -185,6 +180,7 @@ void add_compare_command(CLI::App& app, std::function<void(std::function<int()>)
                   "writes the CSV header, so the shards' CSVs concatenate in shard order")
       ->capture_default_str();
   cmd->add_option("--out", args->out, "Output folder")->capture_default_str();
+  cmd->add_flag("--quiet", args->quiet, "No progress on stderr");
   cmd->callback([args, select, &out, &err] {
     select([args, &out, &err] { return run_compare(*args, out, err); });
   });

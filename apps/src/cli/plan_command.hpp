@@ -25,11 +25,18 @@ std::string plan_report_json(const analysis::Plan& plan);
 /// the latest arrival (s, m, rad).
 std::string trajectories_csv(const analysis::Plan& plan);
 
+/// Writes trajectories_csv(plan) to DIR/trajectories.csv as it is formed, a few robots at a time
+/// on `jobs` threads (no copy of the whole file in memory); returns the file's path. Throws
+/// IoError when it cannot be written.
+std::string write_trajectories_csv(const analysis::Plan& plan, const std::string& dir,
+                                   unsigned jobs = 1);
+
 /// Robots up to which a plan's report holds full pair analyses.
 constexpr std::size_t kPlanPairsLimit = 12;
 
-/// Adds `plan SCENARIO [--out DIR] [--jobs N]` and `generate warehouse --robots N --seed S
-/// [--policy P] [-o FILE]` to app (select receives the function that runs the parsed one).
+/// Adds `plan SCENARIO [--out DIR] [--jobs N] [--trajectories csv|none] [--quiet]` and
+/// `generate warehouse --robots N --seed S [--policy P] [--mix KINDS] [--meshes DIR] [-o FILE]`
+/// to app (select receives the function that runs the parsed one).
 void add_plan_commands(CLI::App& app, std::function<void(std::function<int()>)> select,
                        std::ostream& out, std::ostream& err);
 

@@ -4,6 +4,7 @@
 #include "cli/output_files.hpp"
 #include "figures/plot_figures.hpp"
 #include "report/report_reader.hpp"
+#include "viewer/fleet_page.hpp"
 #include "viewer/view_page.hpp"
 
 #include <collmap/core/error.hpp>
@@ -50,6 +51,13 @@ std::string run_plot(const PlotOptions& options) {
 }
 
 std::string run_view(const ViewOptions& options) {
+  if (is_plan_report(options.input)) {
+    if (!options.pair.empty()) {
+      throw InvalidInput("--pair: a plan report is shown as a fleet; pick a robot on the page");
+    }
+    write_text_file(options.output, fleet_page(options.input));
+    return options.output;
+  }
   const Report report = read_report(options.input);
   const std::size_t pair = report.pairs.empty() && options.pair.empty()
                                ? 0

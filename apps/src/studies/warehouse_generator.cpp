@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
 #include <set>
 #include <string>
 
@@ -38,13 +39,78 @@ constexpr double kStationGap = 1.0;   // m between stations on one side of a lan
 constexpr double kRadius = 0.3;       // m
 constexpr double kTrip = 12.0;        // m: the two stations of a robot are this close in x
 
+// The body of a robot of this kind, meshes as in data/scenarios/.
+ShapeSpec body_of(RobotKind kind, const std::string& folder) {
+  ShapeSpec shape;
+  if (kind == RobotKind::Disc) {
+    shape.type = ShapeSpec::Type::Disc;
+    shape.radius = kRadius;
+    shape.height = 1.0;
+    return shape;
+  }
+  shape.type = ShapeSpec::Type::Mesh;
+  const char* file = "";
+  switch (kind) {
+    case RobotKind::Mir100:
+      file = "mir100_base_collision.stl";
+      shape.offset = Vec3(0.037646, 0.0, 0.0);
+      break;
+    case RobotKind::Jackal:
+      // Y-up mesh: its URDF turns it by rpy (90, 0, 90) deg and lowers it 6.55 cm.
+      file = "jackal_base.stl";
+      shape.rpy_deg = Vec3(90.0, 0.0, 90.0);
+      shape.offset = Vec3(0.0, 0.0, -0.0655);
+      break;
+    case RobotKind::Turtlebot3:
+      file = "turtlebot3_burger_base.stl";  // in millimetres
+      shape.scale = 0.001;
+      break;
+    case RobotKind::Disc: break;
+  }
+  const std::filesystem::path path = std::filesystem::path(folder) / file;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    throw InvalidInput("--meshes: " + path.string() +
+                       " is not a file (give the folder of collmap's shipped meshes, "
+                       "data/meshes)");
+  }
+  shape.file = path.string();
+  return shape;
+}
+
 }  // namespace
+
+std::vector<RobotKind> parse_robot_mix(const std::string& text) {
+  std::vector<RobotKind> out;
+  std::size_t begin = 0;
+  while (begin <= text.size()) {
+    const std::size_t comma = std::min(text.find(',', begin), text.size());
+    const std::string item = text.substr(begin, comma - begin);
+    begin = comma + 1;
+    if (item == "disc") {
+      out.push_back(RobotKind::Disc);
+    } else if (item == "mir100") {
+      out.push_back(RobotKind::Mir100);
+    } else if (item == "jackal") {
+      out.push_back(RobotKind::Jackal);
+    } else if (item == "turtlebot3") {
+      out.push_back(RobotKind::Turtlebot3);
+    } else {
+      throw InvalidInput("--mix: expected disc, mir100, jackal or turtlebot3 separated by "
+                         "commas, got '" + item + "'");
+    }
+  }
+  return out;
+}
 
 Scenario generate_warehouse(const WarehouseOptions& options) {
   if (options.robots == 0 || options.robots > 100'000) {
     throw InvalidInput("--robots: expected 1 to 100000 robots, got " +
                        std::to_string(options.robots));
   }
+  if (options.mix.empty()) throw InvalidInput("--mix: expected at least one kind of robot");
+  std::vector<ShapeSpec> bodies;
+  for (const RobotKind kind : options.mix) bodies.push_back(body_of(kind, options.mesh_folder));
   Random rng(options.seed);
   // A square-ish floor with ~8 m of lane per robot and four stations per metre of lane.
   const double lane_length_needed = 8.0 * static_cast<double>(options.robots);
@@ -87,9 +153,7 @@ Scenario generate_warehouse(const WarehouseOptions& options) {
   for (std::size_t i = 0; i < options.robots; ++i) {
     RobotSpec r;
     r.name = "r" + std::to_string(i + 1);
-    r.shape.type = ShapeSpec::Type::Disc;
-    r.shape.radius = kRadius;
-    r.shape.height = 1.0;
+    r.shape = bodies[i % bodies.size()];
     const std::size_t lane_a = rng.below(lanes);
     const std::size_t lo = lane_a >= 2 ? lane_a - 2 : 0;
     const std::size_t hi = std::min(lanes - 1, lane_a + 2);

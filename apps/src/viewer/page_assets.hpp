@@ -15,4 +15,10 @@ const std::string& view_page_script();
 /// The viewer's style sheet (apps/src/viewer/view_page.css), byte for byte.
 const std::string& view_page_style();
 
+/// The fleet viewer's script (apps/src/viewer/fleet_page.js), byte for byte.
+const std::string& fleet_page_script();
+
+/// The fleet viewer's style sheet (apps/src/viewer/fleet_page.css), added to view_page.css.
+const std::string& fleet_page_style();
+
 }  // namespace collmap::cli

@@ -101,9 +101,10 @@ std::string script_safe(const std::string& text) {
   return out;
 }
 
-// Installed before the main script so that its errors are shown on the page, not only in the
-// console.
-const char* const kErrorHook = R"js(
+}  // namespace
+
+const char* view_error_hook() {
+  return R"js(
 window.collmapErrors = [];
 window.addEventListener('error', function (e) {
   window.collmapErrors.push(String(e.message));
@@ -111,9 +112,7 @@ window.addEventListener('error', function (e) {
   if (box) { box.hidden = false; box.textContent = 'The viewer failed: ' + window.collmapErrors.join('\n'); }
 });
 )js";
-
-
-}  // namespace
+}
 
 std::string view_page(const Report& report, std::size_t pair) {
   const std::string name = report.scenario.empty() ? report.file : report.scenario;
@@ -122,7 +121,7 @@ std::string view_page(const Report& report, std::size_t pair) {
   html += "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n";
   html += "<title>collmap viewer: " + xml_escape(name) + "</title>\n";
   html += "<style>\n" + view_page_style() + "</style>\n";
-  html += "<script>" + std::string(kErrorHook) + "</script>\n";
+  html += "<script>" + std::string(view_error_hook()) + "</script>\n";
   html += "</head>\n<body>\n";
   html += "<h1>collmap viewer: " + xml_escape(name) + "</h1>\n<p id=\"summary\"></p>\n";
   html += "<pre id=\"errors\" hidden></pre>\n";

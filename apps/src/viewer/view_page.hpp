@@ -24,4 +24,8 @@ namespace collmap::cli {
 /// each state in turn and writes the positions drawn into <output id="probe-results">.
 std::string view_page(const Report& report, std::size_t pair);
 
+/// A script, installed before a viewer's main script, that shows the page's uncaught errors in
+/// its <pre id="errors"> (and collects them in window.collmapErrors), not only in the console.
+const char* view_error_hook();
+
 }  // namespace collmap::cli

@@ -17,13 +17,13 @@ namespace collmap {
 /// (TimeGrid::kMaxSamples), mesh files theirs (shapes::Body), and an analysis its work budget
 /// (analysis/work_budget.hpp). docs/limits.md lists them all.
 struct ScenarioLimits {
-  static constexpr std::size_t kMaxFileBytes = 16u << 20;  //!< bytes of a scenario file (16 MiB)
-  /// YAML values (scalars, lists and maps) of a file: yaml-cpp builds ~500 bytes per value at
-  /// ~20 us per value here (maps), so that 500 000 take ~250 MB and ~10 s.
-  static constexpr std::size_t kMaxYamlValues = 500'000;
+  static constexpr std::size_t kMaxFileBytes = 64u << 20;  //!< bytes of a scenario file (64 MiB)
+  /// YAML values (scalars, lists and maps) of a file: the reader keeps ~100 bytes per value
+  /// (docs/limits.md has the measured time and memory at this limit).
+  static constexpr std::size_t kMaxYamlValues = 8'000'000;
   static constexpr std::size_t kMaxNesting = 32;           //!< lists and maps inside each other
-  static constexpr std::size_t kMaxRobots = 100;           //!< robots (pairs: n (n - 1) / 2)
-  static constexpr std::size_t kMaxObstacles = 100;        //!< static obstacles
+  static constexpr std::size_t kMaxRobots = 100'000;       //!< robots (fleets: see collmap plan)
+  static constexpr std::size_t kMaxObstacles = 100'000;    //!< static obstacles
   static constexpr std::size_t kMaxPathPoints = 10'000;    //!< points of one path
   static constexpr std::size_t kMaxPolygonPoints = 1'000;  //!< vertices of one polygon
   static constexpr double kMaxCoordinate = 1e6;    //!< m, |x|, |y|, |z| of points and positions
@@ -49,6 +49,7 @@ struct ShapeSpec {
   Vec3 size = Vec3::Zero();           //!< box edge lengths
   std::vector<Vec2> points;           //!< polygon vertices, counter-clockwise
   std::string file;                   //!< mesh file, resolved against the scenario's folder
+  bool file_absolute = false;         //!< the mesh file was written as an absolute path
   double scale = 1.0;                 //!< mesh scale factor
   Vec3 offset = Vec3::Zero();         //!< mesh offset in the body frame, metres
   Vec3 rpy_deg = Vec3::Zero();        //!< mesh roll, pitch, yaw, degrees
@@ -162,7 +163,13 @@ Scenario read_scenario(const std::string& file);
 Scenario parse_scenario(const std::string& text, const std::string& name);
 
 /// Writes a scenario as version-1 YAML text that parse_scenario reads back to the same values.
+/// Mesh files are written as stored (relative to the working directory or absolute).
 std::string format_scenario(const Scenario& scenario);
+
+/// format_scenario for the scenario file `file`: mesh files relative to its folder, so that
+/// read_scenario(file) finds them from any working directory; absolute when they were written
+/// absolute (ShapeSpec::file_absolute). Paths are compared lexically (no symbolic links resolved).
+std::string format_scenario_for(const Scenario& scenario, const std::string& file);
 
 /// Name of a shape type as written in files ("disc", "box", ...).
 const char* to_string(ShapeSpec::Type type);

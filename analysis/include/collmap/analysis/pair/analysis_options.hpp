@@ -4,7 +4,23 @@
 
 #include <collmap/analysis/regions/general_region.hpp>
 
+#include <cstddef>
+#include <functional>
+#include <string>
+
 namespace collmap::analysis {
+
+/// How far a long computation is: `done` of `total` steps of `stage` ("pairs", "robots",
+/// "final check", ...).
+struct Progress {
+  std::string stage;      //!< what is being counted
+  std::size_t done = 0;   //!< steps finished
+  std::size_t total = 0;  //!< steps in all
+};
+
+/// Called with the progress of a long computation, from one thread at a time (the library
+/// serializes the calls; it may be a worker thread). Must not throw. Empty: no reports.
+using ProgressCallback = std::function<void(const Progress&)>;
 
 /// Options of a pair analysis.
 struct AnalysisOptions {
@@ -24,6 +40,8 @@ struct AnalysisOptions {
   /// m: step of the translation searches of non-disc pairs (a free pocket of A narrower than
   /// this along a search ray may be missed; the ends found are refined to 1e-4 m).
   double translation_step = 5e-3;
+  /// Progress of analyze_scenario (pairs analysed) and of the areas (pairs); empty: none.
+  ProgressCallback progress;
 };
 
 }  // namespace collmap::analysis

@@ -32,8 +32,9 @@ struct WorkBudget {
   static constexpr double kQueryPairRows = 25.0;    //!< rows per sample of any other pair
   static constexpr double kObstacleRows = 5.0;      //!< rows per sample of a pair per obstacle
   static constexpr double kTrianglesPerRow = 200.0;  //!< mesh triangles that add one row
-  /// Servo samples x robots of a plan: the poses it writes (trajectories.csv, ~50 bytes each).
-  static constexpr double kMaxTrajectoryRows = 2e7;
+  /// Servo samples x robots of a plan: the poses it writes (trajectories.csv, ~50 bytes each,
+  /// written as they are formed: disk, not memory).
+  static constexpr double kMaxTrajectoryRows = 1e8;
   /// Servo samples x pieces of the low robot's path, for one pair.
   static constexpr double kMaxPieceSamples = 2e7;
   /// Triangles of the distinct meshes of a scenario's robots together (~800 bytes each once

@@ -15,9 +15,16 @@ namespace collmap::analysis {
 /// Options of prioritized planning.
 struct PlanOptions {
   AnalysisOptions analysis;  //!< region and certificate options
-  Fallback fallback;         //!< planner of last resort (may be empty)
-  unsigned jobs = 1;         //!< threads for the broad phase, regions and the final check
+  /// Planner of last resort (may be empty); with jobs > 1 it is called from several threads
+  /// at once and must allow that.
+  Fallback fallback;
+  /// Threads for resolution and the final check. Robots are resolved in parallel when the
+  /// robots above them that are still being resolved cannot reach their swept boxes; the plan is
+  /// the same, byte for byte, as with one thread.
+  unsigned jobs = 1;
   double window = 1.0;       //!< s, time window of the broad phase's swept boxes
+  /// Progress: robots resolved ("robots"), then pairs certified ("final check"); empty: none.
+  ProgressCallback progress;
 };
 
 /// One robot's outcome in a prioritized plan.
