@@ -47,7 +47,7 @@ class InFolder {
 /// The `file:` values of a scenario text, in order.
 std::vector<std::string> mesh_files(const std::string& yaml) {
   std::vector<std::string> out;
-  const std::regex file(R"(file: ("?)([^,"}]+)\1)");
+  const std::regex file(R"(\bfile: ("?)([^,"}]+)\1)");
   for (auto it = std::sregex_iterator(yaml.begin(), yaml.end(), file); it != std::sregex_iterator();
        ++it) {
     out.push_back((*it)[2].str());
@@ -97,13 +97,13 @@ TEST(FleetTest, GeneratedMeshFleetPlansAndPlansAgainFromAnotherFolder) {
     EXPECT_TRUE(fs::is_regular_file(fs::path(dir.file("plan")) / f)) << f;
   }
   // Plan the resolved scenario again from another folder: nothing changes, and the resolved
-  // scenario written there (a folder as deep as the first) is the same text.
+  // scenario written to a folder beside the first is the same text.
   const InFolder here(dir.file("elsewhere/deeper"));
-  const CliRun again = run_collmap({"plan", "../../plan/resolved.yaml", "--out", "../again"});
+  const CliRun again = run_collmap({"plan", "../../plan/resolved.yaml", "--out", "../../again"});
   ASSERT_EQ(again.code, kExitDone) << again.err << again.out;
   EXPECT_THAT(again.out, HasSubstr("plan of 5 robots in "));
   EXPECT_THAT(again.out, HasSubstr(": 0 changed, 0 unresolved\n"));
-  EXPECT_EQ(read_text_file("../again/resolved.yaml"), first_yaml);
+  EXPECT_EQ(read_text_file("../../again/resolved.yaml"), first_yaml);
 }
 
 TEST(FleetTest, AbsoluteMeshFilesStayAbsolute) {

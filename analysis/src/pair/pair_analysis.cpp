@@ -509,7 +509,7 @@ OptimalTranslation optimal_translation(const std::vector<Robot>& robots,
 ScenarioAnalysis analyze_scenario(const Scenario& scenario, const AnalysisOptions& options) {
   const std::vector<Robot> robots = make_robots(scenario);
   const std::vector<Obstacle> obstacles = make_obstacles(scenario);
-  check_analysis_work(scenario, robots, all_pairs(robots.size()));
+  if (const auto why = all_pairs_work_problem(scenario, robots)) throw InvalidInput(*why);
   const TimeGrid grid = scenario_grid(scenario, robots);
   AnalysisOptions opts = options;
   opts.region.tolerance = scenario.tolerance;

@@ -109,9 +109,12 @@ std::vector<std::pair<std::size_t, std::size_t>> all_pairs(std::size_t robots) {
   return out;
 }
 
-std::optional<std::string> analysis_work_problem(
-    const Scenario& scenario, const std::vector<Robot>& robots,
-    const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+namespace {
+
+// analysis_work_problem over `pair_count` pairs that for_each_pair(f) hands to f(high, low).
+template <class ForEachPair>
+std::optional<std::string> work_problem(const Scenario& scenario, const std::vector<Robot>& robots,
+                                        std::size_t pair_count, const ForEachPair& for_each_pair) {
   // The grid's size, as TimeGrid counts it (not built: it may be far too large).
   double t_end = 0.0;
   for (const Robot& r : robots) t_end = std::max(t_end, r.motion_timing()->arrival_time());
@@ -120,12 +123,12 @@ std::optional<std::string> analysis_work_problem(
   const std::size_t obstacles = scenario.obstacles.size();
   double per_sample = static_cast<double>(robots.size());
   double heaviest = 0.0;  // rows of the heaviest pair
-  for (const auto& [high, low] : pairs) {
+  for_each_pair([&](std::size_t high, std::size_t low) {
     const double w = pair_rows(robots.at(high), robots.at(low), obstacles);
     per_sample += w;
     heaviest = std::max(heaviest, w);
-  }
-  const bool plan = pairs.empty() && robots.size() > 1;
+  });
+  const bool plan = pair_count == 0 && robots.size() > 1;
   if (plan) {
     // One pair at a time, any of them: the two largest meshes, discs only when all are.
     bool discs = obstacles == 0;
@@ -148,7 +151,7 @@ std::optional<std::string> analysis_work_problem(
   }
   const double rows = samples * per_sample;
   const double budget = WorkBudget::kMaxSampleRows;
-  const std::size_t n = pairs.size();
+  const std::size_t n = pair_count;
   const std::string held =
       (plan ? std::string("a plan resolves one pair at a time: up to ")
             : "an analysis of " + std::to_string(robots.size()) + " robot" +
@@ -203,8 +206,8 @@ std::optional<std::string> analysis_work_problem(
   }
   // Per pair: the low robot's path pieces at every sample.
   std::vector<bool> low(robots.size(), false);
-  for (const auto& pair : pairs) low.at(pair.second) = true;
-  if (pairs.empty()) std::fill(low.begin() + (low.empty() ? 0 : 1), low.end(), true);  // a plan
+  for_each_pair([&](std::size_t, std::size_t l) { low.at(l) = true; });
+  if (pair_count == 0) std::fill(low.begin() + (low.empty() ? 0 : 1), low.end(), true);  // a plan
   {
     for (std::size_t j = 0; j < robots.size() && j < scenario.robots.size(); ++j) {
       if (!low[j]) continue;
@@ -220,6 +223,26 @@ std::optional<std::string> analysis_work_problem(
     }
   }
   return std::nullopt;
+}
+
+}  // namespace
+
+std::optional<std::string> analysis_work_problem(
+    const Scenario& scenario, const std::vector<Robot>& robots,
+    const std::vector<std::pair<std::size_t, std::size_t>>& pairs) {
+  return work_problem(scenario, robots, pairs.size(), [&pairs](const auto& f) {
+    for (const auto& [high, low] : pairs) f(high, low);
+  });
+}
+
+std::optional<std::string> all_pairs_work_problem(const Scenario& scenario,
+                                                  const std::vector<Robot>& robots) {
+  const std::size_t n = robots.size();
+  return work_problem(scenario, robots, n * (n - (n > 0 ? 1 : 0)) / 2, [n](const auto& f) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::size_t j = i + 1; j < n; ++j) f(i, j);
+    }
+  });
 }
 
 void check_analysis_work(const Scenario& scenario, const std::vector<Robot>& robots,

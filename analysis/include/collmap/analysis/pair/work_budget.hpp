@@ -67,6 +67,11 @@ std::optional<std::string> analysis_work_problem(
     const Scenario& scenario, const std::vector<Robot>& robots,
     const std::vector<std::pair<std::size_t, std::size_t>>& pairs);
 
+/// analysis_work_problem(scenario, robots, all_pairs(robots.size())) without listing the pairs:
+/// time quadratic in the robots, memory constant (10 000 robots make 5e7 pairs).
+std::optional<std::string> all_pairs_work_problem(const Scenario& scenario,
+                                                  const std::vector<Robot>& robots);
+
 /// Throws InvalidInput with analysis_work_problem's message when there is one.
 void check_analysis_work(const Scenario& scenario, const std::vector<Robot>& robots,
                          const std::vector<std::pair<std::size_t, std::size_t>>& pairs);
