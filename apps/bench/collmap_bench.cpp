@@ -292,7 +292,7 @@ void plan_warehouse(benchmark::State& state) {
   state.counters["all_certified"] = all ? 1.0 : 0.0;
 }
 BENCHMARK(plan_warehouse)->Name("plan/warehouse")->Arg(100)->Arg(300)->Arg(1000)->Arg(10000)
-    ->Unit(benchmark::kMillisecond)->Iterations(1);
+    ->Unit(benchmark::kMillisecond)->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 // A mixed fleet of the shipped meshes (collmap generate warehouse --robots N --seed 1 --mix
 // mir100,jackal,turtlebot3): resolution and the final certificate with FCL queries.
@@ -324,7 +324,7 @@ void plan_mesh_fleet(benchmark::State& state) {
   state.counters["all_certified"] = all ? 1.0 : 0.0;
 }
 BENCHMARK(plan_mesh_fleet)->Name("plan/mesh_fleet")->Arg(100)->Unit(benchmark::kMillisecond)
-    ->Iterations(1);
+    ->Iterations(1)->MeasureProcessCPUTime()->UseRealTime();
 
 // Reading a generated warehouse file (format_scenario of collmap generate warehouse --robots N):
 // parsing, validation, the scenario model.

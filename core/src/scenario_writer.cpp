@@ -219,7 +219,8 @@ std::string format_scenario(const Scenario& scenario) {
 }
 
 std::string format_scenario_for(const Scenario& scenario, const std::string& file) {
-  return scenario_text(scenario, std::filesystem::path(file).parent_path());
+  const std::filesystem::path folder = std::filesystem::path(file).parent_path();
+  return scenario_text(scenario, folder.empty() ? std::filesystem::path(".") : folder);
 }
 
 }  // namespace collmap

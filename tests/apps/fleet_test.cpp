@@ -83,6 +83,15 @@ TEST(FleetTest, GeneratedMeshFleetPlansAndPlansAgainFromAnotherFolder) {
   EXPECT_EQ(s.robots[2].shape.scale, 0.001);
   EXPECT_EQ(fs::path(s.robots[3].shape.file).filename(), "mir100_base_collision.stl");
 
+  // Generated into the working folder, by a bare file name: the same text.
+  {
+    const InFolder here(dir.file("in"));
+    const CliRun bare = run_collmap({"generate", "warehouse", "--robots", "5", "--seed", "3",
+                                     "--mix", "mir100,jackal,turtlebot3", "--meshes", kMeshes,
+                                     "-o", "bare.yaml"});
+    ASSERT_EQ(bare.code, kExitDone) << bare.err;
+    EXPECT_EQ(read_text_file("bare.yaml"), text);
+  }
   // Plan it from inside "in" with a relative output folder two levels away.
   std::string first_yaml;
   {
