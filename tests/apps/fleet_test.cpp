@@ -176,7 +176,9 @@ std::string plan_text(const analysis::Plan& plan) {
   std::ostringstream out;
   out << format_scenario(plan.resolved);
   for (const analysis::PlannedRobot& r : plan.robots) {
-    out << r.name << " " << r.resolution.method << " " << r.resolution.reason << " "
+    out << r.name << " "
+        << (r.resolution.method ? analysis::to_string(*r.resolution.method) : "unresolved") << " "
+        << r.resolution.reason << " "
         << r.resolution.cost << " " << r.resolution.certificate.min_clearance << " [";
     for (std::size_t j : r.avoided) out << j << " ";
     out << "]\n";

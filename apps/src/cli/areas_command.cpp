@@ -112,15 +112,16 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
     }
   }
   ProgressBar bar(err, "areas", is_terminal(err), o.quiet);
-  const analysis::ProgressCallback progress = [&bar](const analysis::Progress& p) {
+  analysis::AnalysisOptions analysis_options;
+  analysis_options.progress = [&bar](const analysis::Progress& p) {
     bar.update(p.stage, p.done, p.total);
   };
-  analysis::AnalysisOptions analysis_options;
-  analysis_options.progress = progress;
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario, analysis_options);
+  const analysis::World world = analysis::make_world(scenario);
+  const analysis::ScenarioAnalysis result =
+      analysis::analyze_scenario(scenario, world, analysis_options);
   print_warnings(err, result.warnings);
   const ScenarioAreas areas = compute_scenario_areas(
-      scenario, result, options, [&bar](const analysis::Progress& p) {
+      scenario, world, result, options, [&bar](const analysis::Progress& p) {
         bar.update("areas", p.done, p.total);
       });
   out << areas_summary(result, areas);
@@ -132,12 +133,12 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
 
 }  // namespace
 
-ScenarioAreas compute_scenario_areas(const Scenario& scenario,
+ScenarioAreas compute_scenario_areas(const Scenario& scenario, const analysis::World& world,
                                      const analysis::ScenarioAnalysis& result,
                                      const analysis::AreaOptions& options,
                                      const analysis::ProgressCallback& progress) {
-  const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-  const std::vector<analysis::Obstacle> obstacles = analysis::make_obstacles(scenario);
+  const std::vector<analysis::Robot>& robots = world.robots;
+  const std::vector<analysis::Obstacle>& obstacles = world.obstacles;
   const TimeGrid grid = analysis::scenario_grid(scenario, robots);
   ScenarioAreas out;
   for (const analysis::PairAnalysis& p : result.pairs) {
