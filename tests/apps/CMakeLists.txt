@@ -8,6 +8,7 @@ collmap_add_test_suite(collmap_apps_tests
     limits_test.cpp
     padding_command_test.cpp
     plan_command_test.cpp
+    fleet_test.cpp
     compare_test.cpp
     report_schema_test.cpp
     json_schema_check_test.cpp

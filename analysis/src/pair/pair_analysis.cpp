@@ -517,7 +517,7 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
                                   const AnalysisOptions& options) {
   const std::vector<Robot>& robots = world.robots;
   const std::vector<Obstacle>& obstacles = world.obstacles;
-  check_analysis_work(scenario, robots, all_pairs(robots.size()));
+  if (const auto why = all_pairs_work_problem(scenario, robots)) throw InvalidInput(*why);
   const TimeGrid grid = scenario_grid(scenario, robots);
   AnalysisOptions opts = options;
   opts.region.tolerance = scenario.tolerance;
@@ -552,8 +552,10 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
     }
     out.obstacles.push_back(std::move(summary));
   }
+  const std::size_t pair_count = robots.size() * (robots.size() - 1) / 2;
   for (std::size_t i = 0; i < robots.size(); ++i) {
     for (std::size_t j = i + 1; j < robots.size(); ++j) {
+      if (options.progress) options.progress(Progress{"pairs", out.pairs.size(), pair_count});
       const RobotSpec& low = scenario.robots[j];
       AnalysisOptions pair_options = opts;
       pair_options.max_delay = std::min(opts.max_delay, low.limits.max_delay);
@@ -563,6 +565,7 @@ ScenarioAnalysis analyze_scenario(const Scenario& scenario, const World& world,
       out.pairs.push_back(std::move(p));
     }
   }
+  if (options.progress) options.progress(Progress{"pairs", out.pairs.size(), pair_count});
   return out;
 }
 

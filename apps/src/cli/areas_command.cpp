@@ -4,6 +4,7 @@
 #include "cli/exit_code.hpp"
 #include "cli/output_files.hpp"
 #include "cli/padding_option.hpp"
+#include "cli/progress.hpp"
 #include "report/report_json.hpp"
 
 #include <collmap/analysis/areas/collision_area.hpp>
@@ -33,6 +34,7 @@ struct AreasOptions {
   std::string footprint = "projection";
   std::string out = "collmap-out";
   std::string padding;
+  bool quiet = false;
 };
 
 // "xmin,ymin,xmax,ymax" -> the four numbers.
@@ -113,10 +115,19 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
       throw InvalidInput(os.str());
     }
   }
+  ProgressBar bar(err, "areas", is_terminal(err), o.quiet);
+  analysis::AnalysisOptions analysis_options;
+  analysis_options.progress = [&bar](const analysis::Progress& p) {
+    bar.update(p.stage, p.done, p.total);
+  };
   const analysis::World world = analysis::make_world(scenario);
-  const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario, world, {});
+  const analysis::ScenarioAnalysis result =
+      analysis::analyze_scenario(scenario, world, analysis_options);
   print_warnings(err, result.warnings);
-  const ScenarioAreas areas = compute_scenario_areas(scenario, world, result, options);
+  const ScenarioAreas areas = compute_scenario_areas(
+      scenario, world, result, options, [&bar](const analysis::Progress& p) {
+        bar.update("areas", p.done, p.total);
+      });
   out << areas_summary(result, areas);
   const std::string path =
       write_output(o.out, "report.json", report_json_with_areas(scenario, result, areas));
@@ -128,17 +139,20 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
 
 ScenarioAreas compute_scenario_areas(const Scenario& scenario, const analysis::World& world,
                                      const analysis::ScenarioAnalysis& result,
-                                     const analysis::AreaOptions& options) {
+                                     const analysis::AreaOptions& options,
+                                     const analysis::ProgressCallback& progress) {
   const std::vector<analysis::Robot>& robots = world.robots;
   const std::vector<analysis::Obstacle>& obstacles = world.obstacles;
   const TimeGrid grid = analysis::scenario_grid(scenario, robots);
   ScenarioAreas out;
   for (const analysis::PairAnalysis& p : result.pairs) {
+    if (progress) progress(analysis::Progress{"areas", out.areas.size(), result.pairs.size()});
     out.areas.push_back(
         analysis::compute_collision_area(robots[p.high], robots[p.low], obstacles, grid, options));
     const Vec3 s = robots[p.low].path->point(0.0);
     out.low_starts.emplace_back(s.x(), s.y());
   }
+  if (progress) progress(analysis::Progress{"areas", out.areas.size(), result.pairs.size()});
   return out;
 }
 
@@ -196,6 +210,7 @@ void add_areas_command(CLI::App& app, std::function<void(std::function<int()>)> 
       ->capture_default_str();
   areas->add_option("--out", options->out, "Folder for report.json")->capture_default_str();
   add_padding_option(*areas, options->padding);
+  areas->add_flag("--quiet", options->quiet, "No progress on stderr");
   areas->callback([options, select, &out, &err] {
     select([options, &out, &err] { return run_areas(*options, out, err); });
   });

@@ -8,6 +8,7 @@
 #include "cli/output_files.hpp"
 #include "cli/padding_option.hpp"
 #include "cli/plan_command.hpp"
+#include "cli/progress.hpp"
 #include "figures/plot_figures.hpp"
 #include "report/report_json.hpp"
 #include "report/report_reader.hpp"
@@ -117,6 +118,7 @@ void Commands::add_to(CLI::App& app) {
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();
   analyze->add_flag("--json", json_, "Print the report as JSON instead of the summary");
   add_padding_option(*analyze, padding_);
+  analyze->add_flag("--quiet", quiet_, "No progress on stderr");
   analyze->callback([this] { selected_ = [this] { return this->analyze(); }; });
 
   auto* demo = app.add_subcommand("demo", "Analyse the paper's simulation (embedded scenario)");
@@ -168,8 +170,11 @@ int Commands::analyze() {
   apply_padding(scenario, padding_);
   const analysis::World world = analysis::make_world(scenario);
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
+  ProgressBar bar(err_, "analyze", is_terminal(err_), quiet_);
+  analysis::AnalysisOptions options;
+  options.progress = [&bar](const analysis::Progress& p) { bar.update(p.stage, p.done, p.total); };
   const analysis::ScenarioAnalysis result =
-      analysis::analyze_scenario(scenario, world, {}, analysis::space_time_fallback());
+      analysis::analyze_scenario(scenario, world, options, analysis::space_time_fallback());
   print_warnings(err_, result.warnings);
   const std::string report = report_json(scenario, result);
   const std::string path = write_output(analyze_out_, "report.json", report);

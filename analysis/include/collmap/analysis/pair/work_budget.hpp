@@ -32,8 +32,9 @@ struct WorkBudget {
   static constexpr double kQueryPairRows = 25.0;    //!< rows per sample of any other pair
   static constexpr double kObstacleRows = 5.0;      //!< rows per sample of a pair per obstacle
   static constexpr double kTrianglesPerRow = 200.0;  //!< mesh triangles that add one row
-  /// Servo samples x robots of a plan: the poses it writes (trajectories.csv, ~50 bytes each).
-  static constexpr double kMaxTrajectoryRows = 2e7;
+  /// Servo samples x robots of a plan: the poses it writes (trajectories.csv, ~50 bytes each,
+  /// written as they are formed: disk, not memory).
+  static constexpr double kMaxTrajectoryRows = 1e8;
   /// Servo samples x pieces of the low robot's path, for one pair.
   static constexpr double kMaxPieceSamples = 2e7;
   /// Triangles of the distinct meshes of a scenario's robots together (~800 bytes each once
@@ -65,6 +66,11 @@ std::vector<std::pair<std::size_t, std::size_t>> all_pairs(std::size_t robots);
 std::optional<std::string> analysis_work_problem(
     const Scenario& scenario, const std::vector<Robot>& robots,
     const std::vector<std::pair<std::size_t, std::size_t>>& pairs);
+
+/// analysis_work_problem(scenario, robots, all_pairs(robots.size())) without listing the pairs:
+/// time quadratic in the robots, memory constant (10 000 robots make 5e7 pairs).
+std::optional<std::string> all_pairs_work_problem(const Scenario& scenario,
+                                                  const std::vector<Robot>& robots);
 
 /// Throws InvalidInput with analysis_work_problem's message when there is one.
 void check_analysis_work(const Scenario& scenario, const std::vector<Robot>& robots,
