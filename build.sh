@@ -15,7 +15,7 @@ PACKAGES=(cmake ninja-build g++ ccache
   libfcl-dev libccd-dev libeigen3-dev libassimp-dev libompl-dev
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libboost-serialization-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
-  libtinyxml2-dev chromium chromium-driver fonts-dejavu-core ompl-demos
+  libtinyxml2-dev liburdfdom-dev chromium chromium-driver fonts-dejavu-core ompl-demos
   clang-14 libclang-rt-14-dev)
 
 install_missing() {

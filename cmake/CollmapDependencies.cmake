@@ -12,6 +12,7 @@ find_package(Boost REQUIRED COMPONENTS serialization)
 set(CGAL_DO_NOT_WARN_ABOUT_CMAKE_BUILD_TYPE TRUE)
 find_package(CGAL REQUIRED)
 find_package(ompl REQUIRED)
+find_package(urdfdom REQUIRED)
 
 # FCL 0.7 exports a bare `fcl` target: wrap it under a namespace.
 if(NOT TARGET collmap_dep::fcl)
@@ -25,4 +26,13 @@ if(NOT TARGET collmap_dep::ompl)
   include(${CMAKE_CURRENT_LIST_DIR}/CollmapOmplTarget.cmake)
   set_target_properties(collmap_dep::ompl PROPERTIES
     INTERFACE_LINK_LIBRARIES "Boost::headers;Boost::serialization;Eigen3::Eigen")
+endif()
+
+# urdfdom (Debian 3.0) exports urdfdom::urdfdom_model, which brings console_bridge, TinyXML and
+# urdfdom_headers; collmap_shapes reads URDF files with it and calls TinyXML and console_bridge
+# directly (an XML error's line; urdfdom's messages collected instead of printed).
+if(NOT TARGET collmap_dep::urdfdom)
+  add_library(collmap_dep::urdfdom INTERFACE IMPORTED)
+  set_target_properties(collmap_dep::urdfdom PROPERTIES
+    INTERFACE_LINK_LIBRARIES "urdfdom::urdfdom_model;console_bridge::console_bridge")
 endif()

@@ -8,5 +8,6 @@ collmap_add_library(shapes
     src/library_versions.cpp
     src/mesh_loader.cpp
     src/proximity_query.cpp
+    src/urdf_loader.cpp
   PUBLIC collmap::core
-  PRIVATE collmap_dep::fcl assimp::assimp)
+  PRIVATE collmap_dep::fcl assimp::assimp collmap_dep::urdfdom)

@@ -477,7 +477,7 @@ ShapeSpec Reader::shape(const Value& v) const {
   const std::string type = text(type_value);
   const std::initializer_list<const char*> kKnown = {
       "type", "radius", "height", "size", "points", "file", "scale", "offset", "rpy_deg",
-      "collision"};
+      "collision", "link", "package_paths"};
   if (type == "disc") {
     s.type = ShapeSpec::Type::Disc;
     check_keys(v, found, {"type", "radius", "height"}, kKnown, "a disc");
@@ -500,9 +500,13 @@ ShapeSpec Reader::shape(const Value& v) const {
     s.type = ShapeSpec::Type::Mesh;
     check_keys(v, found, {"type", "file", "scale", "offset", "rpy_deg", "collision"}, kKnown,
                "a mesh");
+  } else if (type == "urdf") {
+    s.type = ShapeSpec::Type::Urdf;
+    check_keys(v, found, {"type", "file", "link", "package_paths"}, kKnown, "a urdf robot");
   } else {
     fail(type_value, "unknown shape type '" + type +
-                         "' (expected disc, box, sphere, cylinder, capsule, polygon or mesh)");
+                         "' (expected disc, box, sphere, cylinder, capsule, polygon, mesh or "
+                         "urdf)");
   }
 
   switch (s.type) {
@@ -546,6 +550,18 @@ ShapeSpec Reader::shape(const Value& v) const {
           fail(e->value, "unknown collision model '" + model + "' (expected mesh or convex_hull)");
         }
         s.convex_hull_model = model == "convex_hull";
+      }
+      break;
+    }
+    case ShapeSpec::Type::Urdf: {
+      const std::filesystem::path file(text(require(v, found, "file")));
+      s.file = file.is_absolute() ? file.string() : (folder_ / file).string();
+      if (const Entry* e = find(found, "link")) s.link = text(e->value);
+      if (const Entry* e = find(found, "package_paths")) {
+        for (const Value& item : bounded_list(e->value, ScenarioLimits::kMaxPackagePaths, "package_paths")) {
+          const std::filesystem::path dir(text(item));
+          s.package_paths.push_back(dir.is_absolute() ? dir.string() : (folder_ / dir).string());
+        }
       }
       break;
     }
@@ -983,6 +999,7 @@ const char* to_string(ShapeSpec::Type type) {
     case ShapeSpec::Type::Capsule: return "capsule";
     case ShapeSpec::Type::Polygon: return "polygon";
     case ShapeSpec::Type::Mesh: return "mesh";
+    case ShapeSpec::Type::Urdf: return "urdf";
   }
   return "?";
 }

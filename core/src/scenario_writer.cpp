@@ -111,6 +111,17 @@ std::string shape(const ShapeSpec& s) {
              ", offset: " + xyz(s.offset) + ", rpy_deg: " + xyz(s.rpy_deg);
       if (s.convex_hull_model) out += ", collision: convex_hull";
       break;
+    case ShapeSpec::Type::Urdf:
+      out += ", file: " + quoted(s.file);
+      if (!s.link.empty()) out += ", link: " + quoted(s.link);
+      if (!s.package_paths.empty()) {
+        out += ", package_paths: [";
+        for (std::size_t i = 0; i < s.package_paths.size(); ++i) {
+          out += (i > 0 ? ", " : "") + quoted(s.package_paths[i]);
+        }
+        out += "]";
+      }
+      break;
   }
   return out + "}";
 }

@@ -4,6 +4,7 @@
 #include "body_internal.hpp"
 #include "convex_hull_internal.hpp"
 #include "mesh_loader_internal.hpp"
+#include "urdf_loader_internal.hpp"
 
 #include <fcl/geometry/bvh/BVH_model.h>
 #include <fcl/geometry/shape/box.h>
@@ -17,6 +18,7 @@
 #include <cmath>
 #include <limits>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <utility>
 #include <vector>
@@ -405,7 +407,225 @@ void build_mesh(const ShapeSpec& spec, Body::Impl& impl) {
   build_surface_model(impl);
 }
 
+/// The convex set of a (non-composite) body placed at pose in a frame F: its point farthest
+/// along dir (F), m.
+Vec3 farthest_placed(const Body::Impl& part, const Placement& pose, const Vec3& dir) {
+  return pose * part.support.farthest(pose.linear().transpose() * dir);
+}
+
+/// True for the convex sets that are polytopes given by their vertices (boxes, points).
+bool is_polytope(const Body::Impl& part) {
+  using Kind = Body::Impl::Support::Kind;
+  return part.support.kind == Kind::Box || part.support.kind == Kind::Points;
+}
+
+/// The vertices of a polytope convex set (a box's 8 corners, or the points), placed at pose.
+std::vector<Vec3> placed_vertices(const Body::Impl& part, const Placement& pose) {
+  const Body::Impl::Support& s = part.support;
+  std::vector<Vec3> out;
+  if (s.kind == Body::Impl::Support::Kind::Box) {
+    for (int i = 0; i < 8; ++i) {
+      out.push_back(pose * Vec3((i & 1) != 0 ? s.half.x() : -s.half.x(),
+                                (i & 2) != 0 ? s.half.y() : -s.half.y(),
+                                (i & 4) != 0 ? s.height : 0.0));
+    }
+    return out;
+  }
+  out.reserve(s.points.size());
+  for (const Vec3& p : s.points) out.push_back(pose * p);
+  return out;
+}
+
+/// The polygon of n tangent lines (directions 2 pi k / n) of the projection on F's xy plane of a
+/// round convex set placed at pose, and in *error (m) how far it may reach beyond the projection:
+/// every point between the polygon and the hull of the support points lies in a triangle of a
+/// vertex and the two support points of its lines, within that triangle's height of its base.
+std::vector<Vec2> tangent_outline(const Body::Impl& part, const Placement& pose, int n,
+                                  double* error) {
+  std::vector<Vec2> dirs, touch;
+  std::vector<double> h;
+  for (int k = 0; k < n; ++k) {
+    const double a = 2.0 * kPi * k / n;
+    const Vec2 u(std::cos(a), std::sin(a));
+    const Vec2 p = farthest_placed(part, pose, Vec3(u.x(), u.y(), 0.0)).head<2>();
+    dirs.push_back(u);
+    touch.push_back(p);
+    h.push_back(u.dot(p));
+  }
+  std::vector<Vec2> out;
+  double worst = 0.0;
+  for (int k = 0; k < n; ++k) {
+    const std::size_t i = static_cast<std::size_t>(k), j = static_cast<std::size_t>((k + 1) % n);
+    const Vec2& u = dirs[i];
+    const Vec2& w = dirs[j];
+    const double det = u.x() * w.y() - u.y() * w.x();
+    const Vec2 v((h[i] * w.y() - u.y() * h[j]) / det, (u.x() * h[j] - h[i] * w.x()) / det);
+    out.push_back(v);
+    const Vec2 base = touch[j] - touch[i];
+    const double len = base.norm();
+    const Vec2 rel = v - touch[i];
+    const double height = len > 0.0 ? std::abs(base.x() * rel.y() - base.y() * rel.x()) / len
+                                    : rel.norm();
+    worst = std::max(worst, height);
+  }
+  *error = worst;
+  return out;
+}
+
+/// The convex outline of a non-composite body placed at pose (see Body::convex_outline), with
+/// n tangent lines for round bodies, doubled up to max_lines while the error exceeds tolerance.
+std::vector<Vec2> part_outline(const Body::Impl& part, const Placement& pose, int n, int max_lines,
+                               double tolerance) {
+  if (is_polytope(part)) {
+    std::vector<Vec2> projected;
+    for (const Vec3& v : placed_vertices(part, pose)) projected.push_back(v.head<2>());
+    return internal::convex_hull_2d(std::move(projected));
+  }
+  double error = 0.0;
+  std::vector<Vec2> out = tangent_outline(part, pose, n, &error);
+  while (error > tolerance && 2 * n <= max_lines) {
+    n *= 2;
+    out = tangent_outline(part, pose, n, &error);
+  }
+  return internal::convex_hull_2d(std::move(out));
+}
+
+/// Bounds, radius about z, footprint and triangles of a composite body from its parts.
+void measure_composite(Body::Impl& impl) {
+  constexpr int kRadiusLines = 256;
+  bool first = true;
+  impl.radius_about_z = 0.0;
+  std::vector<Vec2> outline;
+  for (Body::Impl::Part& part : impl.parts) {
+    const Body::Impl& p = part.body.impl();
+    Bounds b;
+    for (Eigen::Index k = 0; k < 3; ++k) {
+      const Vec3 e = Vec3::Unit(k);
+      b.max[k] = farthest_placed(p, part.pose, e)[k];
+      b.min[k] = farthest_placed(p, part.pose, -e)[k];
+    }
+    part.centre = 0.5 * (b.min + b.max);
+    part.radius = 0.5 * (b.max - b.min).norm();
+    if (first) {
+      impl.bounds = b;
+      first = false;
+    } else {
+      impl.bounds.min = impl.bounds.min.cwiseMin(b.min);
+      impl.bounds.max = impl.bounds.max.cwiseMax(b.max);
+    }
+    // Radius about z: exact for polytopes; a part turned about z only adds its offset; others
+    // are bounded by kRadiusLines tangent lines (max norm = max support value, and the polygon
+    // of the lines reaches at most 1 / cos(pi / n) times farther).
+    double r = 0.0;
+    if (is_polytope(p)) {
+      for (const Vec3& v : placed_vertices(p, part.pose)) r = std::max(r, v.head<2>().norm());
+    } else {
+      double most = 0.0;
+      for (int k = 0; k < kRadiusLines; ++k) {
+        const double a = 2.0 * kPi * k / kRadiusLines;
+        const Vec3 u(std::cos(a), std::sin(a), 0.0);
+        most = std::max(most, u.dot(farthest_placed(p, part.pose, u)));
+      }
+      r = most / std::cos(kPi / kRadiusLines);
+      const Eigen::Matrix3d& rot = part.pose.linear();
+      if (std::abs(rot(2, 2) - 1.0) < 1e-15) {
+        r = std::min(r, part.pose.translation().head<2>().norm() + p.radius_about_z);
+      }
+    }
+    impl.radius_about_z = std::max(impl.radius_about_z, r);
+    for (const Vec2& v : part_outline(p, part.pose, kRoundSides, kRoundSides, 0.0)) {
+      outline.push_back(v);
+    }
+    // Mesh parts sit at the identity: their triangles are already in the composite's frame.
+    const auto append = [](TriangleMesh& to, const TriangleMesh& from) {
+      const int base = static_cast<int>(to.vertices.size());
+      to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
+      for (const auto& t : from.triangles) to.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+    };
+    append(impl.mesh, p.mesh);
+    append(impl.hull, p.convex_hull_model ? p.hull : p.mesh);
+  }
+  impl.footprint_hull = internal::convex_hull_2d(std::move(outline));
+}
+
+/// A placement whose rotation is a proper rotation and whose numbers are finite.
+bool rigid(const Placement& pose) {
+  const Eigen::Matrix3d r = pose.linear();
+  return pose.matrix().allFinite() &&
+         (r.transpose() * r - Eigen::Matrix3d::Identity()).cwiseAbs().maxCoeff() < 1e-9 &&
+         r.determinant() > 0.0;
+}
+
 }  // namespace
+
+namespace internal {
+
+Body mesh_body(TriangleMesh mesh, bool convex_hull, const SourceRef& where) {
+  auto impl = std::make_shared<Body::Impl>();
+  impl->type = ShapeSpec::Type::Mesh;
+  impl->mesh = std::move(mesh);
+  measure_mesh(*impl);
+  impl->convex_hull_model = convex_hull;
+  if (convex_hull) {
+    impl->hull = internal::convex_hull_3d(impl->mesh.vertices);
+    if (impl->hull.triangles.empty()) {
+      throw_invalid(where, "the mesh is flat: its convex hull has no volume");
+    }
+    std::vector<std::vector<int>> faces;
+    faces.reserve(impl->hull.triangles.size());
+    for (const auto& t : impl->hull.triangles) faces.push_back({t[0], t[1], t[2]});
+    impl->geometry = make_convex(impl->hull.vertices, faces);
+    impl->support.points = impl->hull.vertices;
+  } else {
+    build_surface_model(*impl);
+  }
+  impl->geometry->computeLocalAABB();
+  return Body::Impl::make(std::move(impl));
+}
+
+Body make_composite(const std::vector<Body>& bodies, const std::vector<Placement>& poses,
+                    const SourceRef& where) {
+  if (bodies.size() != poses.size()) {
+    throw_invalid(where, "a composite body needs one pose per part, got " +
+                             std::to_string(bodies.size()) + " parts and " +
+                             std::to_string(poses.size()) + " poses");
+  }
+  auto impl = std::make_shared<Body::Impl>();
+  impl->type = ShapeSpec::Type::Urdf;
+  const auto add = [&](const Body& body, const Placement& pose) {
+    if (impl->parts.size() == Body::kMaxParts) {
+      throw_invalid(where, "a composite body has at most " + std::to_string(Body::kMaxParts) +
+                               " parts");
+    }
+    const Body::Impl& p = body.impl();
+    if (p.type == ShapeSpec::Type::Mesh && !pose.isApprox(Placement::Identity(), 0.0)) {
+      // Mesh parts sit at the identity, so that their z bands are the composite's.
+      TriangleMesh moved = p.mesh;
+      for (Vec3& v : moved.vertices) v = pose * v;
+      impl->parts.push_back({mesh_body(std::move(moved), p.convex_hull_model, where),
+                             Placement::Identity()});
+      return;
+    }
+    impl->parts.push_back({body, pose});
+  };
+  for (std::size_t i = 0; i < bodies.size(); ++i) {
+    if (!rigid(poses[i])) {
+      throw_invalid(where, "the pose of part " + std::to_string(i) +
+                               " is not a finite rigid placement");
+    }
+    const Body::Impl& b = bodies[i].impl();
+    if (b.parts.empty()) {
+      add(bodies[i], poses[i]);
+    } else {
+      for (const Body::Impl::Part& q : b.parts) add(q.body, poses[i] * q.pose);
+    }
+  }
+  if (impl->parts.empty()) throw_invalid(where, "a composite body needs at least one part");
+  measure_composite(*impl);
+  return Body::Impl::make(std::move(impl));
+}
+
+}  // namespace internal
 
 Placement placement(const Vec3& position, double yaw) {
   Placement p = Placement::Identity();
@@ -477,6 +697,8 @@ Body Body::from_spec(const ShapeSpec& spec) {
     case ShapeSpec::Type::Mesh:
       build_mesh(spec, *impl);
       break;
+    case ShapeSpec::Type::Urdf:
+      return internal::load_urdf(spec);
   }
   if (impl->geometry == nullptr) throw_invalid(spec.where, "unknown shape type");
   impl->geometry->computeLocalAABB();
@@ -515,7 +737,41 @@ Vec3 Body::Impl::Support::farthest(const Vec3& dir) const {
   return *best;
 }
 
+Body Body::union_of(const std::vector<Body>& bodies, const std::vector<Placement>& poses) {
+  return internal::make_composite(bodies, poses, SourceRef{});
+}
+
 ShapeSpec::Type Body::type() const { return impl_->type; }
+
+std::size_t Body::part_count() const { return impl_->parts.size(); }
+
+const Body& Body::part(std::size_t i) const {
+  if (i >= impl_->parts.size()) throw std::out_of_range("Body::part: no part " + std::to_string(i));
+  return impl_->parts[i].body;
+}
+
+const Placement& Body::part_pose(std::size_t i) const {
+  if (i >= impl_->parts.size()) {
+    throw std::out_of_range("Body::part_pose: no part " + std::to_string(i));
+  }
+  return impl_->parts[i].pose;
+}
+
+std::vector<Vec2> Body::convex_outline(const Placement& pose, double tolerance) const {
+  if (!(std::isfinite(tolerance) && tolerance > 0.0)) {
+    throw InvalidInput("an outline tolerance must be a finite number > 0 m, got " +
+                       number_text(tolerance));
+  }
+  constexpr int kMaxLines = 8192;
+  if (impl_->parts.empty()) return part_outline(*impl_, pose, kRoundSides, kMaxLines, tolerance);
+  std::vector<Vec2> all;
+  for (const Impl::Part& p : impl_->parts) {
+    for (const Vec2& v : part_outline(p.body.impl(), pose * p.pose, kRoundSides, kMaxLines, tolerance)) {
+      all.push_back(v);
+    }
+  }
+  return internal::convex_hull_2d(std::move(all));
+}
 
 Bounds Body::local_bounds() const { return impl_->bounds; }
 
@@ -526,7 +782,7 @@ std::vector<Vec2> Body::footprint_hull() const { return impl_->footprint_hull; }
 const TriangleMesh& Body::mesh() const { return impl_->mesh; }
 
 const TriangleMesh& Body::collision_mesh() const {
-  return impl_->convex_hull_model ? impl_->hull : impl_->mesh;
+  return impl_->convex_hull_model || !impl_->parts.empty() ? impl_->hull : impl_->mesh;
 }
 
 std::size_t Body::triangle_count() const { return impl_->mesh.triangles.size(); }
@@ -537,6 +793,24 @@ std::optional<Body> Body::in_z_band(double lo, double hi) const {
                        number_text(hi) + "]");
   }
   const Impl& whole = *impl_;
+  if (!whole.parts.empty()) {
+    std::vector<Body> kept;
+    std::vector<Placement> poses;
+    bool all = true;
+    for (const Impl::Part& p : whole.parts) {
+      std::optional<Body> b = p.body.in_z_band(lo, hi);  // mesh parts sit at the identity
+      if (!b) {
+        all = false;
+        continue;
+      }
+      all = all && &b->impl() == &p.body.impl();
+      kept.push_back(std::move(*b));
+      poses.push_back(p.pose);
+    }
+    if (all) return *this;
+    if (kept.empty()) return std::nullopt;
+    return internal::make_composite(kept, poses, SourceRef{});
+  }
   if (whole.type != ShapeSpec::Type::Mesh || whole.convex_hull_model) return *this;
   const std::lock_guard<std::mutex> lock(whole.band_mutex);
   for (const Impl::Band& b : whole.bands) {

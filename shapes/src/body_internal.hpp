@@ -15,6 +15,9 @@ namespace collmap::shapes {
 
 class Body::Impl {
  public:
+  /// The body of this implementation (Body's constructor is private; Impl may call it).
+  static Body make(std::shared_ptr<const Impl> impl) { return Body(std::move(impl)); }
+
   ShapeSpec::Type type = ShapeSpec::Type::Disc;  //!< kind of shape
   /// The FCL collision model (shape, convex polytope or OBBRSS BVH of the triangles). FCL
   /// recomputes its local AABB when a collision object is made from it; ProximityQuery does that
@@ -75,6 +78,31 @@ class Body::Impl {
   };
   mutable std::mutex band_mutex;
   mutable std::vector<Band> bands;
+
+  /// Composite bodies: the parts (none composite; mesh parts at the identity pose, their
+  /// triangles in the composite's frame), each with a bounding sphere in the composite's frame;
+  /// empty for every other body. A composite has no FCL geometry of its own.
+  struct Part {
+    Body body;
+    Placement pose = Placement::Identity();
+    Vec3 centre = Vec3::Zero();  //!< m, composite frame
+    double radius = 0.0;         //!< m: the part lies within it of centre
+  };
+  std::vector<Part> parts;
 };
+
+namespace internal {
+
+/// The composite body of these parts (bodies placed at poses; composite bodies flattened, mesh
+/// bodies at other poses than the identity rebuilt with their triangles moved into the
+/// composite's frame). Throws InvalidInput (naming `where`) for no parts or more than kMaxParts.
+Body make_composite(const std::vector<Body>& bodies, const std::vector<Placement>& poses,
+                    const SourceRef& where);
+
+/// A surface-mesh (or, with convex_hull, convex-hull) body of these triangles, in its frame.
+/// Throws InvalidInput naming `where` when the hull of a convex_hull body is flat.
+Body mesh_body(TriangleMesh mesh, bool convex_hull, const SourceRef& where);
+
+}  // namespace internal
 
 }  // namespace collmap::shapes

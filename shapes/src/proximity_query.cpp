@@ -45,6 +45,10 @@ std::mutex& object_creation_mutex() {
 
 struct ProximityQuery::State {
   State(Body a, Body b) : body_a(std::move(a)), body_b(std::move(b)) {
+    if (!body_a.impl().parts.empty() || !body_b.impl().parts.empty()) {
+      make_subs();
+      return;
+    }
     const std::lock_guard<std::mutex> lock(object_creation_mutex());
     object_a = std::make_unique<fcl::CollisionObjectd>(body_a.impl().geometry);
     object_b = std::make_unique<fcl::CollisionObjectd>(body_b.impl().geometry);
@@ -84,6 +88,25 @@ struct ProximityQuery::State {
       return body.type() != ShapeSpec::Type::Mesh || body.impl().convex_hull_model;
     };
     convex_pair = convex(body_a) && convex(body_b);
+  }
+
+  // Composite bodies: one query per pair of parts (a non-composite body is its own one part).
+  void make_subs() {
+    const auto parts_of = [](const Body& body) {
+      std::vector<Body::Impl::Part> out = body.impl().parts;
+      if (out.empty()) {
+        const Bounds bounds = body.local_bounds();
+        out.push_back({body, Placement::Identity(), 0.5 * (bounds.min + bounds.max),
+                       0.5 * (bounds.max - bounds.min).norm()});
+      }
+      return out;
+    };
+    for (const Body::Impl::Part& pa : parts_of(body_a)) {
+      for (const Body::Impl::Part& pb : parts_of(body_b)) {
+        subs.push_back(Sub{ProximityQuery(pa.body, pb.body), pa.pose, pb.pose, pa.centre,
+                           pb.centre, pa.radius, pb.radius});
+      }
+    }
   }
 
   // The point of body's convex set (Body::Impl::Support) farthest along dir, world frame.
@@ -198,6 +221,34 @@ struct ProximityQuery::State {
     int i, j;
   };
   std::vector<Pair> pair_stack;
+
+  // Composite pairs: a query per pair of parts, with the parts' poses and bounding spheres in
+  // their bodies' frames.
+  struct Sub {
+    ProximityQuery query;
+    Placement pose_a, pose_b;
+    Vec3 centre_a, centre_b;
+    double radius_a, radius_b;
+    // A lower bound of the parts' distance at these placements of the bodies, m.
+    double spheres(const Placement& a, const Placement& b) const {
+      return (a * centre_a - b * centre_b).norm() - radius_a - radius_b;
+    }
+  };
+  std::vector<Sub> subs;
+
+  // The least of f(sub, placement of a's part, of b's part) over the pairs of parts, each a
+  // lower bound (or the value) of that pair's distance; a pair whose spheres lie at least the
+  // least found so far apart is skipped (its distance cannot be less). Stops at 0.
+  template <typename F>
+  double least(const Placement& a, const Placement& b, F&& f) {
+    double best = std::numeric_limits<double>::infinity();
+    for (Sub& sub : subs) {
+      if (sub.spheres(a, b) >= best) continue;
+      best = std::min(best, f(sub, a * sub.pose_a, b * sub.pose_b));
+      if (best <= 0.0) return 0.0;
+    }
+    return best;
+  }
 };
 
 ProximityQuery::ProximityQuery(Body a, Body b)
@@ -207,7 +258,25 @@ ProximityQuery::~ProximityQuery() = default;
 ProximityQuery::ProximityQuery(ProximityQuery&&) noexcept = default;
 ProximityQuery& ProximityQuery::operator=(ProximityQuery&&) noexcept = default;
 
+void ProximityQuery::add_up_parts() {
+  distance_queries_ = hull_queries_ = piece_queries_ = collision_queries_ = witness_overlaps_ = 0;
+  for (const State::Sub& sub : state_->subs) {
+    distance_queries_ += sub.query.distance_queries();
+    hull_queries_ += sub.query.hull_queries();
+    piece_queries_ += sub.query.piece_queries();
+    collision_queries_ += sub.query.collision_queries();
+    witness_overlaps_ += sub.query.witness_overlaps();
+  }
+}
+
 double ProximityQuery::clearance(const Placement& a, const Placement& b) {
+  if (!state_->subs.empty()) {
+    const double d = state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
+      return sub.query.clearance(pa, pb);
+    });
+    add_up_parts();
+    return d;
+  }
   ++distance_queries_;
   State& s = *state_;
   s.place(a, b);
@@ -230,9 +299,21 @@ double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   return proof;
 }
 
-bool ProximityQuery::has_hulls() const { return static_cast<bool>(state_->bound_a); }
+bool ProximityQuery::has_hulls() const {
+  for (const State::Sub& sub : state_->subs) {
+    if (sub.query.has_hulls()) return true;
+  }
+  return static_cast<bool>(state_->bound_a);
+}
 
 double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
+  if (!state_->subs.empty()) {
+    const double d = state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
+      return sub.query.hull_clearance(pa, pb);
+    });
+    add_up_parts();
+    return d;
+  }
   State& s = *state_;
   if (!s.bound_a) return clearance(a, b);
   ++distance_queries_;
@@ -253,6 +334,13 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
 constexpr double ProximityQuery::kExactBelow;
 
 double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
+  if (!state_->subs.empty()) {
+    const double d = state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
+      return sub.query.clearance_bound(pa, pb);
+    });
+    add_up_parts();
+    return d;
+  }
   if (!state_->bound_a) return clearance(a, b);
   const double d = hull_clearance(a, b);  // proven by a separating direction
   if (d > 0.0) return d;
@@ -322,10 +410,21 @@ double piece_bound(const std::vector<Vec3>& pa, const std::vector<Vec3>& pb,
 }  // namespace
 
 bool ProximityQuery::has_pieces() const {
+  for (const State::Sub& sub : state_->subs) {
+    if (sub.query.has_pieces()) return true;
+  }
   return state_->body_a.impl().pieces && state_->body_b.impl().pieces;
 }
 
 double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, double useful) {
+  if (!state_->subs.empty()) {
+    const double d =
+        state_->least(a, b, [useful](State::Sub& sub, const Placement& pa, const Placement& pb) {
+          return sub.query.piece_clearance(pa, pb, useful);
+        });
+    add_up_parts();
+    return d;
+  }
   if (!has_pieces()) return hull_clearance(a, b);
   ++distance_queries_;
   ++piece_queries_;
@@ -383,6 +482,19 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
 }
 
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
+  if (!state_->subs.empty()) {
+    bool hit = false;
+    for (State::Sub& sub : state_->subs) {
+      // Spheres apart by more than rounding: the parts are apart.
+      if (sub.spheres(a, b) > 1e-9 * (1.0 + sub.radius_a + sub.radius_b)) continue;
+      if (sub.query.overlaps(a * sub.pose_a, b * sub.pose_b)) {
+        hit = true;
+        break;
+      }
+    }
+    add_up_parts();
+    return hit;
+  }
   ++collision_queries_;
   State& s = *state_;
   if (s.witness_holds(a, b)) {

@@ -10,6 +10,7 @@ collmap_add_test_suite(collmap_analysis_tests
     general_region_test.cpp
     independent_check_test.cpp
     mesh_scenarios_test.cpp
+    urdf_scenario_test.cpp
     own_timing_test.cpp
     pair_analysis_test.cpp
     plan_test.cpp

@@ -56,8 +56,8 @@ std::optional<std::string> problem(const std::string& yaml, bool pairs = true) {
 
 const std::string kBudget = "over the budget of 1500000 (what fits in 2 GB and about a minute)";
 const std::string kRows =
-    "(1 per robot and disc pair, 25 per other pair, plus 5 per obstacle and 1 per 200 mesh "
-    "triangles)";
+    "(1 per robot and disc pair, 25 per other pair of parts, plus 5 per obstacle and 1 per 200 "
+    "mesh triangles)";
 
 TEST(WorkBudgetTest, RefusesAStartDelayThatMakesTenMillionSamples) {
   // 1e7 samples, within the grid's limit of 5e7: uncaught std::bad_alloc at 3.2 GB before.

@@ -334,9 +334,9 @@ TEST(CliTest, RefusesABillionSamplesBeforeAttemptingThem) {
   expect_bad_scenario(yaml,
                       ":2: servo_period: 4e-09 s over the latest arrival (4 s) makes 1000000001 "
                       "samples; an analysis of 2 robots and 1 pair holds 3 rows per sample (1 per "
-                      "robot and disc pair, 25 per other pair, plus 5 per obstacle and 1 per 200 "
-                      "mesh triangles): 3000000003 sample rows, over the budget of 1500000 (what "
-                      "fits in 2 GB and about a minute): lengthen servo_period");
+                      "robot and disc pair, 25 per other pair of parts, plus 5 per obstacle and 1 "
+                      "per 200 mesh triangles): 3000000003 sample rows, over the budget of "
+                      "1500000 (what fits in 2 GB and about a minute): lengthen servo_period");
 }
 
 TEST(CliTest, RefusesMissingScenarioFile) {

@@ -57,8 +57,8 @@ void expect_analyze_refuses(const std::string& yaml, const std::string& message,
 
 const std::string kBudget = "over the budget of 1500000 (what fits in 2 GB and about a minute)";
 const std::string kRows =
-    "(1 per robot and disc pair, 25 per other pair, plus 5 per obstacle and 1 per 200 mesh "
-    "triangles)";
+    "(1 per robot and disc pair, 25 per other pair of parts, plus 5 per obstacle and 1 per 200 "
+    "mesh triangles)";
 
 // --- Uncaught std::bad_alloc at 3.2-3.6 GB before ----------------------------------------------
 

@@ -304,6 +304,42 @@ TEST(ScenarioTest, ReadsAndWritesTheMeshCollisionModel) {
             "tests/x.yaml:4: robots[0].shape: key 'collision' does not apply to a box");
 }
 
+TEST(ScenarioTest, ReadsAndWritesUrdfShapes) {
+  const auto parse = [](const std::string& shape) {
+    return parse_scenario(with_shape(shape), "data/scenarios/x.yaml").robots[0].shape;
+  };
+  const ShapeSpec plain = parse("{type: urdf, file: ../robots/r.urdf}");
+  EXPECT_EQ(plain.type, ShapeSpec::Type::Urdf);
+  EXPECT_EQ(plain.file, "data/scenarios/../robots/r.urdf");
+  EXPECT_EQ(plain.link, "");  // the root link
+  EXPECT_TRUE(plain.package_paths.empty());
+  const ShapeSpec full =
+      parse("{type: urdf, file: /abs/r.urdf, link: base_link, package_paths: [../robots, /opt/ros]}");
+  EXPECT_EQ(full.file, "/abs/r.urdf");
+  EXPECT_EQ(full.link, "base_link");
+  EXPECT_EQ(full.package_paths,
+            (std::vector<std::string>{"data/scenarios/../robots", "/opt/ros"}));
+  // Written back as read (the paths as resolved), and read back to the same values.
+  Scenario s = parse_scenario(with_shape("{type: urdf, file: /abs/r.urdf, link: base_link, "
+                                         "package_paths: [/p, /q]}"),
+                              "x.yaml");
+  const std::string text = format_scenario(s);
+  EXPECT_NE(text.find("{type: urdf, file: /abs/r.urdf, link: base_link, package_paths: [/p, /q]}"),
+            std::string::npos)
+      << text;
+  const ShapeSpec back = parse_scenario(text, "x.yaml").robots[0].shape;
+  EXPECT_EQ(back.link, "base_link");
+  EXPECT_EQ(back.package_paths, (std::vector<std::string>{"/p", "/q"}));
+  EXPECT_EQ(invalid_message(with_shape("{type: urdf, file: r.urdf, scale: 2}")),
+            "tests/x.yaml:4: robots[0].shape: key 'scale' does not apply to a urdf robot");
+  EXPECT_EQ(invalid_message(with_shape("{type: urdf, link: a}")),
+            "tests/x.yaml:4: robots[0].shape: missing required key 'file'");
+  EXPECT_EQ(invalid_message(with_shape("{type: urdf, file: r.urdf, link: ''}")),
+            "tests/x.yaml:4: robots[0].shape.link: must not be empty");
+  EXPECT_EQ(invalid_message(with_shape("{type: urdf, file: r.urdf, package_paths: [a, '']}")),
+            "tests/x.yaml:4: robots[0].shape.package_paths[1]: must not be empty");
+}
+
 TEST(ScenarioTest, AcceptsPolylineRepeatsWhenTheLengthIsPositive) {
   const Scenario s = parse_scenario(
       with_path("{type: polyline, points: [[0, 0], [0, 0], [1, 0]]}"),
@@ -718,7 +754,7 @@ TEST(ScenarioTest, RefusesBadPolygon) {
 TEST(ScenarioTest, RefusesUnknownShapeTypeAndHeadingMode) {
   EXPECT_EQ(invalid_message(with_shape("{type: circle, radius: 0.3}")),
             "tests/x.yaml:4: robots[0].shape.type: unknown shape type 'circle' (expected disc, "
-            "box, sphere, cylinder, capsule, polygon or mesh)");
+            "box, sphere, cylinder, capsule, polygon, mesh or urdf)");
   EXPECT_EQ(invalid_message(with_heading("{mode: spin}")),
             "tests/x.yaml:7: robots[0].heading.mode: unknown heading mode 'spin' (expected fixed "
             "or tangent)");

@@ -164,7 +164,7 @@ if(NOT from_prefix)
   message(FATAL_ERROR "the public-headers unit read no header from ${prefix}/include/collmap "
                       "(no -H output?)")
 endif()
-set(forbidden_re "/(fcl|CGAL|ompl[^/]*|assimp|yaml-cpp|nlohmann|ccd|octomap|boost)/")
+set(forbidden_re "/(fcl|CGAL|ompl[^/]*|assimp|yaml-cpp|nlohmann|ccd|octomap|boost|urdf[a-z_]*|console_bridge)/|/tinyxml\\.h")
 string(APPEND forbidden_re "|${source_re}/(core|paths|shapes|analysis)/include/")
 string(REGEX MATCHALL "[^\n]*(${forbidden_re})[^\n]*" forbidden "${included}")
 if(forbidden)
@@ -172,7 +172,7 @@ if(forbidden)
   message(FATAL_ERROR "the public headers read headers they must not:\n${forbidden}")
 endif()
 message(STATUS "Built tests/install; the public headers read collmap headers from the prefix "
-               "and no FCL, CGAL, OMPL, assimp, yaml-cpp or nlohmann_json header")
+               "and no FCL, CGAL, OMPL, assimp, urdfdom, yaml-cpp or nlohmann_json header")
 
 # 4. Run the consumer (multi-config generators put it in a Release folder).
 set(app ${consumer}/app)

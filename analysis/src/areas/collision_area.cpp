@@ -154,6 +154,28 @@ Footprint footprint_of(const shapes::Body& body, FootprintModel model, double pa
     f.pieces = {Ring{Vec2::Zero()}};
     return f;
   }
+  if (model == FootprintModel::MeshProjection && body.part_count() > 0) {
+    // A composite body: the union of its parts' footprints, each a convex outline within budget
+    // (round parts, upright or tilted, by tangent lines) or a mesh part's projection (mesh parts
+    // sit at the identity of the composite's frame).
+    for (std::size_t i = 0; i < body.part_count(); ++i) {
+      const shapes::Body& part = body.part(i);
+      Footprint p;
+      if (part.type() == ShapeSpec::Type::Mesh) {
+        p = projected_footprint(part.collision_mesh().triangles.empty() ? part.mesh()
+                                                                         : part.collision_mesh(),
+                                partner_width, budget);
+      }
+      if (p.pieces.empty()) {
+        Ring outline = part.convex_outline(body.part_pose(i), budget);
+        if (outline.size() >= 3) p = Footprint{0.0, {std::move(outline)}, budget};
+      }
+      f.error = std::max(f.error, p.error);
+      for (Ring& r : p.pieces) f.pieces.push_back(std::move(r));
+    }
+    if (!f.pieces.empty()) return f;
+    f = Footprint{};
+  }
   if (model == FootprintModel::MeshProjection && !body.mesh().triangles.empty()) {
     f = projected_footprint(body.mesh(), partner_width, budget);
   }

@@ -44,11 +44,18 @@ class BodyBuilder {
   BodyBuilder(const char* what, double limit) : what_(what), limit_(limit) {}
 
   shapes::Body build(const ShapeSpec& spec) {
-    if (spec.type != ShapeSpec::Type::Mesh) return shapes::Body::from_spec(spec);
+    if (spec.type != ShapeSpec::Type::Mesh && spec.type != ShapeSpec::Type::Urdf) {
+      return shapes::Body::from_spec(spec);
+    }
     std::ostringstream key;
     key.precision(17);
-    key << spec.file << '\n' << spec.scale << ' ' << spec.offset.transpose() << ' '
-        << spec.rpy_deg.transpose() << ' ' << spec.convex_hull_model;
+    if (spec.type == ShapeSpec::Type::Urdf) {
+      key << "urdf\n" << spec.file << '\n' << spec.link;
+      for (const std::string& dir : spec.package_paths) key << '\n' << dir;
+    } else {
+      key << spec.file << '\n' << spec.scale << ' ' << spec.offset.transpose() << ' '
+          << spec.rpy_deg.transpose() << ' ' << spec.convex_hull_model;
+    }
     const auto found = meshes_.find(key.str());
     if (found != meshes_.end()) return found->second;
     shapes::Body body = shapes::Body::from_spec(spec);

@@ -70,8 +70,8 @@ Blame blame_arrival(const RobotSpec& spec, const Robot& robot) {
 }
 
 const char* const kRowsPerSample =
-    "1 per robot and disc pair, 25 per other pair, plus 5 per obstacle and 1 per 200 mesh "
-    "triangles";
+    "1 per robot and disc pair, 25 per other pair of parts, plus 5 per obstacle and 1 per 200 "
+    "mesh triangles";
 
 std::string budget_note(double budget) {
   return "over the budget of " + count(budget) + " (what fits in 2 GB and about a minute)";
@@ -96,7 +96,11 @@ std::size_t path_pieces(const PathSpec& path) {
 
 double pair_rows(const Robot& high, const Robot& low, std::size_t obstacles) {
   if (high.disc && low.disc && obstacles == 0) return WorkBudget::kDiscPairRows;
-  return WorkBudget::kQueryPairRows + WorkBudget::kObstacleRows * static_cast<double>(obstacles) +
+  // A composite body is queried part by part: every pair of parts costs a pair's queries.
+  const double part_pairs = static_cast<double>(std::max<std::size_t>(1, high.body.part_count()) *
+                                                std::max<std::size_t>(1, low.body.part_count()));
+  return WorkBudget::kQueryPairRows * part_pairs +
+         WorkBudget::kObstacleRows * static_cast<double>(obstacles) +
          static_cast<double>(high.body.triangle_count() + low.body.triangle_count()) /
              WorkBudget::kTrianglesPerRow;
 }
@@ -130,8 +134,16 @@ std::optional<std::string> analysis_work_problem(
     // One pair at a time, any of them: the two largest meshes, discs only when all are.
     bool discs = obstacles == 0;
     std::size_t most = 0, next = 0;
+    std::size_t parts = 1, next_parts = 1;  // the two most parts (composite bodies)
     for (const Robot& r : robots) {
       discs = discs && r.disc.has_value();
+      const std::size_t p = std::max<std::size_t>(1, r.body.part_count());
+      if (p > parts) {
+        next_parts = parts;
+        parts = p;
+      } else if (p > next_parts) {
+        next_parts = p;
+      }
       const std::size_t t = r.body.triangle_count();
       if (t > most) {
         next = most;
@@ -141,7 +153,7 @@ std::optional<std::string> analysis_work_problem(
       }
     }
     heaviest = discs ? WorkBudget::kDiscPairRows
-                     : WorkBudget::kQueryPairRows +
+                     : WorkBudget::kQueryPairRows * static_cast<double>(parts * next_parts) +
                            WorkBudget::kObstacleRows * static_cast<double>(obstacles) +
                            static_cast<double>(most + next) / WorkBudget::kTrianglesPerRow;
     per_sample = 2.0 + heaviest;

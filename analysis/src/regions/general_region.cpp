@@ -399,9 +399,18 @@ class SampleSolver {
 // options.interior_step.
 GeneralRegionOptions scaled_options(GeneralRegionOptions options, const shapes::Body& a,
                                     const shapes::Body& b) {
+  // Of a composite body, its thinnest part (each measured in its own frame).
   auto thinnest = [](const shapes::Body& body) {
-    const shapes::Bounds x = body.local_bounds();
-    return (x.max - x.min).minCoeff();
+    const auto extent = [](const shapes::Body& one) {
+      const shapes::Bounds x = one.local_bounds();
+      return (x.max - x.min).minCoeff();
+    };
+    double least = extent(body);
+    for (std::size_t i = 0; i < body.part_count(); ++i) {
+      const double e = extent(body.part(i));
+      if (e > 0.0 && (e < least || !(least > 0.0))) least = e;
+    }
+    return least;
   };
   const double extent = std::min(thinnest(a), thinnest(b));
   if (extent > 0.0) options.interior_step = std::min(options.interior_step, extent / 20.0);

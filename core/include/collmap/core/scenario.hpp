@@ -26,6 +26,7 @@ struct ScenarioLimits {
   static constexpr std::size_t kMaxObstacles = 100;        //!< static obstacles
   static constexpr std::size_t kMaxPathPoints = 10'000;    //!< points of one path
   static constexpr std::size_t kMaxPolygonPoints = 1'000;  //!< vertices of one polygon
+  static constexpr std::size_t kMaxPackagePaths = 100;     //!< package_paths of one urdf shape
   static constexpr double kMaxCoordinate = 1e6;    //!< m, |x|, |y|, |z| of points and positions
   static constexpr double kMinBodyExtent = 1e-3;   //!< m, thinnest body (any direction)
   static constexpr double kMaxBodyExtent = 1e3;    //!< m, largest body dimension
@@ -42,17 +43,21 @@ struct ScenarioLimits {
 /// A robot's or obstacle's body as written in a scenario file (version 1). Lengths in metres.
 struct ShapeSpec {
   /// Kind of body.
-  enum class Type { Disc, Box, Sphere, Cylinder, Capsule, Polygon, Mesh };
+  enum class Type { Disc, Box, Sphere, Cylinder, Capsule, Polygon, Mesh, Urdf };
   Type type = Type::Disc;  //!< kind of body
   double radius = 0.0;     //!< disc, sphere, cylinder, capsule
   double height = 1.0;     //!< disc, cylinder, capsule, polygon prism (default 1 m)
   Vec3 size = Vec3::Zero();           //!< box edge lengths
   std::vector<Vec2> points;           //!< polygon vertices, counter-clockwise
-  std::string file;                   //!< mesh file, resolved against the scenario's folder
+  std::string file;                   //!< mesh or URDF file, resolved against the scenario's folder
   double scale = 1.0;                 //!< mesh scale factor
   Vec3 offset = Vec3::Zero();         //!< mesh offset in the body frame, metres
   Vec3 rpy_deg = Vec3::Zero();        //!< mesh roll, pitch, yaw, degrees
   bool convex_hull_model = false;     //!< mesh `collision: convex_hull`: use its convex hull
+  std::string link;                   //!< urdf: the link the body starts at ("" = the root link)
+  /// urdf: folders that hold ROS packages, searched first for package:// files (resolved
+  /// against the scenario's folder)
+  std::vector<std::string> package_paths;
   SourceRef where;                    //!< where the shape was written
 };
 

@@ -24,6 +24,12 @@ namespace collmap::shapes {
 /// wherever GJK is right. A distance below 1e-5 m is confirmed by an overlap test. Touching counts as overlap
 /// for spheres, boxes and meshes; for curved pairs (discs, cylinders, capsules) exact touching
 /// may go either way.
+///
+/// A composite body (Body::part_count() > 0) is queried part by part: one query per pair of
+/// parts, the distance the least over the pairs (pairs whose bounding spheres lie farther apart
+/// than the least found so far are skipped, as they cannot be nearer), overlap when any pair
+/// overlaps; every guarantee above holds for each pair (the separation check for convex parts),
+/// and the counters add up the pairs' queries.
 class ProximityQuery {
  public:
   /// Both bodies are kept by value (their FCL objects are shared, not copied).
@@ -82,6 +88,8 @@ class ProximityQuery {
 
  private:
   struct State;
+  /// Composite pairs: the counters as the sums of the pairs of parts' counters.
+  void add_up_parts();
   std::unique_ptr<State> state_;
   long distance_queries_ = 0;
   long hull_queries_ = 0;
