@@ -313,6 +313,26 @@ TEST(CliTest, RefusesNonPositiveRadius) {
                       ":9: robots[1].shape.radius: must be a number > 0 m, got -0.3");
 }
 
+TEST(CliTest, RefusesBadUrdfRobotsWithExitTwoAndNothingElsePrinted) {
+  const std::string burger =
+      std::string(COLLMAP_DATA_DIR) + "/robots/turtlebot3_description/urdf/turtlebot3_burger.urdf";
+  expect_bad_scenario(two_robots("{type: urdf, file: " + burger + ", link: wheel}"),
+                      ":9: robots[1].shape.link: URDF file '" + burger +
+                          "' has no link 'wheel' (its links: base_footprint, base_link, "
+                          "base_scan, caster_back_link, imu_link, wheel_left_link, "
+                          "wheel_right_link)");
+  // urdfdom's own report of the problem is in the message, not printed by it.
+  const TempFolder dir("apps_bad_urdf");
+  const std::string joint = dir.write(
+      "joint.urdf",
+      "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
+      "<joint name=\"j\" type=\"hinge\"><parent link=\"a\"/><child link=\"b\"/></joint></robot>");
+  expect_bad_scenario(two_robots("{type: urdf, file: " + joint + "}"),
+                      ":9: robots[1].shape.file: URDF file '" + joint +
+                          "' is not a valid URDF: Joint [j] has no known type [hinge]; joint xml "
+                          "is not initialized correctly");
+}
+
 TEST(CliTest, RefusesZeroLengthPath) {
   expect_bad_scenario(two_robots("{type: disc, radius: 0.3}",
                                  "{type: line, points: [[1, 1], [1, 1]]}"),
