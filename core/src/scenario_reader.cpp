@@ -558,7 +558,8 @@ ShapeSpec Reader::shape(const Value& v) const {
       s.file = file.is_absolute() ? file.string() : (folder_ / file).string();
       if (const Entry* e = find(found, "link")) s.link = text(e->value);
       if (const Entry* e = find(found, "package_paths")) {
-        for (const Value& item : bounded_list(e->value, ScenarioLimits::kMaxPackagePaths, "package_paths")) {
+        for (const Value& item :
+             bounded_list(e->value, ScenarioLimits::kMaxPackagePaths, "package_paths")) {
           const std::filesystem::path dir(text(item));
           s.package_paths.push_back(dir.is_absolute() ? dir.string() : (folder_ / dir).string());
         }

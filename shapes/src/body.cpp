@@ -540,7 +540,9 @@ void measure_composite(Body::Impl& impl) {
     const auto append = [](TriangleMesh& to, const TriangleMesh& from) {
       const int base = static_cast<int>(to.vertices.size());
       to.vertices.insert(to.vertices.end(), from.vertices.begin(), from.vertices.end());
-      for (const auto& t : from.triangles) to.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+      for (const auto& t : from.triangles) {
+        to.triangles.push_back({base + t[0], base + t[1], base + t[2]});
+      }
     };
     append(impl.mesh, p.mesh);
     append(impl.hull, p.convex_hull_model ? p.hull : p.mesh);
@@ -766,9 +768,9 @@ std::vector<Vec2> Body::convex_outline(const Placement& pose, double tolerance) 
   if (impl_->parts.empty()) return part_outline(*impl_, pose, kRoundSides, kMaxLines, tolerance);
   std::vector<Vec2> all;
   for (const Impl::Part& p : impl_->parts) {
-    for (const Vec2& v : part_outline(p.body.impl(), pose * p.pose, kRoundSides, kMaxLines, tolerance)) {
-      all.push_back(v);
-    }
+    const std::vector<Vec2> outline =
+        part_outline(p.body.impl(), pose * p.pose, kRoundSides, kMaxLines, tolerance);
+    all.insert(all.end(), outline.begin(), outline.end());
   }
   return internal::convex_hull_2d(std::move(all));
 }

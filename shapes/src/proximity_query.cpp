@@ -271,9 +271,10 @@ void ProximityQuery::add_up_parts() {
 
 double ProximityQuery::clearance(const Placement& a, const Placement& b) {
   if (!state_->subs.empty()) {
-    const double d = state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
-      return sub.query.clearance(pa, pb);
-    });
+    const double d =
+        state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
+          return sub.query.clearance(pa, pb);
+        });
     add_up_parts();
     return d;
   }
@@ -308,9 +309,10 @@ bool ProximityQuery::has_hulls() const {
 
 double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
   if (!state_->subs.empty()) {
-    const double d = state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
-      return sub.query.hull_clearance(pa, pb);
-    });
+    const double d =
+        state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
+          return sub.query.hull_clearance(pa, pb);
+        });
     add_up_parts();
     return d;
   }
@@ -335,9 +337,10 @@ constexpr double ProximityQuery::kExactBelow;
 
 double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
   if (!state_->subs.empty()) {
-    const double d = state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
-      return sub.query.clearance_bound(pa, pb);
-    });
+    const double d =
+        state_->least(a, b, [](State::Sub& sub, const Placement& pa, const Placement& pb) {
+          return sub.query.clearance_bound(pa, pb);
+        });
     add_up_parts();
     return d;
   }

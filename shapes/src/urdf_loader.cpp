@@ -340,8 +340,9 @@ Body load_urdf(const ShapeSpec& spec, const UrdfLimits& limits) {
             if (extent[k] > ScenarioLimits::kMaxBodyExtent ||
                 (extent[k] > 0.0 && extent[k] < ScenarioLimits::kMinBodyExtent)) {
               std::ostringstream os;
-              os << element << ": mesh '" << mesh.filename << "' is " << extent[k] << " m across in "
-                 << "xyz"[k] << " (scale " << scale.x() << " " << scale.y() << " " << scale.z()
+              os << element << ": mesh '" << mesh.filename << "' is " << extent[k]
+                 << " m across in " << "xyz"[k] << " (scale " << scale.x() << " " << scale.y()
+                 << " " << scale.z()
                  << "); bodies are 0 (flat) or from "
                  << number_text(ScenarioLimits::kMinBodyExtent) << " to "
                  << number_text(ScenarioLimits::kMaxBodyExtent) << " m";

@@ -125,7 +125,8 @@ TEST(UrdfScenarioTest, CollisionAreaHoldsEveryCollidingTranslationAndNoFreeOne) 
   int in = 0, out = 0;
   for (int k = 0; k < 60; ++k) {
     const Vec2 delta(d(rng), d(rng));
-    const paths::Trajectory moved = tl.with_path(paths::translate(l.path, Vec3(delta.x(), delta.y(), 0.0)));
+    const paths::Trajectory moved =
+        tl.with_path(paths::translate(l.path, Vec3(delta.x(), delta.y(), 0.0)));
     const bool hits = overlap_at_some_sample(h.body, th, l.body, moved, dt);
     if (hits) {
       EXPECT_TRUE(area.contains(delta)) << delta.transpose();

@@ -313,8 +313,8 @@ TEST(ScenarioTest, ReadsAndWritesUrdfShapes) {
   EXPECT_EQ(plain.file, "data/scenarios/../robots/r.urdf");
   EXPECT_EQ(plain.link, "");  // the root link
   EXPECT_TRUE(plain.package_paths.empty());
-  const ShapeSpec full =
-      parse("{type: urdf, file: /abs/r.urdf, link: base_link, package_paths: [../robots, /opt/ros]}");
+  const ShapeSpec full = parse(
+      "{type: urdf, file: /abs/r.urdf, link: base_link, package_paths: [../robots, /opt/ros]}");
   EXPECT_EQ(full.file, "/abs/r.urdf");
   EXPECT_EQ(full.link, "base_link");
   EXPECT_EQ(full.package_paths,

@@ -6,6 +6,7 @@
 #include <collmap/shapes/proximity_query.hpp>
 
 #include "shape_files.hpp"
+#include "urdf_loader_internal.hpp"
 #include "support/invalid_input.hpp"
 #include "support/prism_distance.hpp"
 #include "support/prism_oracle.hpp"
@@ -307,13 +308,15 @@ TEST(UrdfTest, EveryUrdfErrorNamesTheFileAndTheProblem) {
             kWhere + ("URDF file '" + dir.path().string() + "' is a folder, not a regular file"));
   const std::string empty = dir.write("empty.urdf", "");
   EXPECT_EQ(message(urdf_spec(empty)), kWhere + ("URDF file '" + empty + "' is empty"));
-  const std::string broken = dir.write("broken.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  const std::string broken =
+      dir.write("broken.urdf", "<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
   EXPECT_EQ(message(urdf_spec(broken)),
             kWhere + ("URDF file '" + broken +
                       "' is not well-formed XML: line 3, column 1: Error reading end tag."));
   const std::string not_robot = dir.write("other.urdf", "<model name=\"r\"/>\n");
   EXPECT_EQ(message(urdf_spec(not_robot)),
-            kWhere + ("URDF file '" + not_robot + "' is not a URDF: its root element is not <robot>"));
+            kWhere + ("URDF file '" + not_robot +
+                      "' is not a URDF: its root element is not <robot>"));
   const std::string bad_joint = dir.write(
       "joint.urdf",
       "<robot name=\"r\"><link name=\"a\"/><link name=\"b\"/>"
@@ -394,6 +397,38 @@ TEST(UrdfTest, BoundsOnTheWorkAreRefusedBeforeTheWork) {
             kWhere + ("URDF file '" + parts +
                       "': link 'a' collision 100 is one more than the 100 collision elements "
                       "collmap takes for one body"));
+  // A file larger than the limit, before it is read.
+  const std::string big = dir.write("big.urdf", std::string(Body::kMaxUrdfFileBytes + 1, ' '));
+  EXPECT_EQ(message(urdf_spec(big)),
+            kWhere + ("URDF file '" + big + "' has 4194305 bytes; the limit is 4194304"));
+  // Mesh elements thinner than the thinnest body, and bodies larger than the largest.
+  dir.write("cube.ply", test::ply_box(1.0, 2.0, 3.0));
+  const std::string thin = dir.write("thin.urdf", mesh_urdf("cube.ply", "0.0001 1 1"));
+  EXPECT_EQ(message(urdf_spec(thin)),
+            kWhere + ("URDF file '" + thin +
+                      "': link 'base' collision 0: mesh 'cube.ply' is 0.0001 m across in x (scale "
+                      "0.0001 1 1); bodies are 0 (flat) or from 0.001 to 1000 m"));
+  const std::string wide = dir.write(
+      "wide.urdf",
+      "<robot name=\"r\"><link name=\"a\"><collision><geometry><sphere radius=\"0.5\"/>"
+      "</geometry></collision><collision><origin xyz=\"2000 0 0\"/><geometry><sphere "
+      "radius=\"0.5\"/></geometry></collision></link></robot>");
+  EXPECT_EQ(message(urdf_spec(wide)),
+            kWhere + ("URDF file '" + wide +
+                      "': the body is 2001 m across; the largest body collmap takes is 1000 m"));
+  // The mesh triangles of all elements together (a mesh used twice counts twice).
+  const std::string twice = dir.write(
+      "twice.urdf",
+      "<robot name=\"r\"><link name=\"a\"><collision><geometry><mesh filename=\"cube.ply\"/>"
+      "</geometry></collision><collision><origin xyz=\"0 0 5\"/><geometry><mesh "
+      "filename=\"cube.ply\"/></geometry></collision></link></robot>");
+  EXPECT_EQ(Body::from_spec(urdf_spec(twice)).triangle_count(), 24U);
+  internal::UrdfLimits few;
+  few.max_triangles = 20;
+  EXPECT_EQ(invalid_input_message([&] { internal::load_urdf(urdf_spec(twice), few); }),
+            kWhere + ("URDF file '" + twice +
+                      "': link 'a' collision 1: with mesh 'cube.ply' the body has 24 triangles; "
+                      "the limit for one body is 20"));
   // More links than a file may hold (counted before urdfdom builds them).
   std::string links = "<robot name=\"r\">";
   for (std::size_t i = 0; i <= Body::kMaxUrdfLinks; ++i) {

@@ -149,9 +149,10 @@ class Body {
   /// against the part give the same answers as against the whole, cheaper, and its distances
   /// (larger, or equal) still prove freedom for such motions. Primitives and convex-hull models
   /// (solids) come back whole, as does a mesh whose triangles all meet the band; nullopt when none
-  /// does. A composite body gives the composite of its parts' parts (its mesh parts sit in its
-  /// frame unturned, so that their bands are its band). Parts are kept per band (a few): asking again for the same band is cheap. Throws
-  /// InvalidInput for a band that is not finite or has lo > hi.
+  /// does. A composite body gives the composite of its parts' parts in the band (its mesh parts
+  /// sit in its frame unturned, so that their bands are its band). Parts are kept per band (a
+  /// few): asking again for the same band is cheap. Throws InvalidInput for a band that is not
+  /// finite or has lo > hi.
   std::optional<Body> in_z_band(double lo, double hi) const;
 
   class Impl;

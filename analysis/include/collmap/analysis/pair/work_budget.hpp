@@ -25,8 +25,9 @@ namespace collmap::analysis {
 struct WorkBudget {
   /// Servo samples x rows of one analysis (`analyze`, `areas`, `demo`, `study`) or plan: a row
   /// per robot, kDiscPairRows per disc pair (closed form, no obstacles), kQueryPairRows per other
-  /// pair (times its pairs of parts when a body is composite, Body::part_count()) plus kObstacleRows per static obstacle and one per kTrianglesPerRow mesh triangles of
-  /// its two bodies. A plan holds one pair at a time: 2 robots and its heaviest possible pair.
+  /// pair (times its pairs of parts when a body is composite, Body::part_count()) plus
+  /// kObstacleRows per static obstacle and one per kTrianglesPerRow mesh triangles of its two
+  /// bodies. A plan holds one pair at a time: 2 robots and its heaviest possible pair.
   static constexpr double kMaxSampleRows = 1.5e6;
   static constexpr double kDiscPairRows = 1.0;      //!< rows per sample of a disc pair
   static constexpr double kQueryPairRows = 25.0;    //!< rows per sample of any other pair
