@@ -238,6 +238,14 @@ void check_shape_spec(const ShapeSpec& spec, const FieldWhere& where) {
         check_angle(at, "rpy_deg" + index, spec.rpy_deg[i]);
       }
       return;
+    case ShapeSpec::Type::Urdf:
+      if (spec.file.empty()) at.fail("file", "must name a URDF file");
+      if (spec.package_paths.size() > Limits::kMaxPackagePaths) {
+        at.fail("package_paths", "holds " + std::to_string(spec.package_paths.size()) +
+                                     " folders; the limit is " +
+                                     std::to_string(Limits::kMaxPackagePaths));
+      }
+      return;
   }
   throw_invalid(spec.where, "unknown shape type " + std::to_string(static_cast<int>(spec.type)));
 }
