@@ -29,6 +29,12 @@ namespace collmap::shapes {
 /// The distance queries then answer for the padded pair: they return the distance minus P, 0
 /// when that is not > 0 (the bodies *conflict*), and overlaps() tells whether the distance is
 /// below P. With P = 0 that is the distance and the overlap test of the bodies themselves.
+///
+/// A composite body (Body::part_count() > 0) is queried part by part: one query per pair of
+/// parts, the distance the least over the pairs (pairs whose bounding spheres lie farther apart
+/// than the least found so far are skipped, as they cannot be nearer), overlap when any pair
+/// overlaps; every guarantee above holds for each pair (the separation check for convex parts),
+/// and the counters add up the pairs' queries.
 class ProximityQuery {
  public:
   /// Both bodies are kept by value (their FCL objects are shared, not copied).
@@ -96,6 +102,8 @@ class ProximityQuery {
 
  private:
   struct State;
+  /// Composite pairs: the counters as the sums of the pairs of parts' counters.
+  void add_up_parts();
   std::unique_ptr<State> state_;
   long distance_queries_ = 0;
   long hull_queries_ = 0;
