@@ -106,3 +106,25 @@ if(COLLMAP_BUILD_TESTS)
 elseif(COLLMAP_FUZZ)
   add_subdirectory(tests/fuzz)
 endif()
+
+# The Python package `collmap` (python/): on by default when Python 3 (interpreter and
+# development files) and pybind11 are found; off by default in the sanitizer and fuzz builds,
+# whose instrumented module an uninstrumented interpreter cannot load. build.sh names Debian's
+# interpreter (-DPython3_EXECUTABLE=/usr/bin/python3), the one its packages install into.
+set(collmap_python_default OFF)
+if(NOT COLLMAP_SANITIZE AND NOT COLLMAP_FUZZ)
+  find_package(Python3 3.7 COMPONENTS Interpreter Development.Module QUIET)
+  find_package(pybind11 2.6 CONFIG QUIET)
+  if(Python3_FOUND AND pybind11_FOUND)
+    set(collmap_python_default ON)
+  endif()
+endif()
+option(COLLMAP_PYTHON "Build the collmap Python package (pybind11)" ${collmap_python_default})
+if(COLLMAP_PYTHON)
+  add_subdirectory(python)
+elseif(COLLMAP_BUILD_TESTS)
+  # Shown as skipped (exit code 77), so that a build without the package says so.
+  add_test(NAME collmap.python
+    COMMAND sh -c "echo 'the Python package is not built (COLLMAP_PYTHON=OFF: Python 3 development files or pybind11 not found, or a sanitizer or fuzz build)'; exit 77")
+  set_tests_properties(collmap.python PROPERTIES SKIP_RETURN_CODE 77 LABELS python)
+endif()

@@ -16,7 +16,8 @@ PACKAGES=(cmake ninja-build g++ ccache
   libcgal-dev libgmp-dev libmpfr-dev libboost-dev libboost-serialization-dev
   libgtest-dev libbenchmark-dev libcli11-dev nlohmann-json3-dev libyaml-cpp-dev
   libtinyxml2-dev chromium chromium-driver fonts-dejavu-core ompl-demos
-  clang-14 libclang-rt-14-dev)
+  clang-14 libclang-rt-14-dev
+  pybind11-dev python3-dev python3-numpy python3-pytest)
 
 install_missing() {
   local missing=()
@@ -42,7 +43,12 @@ export CCACHE_BASEDIR="${CCACHE_BASEDIR:-$(dirname "$PWD")}"
 
 build() {
   install_missing "${PACKAGES[@]}"
-  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOLLMAP_WERROR="$werror" >/dev/null
+  # The Python package is built for Debian's interpreter, the one python3-numpy and
+  # python3-pytest install into (another python3 may come first on the PATH).
+  local python=()
+  [ -x /usr/bin/python3 ] && python=(-DPython3_EXECUTABLE=/usr/bin/python3)
+  cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release -DCOLLMAP_WERROR="$werror" \
+    "${python[@]}" >/dev/null
   cmake --build build -j "$(nproc)"
 }
 

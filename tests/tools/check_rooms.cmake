@@ -5,11 +5,13 @@
 # A file's room is its folder: core/, paths/ and shapes/ are one room each; analysis/<room>/ is
 # include/collmap/analysis/<room>/ and src/<room>/ (the files directly in include/collmap/analysis/
 # and src/ are the room "analysis" over all of them); apps/<room>/ is apps/src/<room>/ (the files
-# directly in apps/src/ and apps/bench/ are the room "apps"). An include names its room the same
+# directly in apps/src/ and apps/bench/ are the room "apps"); the sources directly in python/ (the
+# Python module) are the room "python", over all of them. An include names its room the same
 # way: <collmap/core/x.hpp>, <collmap/analysis/<room>/x.hpp>, "<room>/x_internal.hpp" inside
-# analysis/src, "<room>/x.hpp" inside apps. A file may include its own room and the rooms before it
-# in the list below, never a later one. Every header of a room with a line below begins, after
-# its SPDX line, with "// <room>: <that line>". Exits with an error that lists every violation.
+# analysis/src, "<room>/x.hpp" inside apps and python (an apps room). A file may include its own
+# room and the rooms before it in the list below, never a later one. Every header of a room with
+# a line below begins, after its SPDX line, with "// <room>: <that line>". Exits with an error
+# that lists every violation.
 cmake_minimum_required(VERSION 3.21)
 
 # The rooms, lowest first, with what each holds.
@@ -17,7 +19,7 @@ set(rooms
   core paths shapes
   analysis/map analysis/regions analysis/avoidance analysis/certificate analysis/pair
   analysis/areas analysis/planning analysis
-  apps/report apps/figures apps/viewer apps/studies apps/cli apps)
+  apps/report apps/figures apps/viewer apps/studies apps/cli apps python)
 set(line_analysis/map
   "the collision map: a pair's region in (t, s), its box and the low robot's TLVSTC.")
 set(line_analysis/regions
@@ -55,6 +57,8 @@ function(file_room out path)
     set(room apps/${CMAKE_MATCH_1})
   elseif(path MATCHES "^apps/(src|bench)/[^/]+$")
     set(room apps)
+  elseif(path MATCHES "^python/[^/]+$")
+    set(room python)
   endif()
   set(${out} "${room}" PARENT_SCOPE)
 endfunction()
@@ -71,7 +75,10 @@ function(include_room out line area)
     set(room analysis)
   elseif(line MATCHES "<collmap/")
     set(room "?")
-  elseif(area MATCHES "^(analysis|apps)$")
+  elseif(area MATCHES "^(analysis|apps|python)$")
+    if(area STREQUAL "python")
+      set(area apps)
+    endif()
     if(line MATCHES "\"([a-z_]+)/[^\"]+\"")
       set(room ${area}/${CMAKE_MATCH_1})
     elseif(line MATCHES "\"[^\"]+\"")
@@ -92,7 +99,8 @@ file(GLOB_RECURSE files RELATIVE ${SOURCE_DIR}
   ${SOURCE_DIR}/paths/*.hpp ${SOURCE_DIR}/paths/*.cpp
   ${SOURCE_DIR}/shapes/*.hpp ${SOURCE_DIR}/shapes/*.cpp
   ${SOURCE_DIR}/analysis/*.hpp ${SOURCE_DIR}/analysis/*.cpp
-  ${SOURCE_DIR}/apps/*.hpp ${SOURCE_DIR}/apps/*.cpp)
+  ${SOURCE_DIR}/apps/*.hpp ${SOURCE_DIR}/apps/*.cpp
+  ${SOURCE_DIR}/python/*.hpp ${SOURCE_DIR}/python/*.cpp)
 list(SORT files)
 if(NOT files)
   message(FATAL_ERROR "check_rooms.cmake: no source file under ${SOURCE_DIR}")

@@ -62,53 +62,9 @@ std::array<double, 4> parse_window(const std::string& text) {
 }
 
 int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
-  if (!std::isfinite(o.tolerance) || o.tolerance <= 0.0) {
-    throw InvalidInput("--tolerance: expected a number > 0, got " + std::to_string(o.tolerance));
-  }
-  analysis::AreaOptions options;
-  options.area_tolerance = o.tolerance;
-  if (o.footprint == "hull") {
-    options.footprint = analysis::FootprintModel::ConvexHull;
-  } else if (o.footprint == "projection") {
-    options.footprint = analysis::FootprintModel::MeshProjection;
-  } else {
-    throw InvalidInput("--footprint: expected hull or projection, got '" + o.footprint + "'");
-  }
-  if (!o.window.empty()) options.window = parse_window(o.window);
-
+  const analysis::AreaOptions options = area_options(o.tolerance, o.footprint, o.window);
   const Scenario scenario = read_scenario(o.scenario);
-  // Refused before the analysis: a tolerance too fine for the round bodies (from their specs:
-  // the two largest robot radii, or the largest robot's and the largest round obstacle's).
-  {
-    const auto round = [](const ShapeSpec& s) {
-      const bool r = s.type == ShapeSpec::Type::Disc || s.type == ShapeSpec::Type::Cylinder ||
-                     s.type == ShapeSpec::Type::Sphere || s.type == ShapeSpec::Type::Capsule;
-      return r ? s.radius : 0.0;
-    };
-    double first = 0.0, second = 0.0, obstacle = 0.0;
-    for (const RobotSpec& r : scenario.robots) {
-      const double x = round(r.shape);
-      if (x > first) {
-        second = first;
-        first = x;
-      } else if (x > second) {
-        second = x;
-      }
-    }
-    for (const ObstacleSpec& ob : scenario.obstacles) {
-      obstacle = std::max(obstacle, round(ob.shape));
-    }
-    const double radius = std::max(first + second, first + obstacle);
-    if (radius > 0.0 &&
-        analysis::round_footprint_vertices(radius, o.tolerance) > analysis::kMaxRoundVertices) {
-      std::ostringstream os;
-      os << "--tolerance: " << o.tolerance << " m is too fine for the round bodies of "
-         << o.scenario << " (" << radius << " m summed radius): their polygon would need more "
-         << "than " << analysis::kMaxRoundVertices << " vertices; use at least "
-         << analysis::finest_area_tolerance(radius) << " m";
-      throw InvalidInput(os.str());
-    }
-  }
+  check_area_tolerance(scenario, o.tolerance);
   const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
   print_warnings(err, result.warnings);
   const ScenarioAreas areas = compute_scenario_areas(scenario, result, options);
@@ -120,6 +76,58 @@ int run_areas(const AreasOptions& o, std::ostream& out, std::ostream& err) {
 }
 
 }  // namespace
+
+analysis::AreaOptions area_options(double tolerance, const std::string& footprint,
+                                   const std::string& window) {
+  if (!std::isfinite(tolerance) || tolerance <= 0.0) {
+    throw InvalidInput("--tolerance: expected a number > 0, got " + std::to_string(tolerance));
+  }
+  analysis::AreaOptions options;
+  options.area_tolerance = tolerance;
+  if (footprint == "hull") {
+    options.footprint = analysis::FootprintModel::ConvexHull;
+  } else if (footprint == "projection") {
+    options.footprint = analysis::FootprintModel::MeshProjection;
+  } else {
+    throw InvalidInput("--footprint: expected hull or projection, got '" + footprint + "'");
+  }
+  if (!window.empty()) options.window = parse_window(window);
+  return options;
+}
+
+void check_area_tolerance(const Scenario& scenario, double tolerance) {
+  // From the shape specs: the two largest robot radii, or the largest robot's and the largest
+  // round obstacle's.
+  const auto round = [](const ShapeSpec& s) {
+    const bool r = s.type == ShapeSpec::Type::Disc || s.type == ShapeSpec::Type::Cylinder ||
+                   s.type == ShapeSpec::Type::Sphere || s.type == ShapeSpec::Type::Capsule;
+    return r ? s.radius : 0.0;
+  };
+  double first = 0.0, second = 0.0, obstacle = 0.0;
+  for (const RobotSpec& r : scenario.robots) {
+    const double x = round(r.shape);
+    if (x > first) {
+      second = first;
+      first = x;
+    } else if (x > second) {
+      second = x;
+    }
+  }
+  for (const ObstacleSpec& ob : scenario.obstacles) {
+    obstacle = std::max(obstacle, round(ob.shape));
+  }
+  const double radius = std::max(first + second, first + obstacle);
+  if (radius > 0.0 &&
+      analysis::round_footprint_vertices(radius, tolerance) > analysis::kMaxRoundVertices) {
+    std::ostringstream os;
+    os << "--tolerance: " << tolerance << " m is too fine for the round bodies of "
+       << (scenario.source.empty() ? std::string("the scenario") : scenario.source) << " ("
+       << radius << " m summed radius): their polygon would need more than "
+       << analysis::kMaxRoundVertices << " vertices; use at least "
+       << analysis::finest_area_tolerance(radius) << " m";
+    throw InvalidInput(os.str());
+  }
+}
 
 ScenarioAreas compute_scenario_areas(const Scenario& scenario,
                                      const analysis::ScenarioAnalysis& result,

@@ -26,6 +26,17 @@ struct ScenarioAreas {
   std::vector<Vec2> low_starts;
 };
 
+/// The area options of `collmap areas --tolerance T --footprint F --window W` (W "" for the
+/// default window, else "xmin,ymin,xmax,ymax"). Throws InvalidInput naming the option
+/// ("--tolerance: ...", "--footprint: ...", "--window: ...") for a value it cannot take.
+analysis::AreaOptions area_options(double tolerance, const std::string& footprint,
+                                   const std::string& window);
+
+/// Refuses (InvalidInput, "--tolerance: ...") an area tolerance (m) too fine for the round bodies
+/// of scenario, judged from its shape specs before anything is built: their polygons would need
+/// more than analysis::kMaxRoundVertices vertices.
+void check_area_tolerance(const Scenario& scenario, double tolerance);
+
 /// Computes the areas of every pair of result (the analysis of scenario) with options, each
 /// with the scenario's static obstacles, which the low robot must also avoid.
 /// Throws InvalidInput for bad options (see analysis::compute_collision_area).

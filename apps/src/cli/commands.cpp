@@ -31,10 +31,8 @@
 #include <sstream>
 
 namespace collmap::cli {
-namespace {
 
-// "a,b" -> the robot indices; "" -> (0, 1).
-std::pair<std::size_t, std::size_t> pick_pair(const Scenario& s, const std::string& pair) {
+std::pair<std::size_t, std::size_t> study_pair(const Scenario& s, const std::string& pair) {
   if (s.robots.size() < 2) {
     throw InvalidInput(s.source + ": robots: a study needs at least 2 robots, got " +
                        std::to_string(s.robots.size()));
@@ -62,7 +60,7 @@ std::pair<std::size_t, std::size_t> pick_pair(const Scenario& s, const std::stri
   return {idx[0], idx[1]};
 }
 
-std::vector<double> parse_factors(const std::string& text) {
+std::vector<double> study_factors(const std::string& text) {
   if (text.empty()) throw InvalidInput("--factors: expected at least one factor");
   std::vector<double> out;
   // Every comma separates two items: "1," and "1,,2" hold an empty item, which is refused.
@@ -86,7 +84,6 @@ std::vector<double> parse_factors(const std::string& text) {
   return out;
 }
 
-// The velocity study of the pair (high, low) of scenario at the speed factors of its high robot.
 std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
                                                    const std::vector<analysis::Robot>& robots,
                                                    std::size_t high, std::size_t low,
@@ -97,6 +94,8 @@ std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
   return analysis::velocity_study(robots, high, low, scenario.servo_period, factors, 10.0,
                                   analysis::make_obstacles(scenario));
 }
+
+namespace {
 
 // The speed factors of the demo's velocity study: around the paper's standard situation (f = 1),
 // slower and faster, as in its Figs. 10-15.
@@ -187,7 +186,7 @@ int Commands::demo() {
   write_output(demo_out_, "scenario.yaml", default_scenario_text());
   // The velocity study of the pair, as `collmap study velocity` writes it.
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-  const auto [high, low] = pick_pair(scenario, "");
+  const auto [high, low] = study_pair(scenario, "");
   const std::string study_path = write_output(
       demo_out_, "study.json",
       study_json(scenario, robots[high].name, robots[low].name,
@@ -223,8 +222,8 @@ int Commands::view() {
 
 int Commands::study_velocity() {
   const Scenario scenario = read_scenario(scenario_);
-  const std::vector<double> factors = parse_factors(factors_);
-  const auto [high, low] = pick_pair(scenario, pair_);
+  const std::vector<double> factors = study_factors(factors_);
+  const auto [high, low] = study_pair(scenario, pair_);
   const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
   print_warnings(err_, analysis::scenario_warnings(scenario, robots,
                                                    analysis::make_obstacles(scenario)));

@@ -4,9 +4,15 @@
 
 #include "cli/plot_command.hpp"
 
+#include <collmap/analysis/pair/robot.hpp>
+#include <collmap/analysis/pair/velocity_study.hpp>
+#include <collmap/core/scenario.hpp>
+
+#include <cstddef>
 #include <functional>
 #include <iosfwd>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CLI {
@@ -14,6 +20,24 @@ class App;
 }
 
 namespace collmap::cli {
+
+/// The indices (high, low) of `study velocity --pair HIGH,LOW` in scenario; "" gives (0, 1).
+/// Throws InvalidInput ("--pair: ...") for a scenario of fewer than 2 robots, text that is not
+/// two names of the scenario, or names out of priority order.
+std::pair<std::size_t, std::size_t> study_pair(const Scenario& scenario, const std::string& pair);
+
+/// The factors of `study velocity --factors`: comma-separated numbers > 0. Throws InvalidInput
+/// ("--factors: ...") for an empty text, an empty item or an item that is not such a number.
+std::vector<double> study_factors(const std::string& text);
+
+/// The velocity study of the pair (high, low) of scenario (its built robots) at the speed
+/// factors of its high robot, as `study velocity` runs it: the scenario's work budget checked
+/// first (InvalidInput naming file, line and key), then analysis::velocity_study with the
+/// scenario's obstacles.
+std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
+                                                   const std::vector<analysis::Robot>& robots,
+                                                   std::size_t high, std::size_t low,
+                                                   const std::vector<double>& factors);
 
 /// The subcommands of collmap: their options, and what runs once parsing is done.
 class Commands {
