@@ -184,7 +184,8 @@ py::object to_python(const json& j) {
   }
 }
 
-// A JSON document as the command writes it: its text and its parsed value.
+// A JSON document as the command writes it: its text and its parsed value. It is built without
+// the GIL (it holds no Python object); its Python views are made with it.
 class Document {
  public:
   explicit Document(std::string text) : text_(std::move(text)), value_(json::parse(text_)) {}
@@ -247,7 +248,7 @@ struct AnalysisOutput {
 // Python object once the GIL is released), then computes without the GIL.
 AnalysisOutput analyze(const Scenario& input_object) {
   const Scenario input = input_object;
-  std::string text;
+  std::shared_ptr<Document> report;
   std::vector<std::string> warnings;
   {
     py::gil_scoped_release release;
@@ -256,9 +257,9 @@ AnalysisOutput analyze(const Scenario& input_object) {
     const analysis::ScenarioAnalysis result =
         analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
     warnings = result.warnings;
-    text = cli::report_json(scenario, result);
+    report = std::make_shared<Document>(cli::report_json(scenario, result));
   }
-  return {std::make_shared<Document>(std::move(text)), std::move(warnings)};
+  return {std::move(report), std::move(warnings)};
 }
 
 std::string window_text(const std::optional<std::array<double, 4>>& window) {
@@ -271,7 +272,7 @@ std::string window_text(const std::optional<std::array<double, 4>>& window) {
 AnalysisOutput areas(const Scenario& input_object, double tolerance, const std::string& footprint,
                      const std::optional<std::array<double, 4>>& window) {
   const Scenario input = input_object;
-  std::string text;
+  std::shared_ptr<Document> report;
   std::vector<std::string> warnings;
   {
     py::gil_scoped_release release;
@@ -283,9 +284,9 @@ AnalysisOutput areas(const Scenario& input_object, double tolerance, const std::
     const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
     warnings = result.warnings;
     const cli::ScenarioAreas found = cli::compute_scenario_areas(scenario, result, options);
-    text = cli::report_json_with_areas(scenario, result, found);
+    report = std::make_shared<Document>(cli::report_json_with_areas(scenario, result, found));
   }
-  return {std::make_shared<Document>(std::move(text)), std::move(warnings)};
+  return {std::move(report), std::move(warnings)};
 }
 
 struct PlanOutput {
@@ -304,7 +305,6 @@ PlanOutput plan(const Scenario& input_object, long long jobs) {
   }
   PlanOutput out;
   std::vector<cli::PlannedTrajectory> trajectories;
-  std::string text;
   {
     py::gil_scoped_release release;
     const Scenario scenario = checked(input);
@@ -314,11 +314,10 @@ PlanOutput plan(const Scenario& input_object, long long jobs) {
     const analysis::Plan p = analysis::plan_scenario(scenario, options);
     out.warnings = p.warnings;
     out.resolved = p.resolved;
-    text = cli::plan_report_json(p);
+    out.report = std::make_shared<Document>(cli::plan_report_json(p));
     trajectories = cli::plan_trajectories(p);
     out.trajectories_csv = cli::trajectories_csv(p);
   }
-  out.report = std::make_shared<Document>(std::move(text));
   for (const cli::PlannedTrajectory& t : trajectories) {
     py::array_t<double> a({static_cast<py::ssize_t>(t.samples.size()), py::ssize_t{5}});
     double* d = a.mutable_data();
@@ -344,7 +343,6 @@ StudyOutput study_velocity(const Scenario& input_object, const std::vector<doubl
                            const std::string& pair) {
   const Scenario input = input_object;
   StudyOutput out;
-  std::string text;
   {
     py::gil_scoped_release release;
     // As `collmap study velocity --factors ... --pair ...`.
@@ -355,10 +353,10 @@ StudyOutput study_velocity(const Scenario& input_object, const std::vector<doubl
     out.warnings =
         analysis::scenario_warnings(scenario, robots, analysis::make_obstacles(scenario));
     const auto rows = cli::study_rows(scenario, robots, high, low, factors);
-    text = cli::study_json(scenario, robots[high].name, robots[low].name, rows);
+    out.study = std::make_shared<Document>(
+        cli::study_json(scenario, robots[high].name, robots[low].name, rows));
     out.csv = cli::study_csv(rows);
   }
-  out.study = std::make_shared<Document>(std::move(text));
   return out;
 }
 
