@@ -154,3 +154,29 @@ def test_no_collision_has_an_empty_region_and_no_box(data_dir):
     assert pair.region.shape[1] == 3
     # An empty region has no box and no rows; a region the TLVSTC misses has both.
     assert (pair.box is None) == (pair.region.shape[0] == 0)
+
+
+def test_an_obstacle_without_a_name_is_named_as_in_a_file():
+    s = paper_table1_in_code()
+    s.obstacles.append(collmap.Obstacle(collmap.Shape("box", size=(0.2, 0.2, 1)), (9, 9)))
+    report = collmap.analyze(s).to_dict()
+    assert [o["name"] for o in report["obstacles"]] == ["obstacle0"]
+    assert s.obstacles[0].name == ""  # the scenario itself is left as built
+
+
+def test_analyses_in_threads_give_the_sequential_reports(data_dir):
+    import threading
+    paths = [str(data_dir / "scenarios" / name)
+             for name in ("paper_table1.yaml", "detour_around_box.yaml", "faster_r1.yaml")]
+    sequential = [collmap.analyze(p).to_json() for p in paths]
+    parallel = [None] * len(paths)
+
+    def run(i):
+        parallel[i] = collmap.analyze(paths[i]).to_json()
+
+    threads = [threading.Thread(target=run, args=(i,)) for i in range(len(paths))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join()
+    assert parallel == sequential
