@@ -14,6 +14,8 @@
 #include <collmap/analysis/planning/space_time_planner.hpp>
 #include <collmap/core/error.hpp>
 #include <collmap/core/scenario.hpp>
+#include <collmap/core/time_grid.hpp>
+#include <collmap/paths/trajectory.hpp>
 
 #include <nlohmann/json.hpp>
 #include <pybind11/numpy.h>
@@ -21,6 +23,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl_bind.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -289,6 +292,36 @@ AnalysisOutput areas(const Scenario& input_object, double tolerance, const std::
   return {std::move(report), std::move(warnings)};
 }
 
+// One robot's poses in a plan: rows t (s), x, y, z (m), yaw (rad).
+struct PlannedTrajectory {
+  std::string name;
+  std::vector<std::array<double, 5>> samples;
+};
+
+// The plan's resolved robots at every servo sample from 0 to the latest arrival of all robots:
+// the samples of trajectories.csv (which prints them with 10 significant digits).
+std::vector<PlannedTrajectory> plan_trajectories(const analysis::Plan& plan) {
+  double t_end = 0.0;
+  for (const analysis::PlannedRobot& r : plan.robots) {
+    t_end = std::max(t_end, r.resolution.timing->arrival_time());
+  }
+  const TimeGrid grid(plan.resolved.servo_period, t_end);
+  std::vector<PlannedTrajectory> out;
+  for (const analysis::Robot& r : analysis::make_robots(plan.resolved)) {
+    const paths::Trajectory trajectory = r.trajectory();
+    PlannedTrajectory robot{r.name, {}};
+    robot.samples.reserve(grid.size());
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      const double t = grid.time(k);
+      const paths::Pose pose = trajectory.pose(t);
+      robot.samples.push_back(
+          {t, pose.position.x(), pose.position.y(), pose.position.z(), pose.yaw});
+    }
+    out.push_back(std::move(robot));
+  }
+  return out;
+}
+
 struct PlanOutput {
   std::shared_ptr<Document> report;
   std::vector<std::string> warnings;
@@ -304,7 +337,7 @@ PlanOutput plan(const Scenario& input_object, long long jobs) {
                        std::to_string(jobs));
   }
   PlanOutput out;
-  std::vector<cli::PlannedTrajectory> trajectories;
+  std::vector<PlannedTrajectory> trajectories;
   {
     py::gil_scoped_release release;
     const Scenario scenario = checked(input);
@@ -315,10 +348,10 @@ PlanOutput plan(const Scenario& input_object, long long jobs) {
     out.warnings = p.warnings;
     out.resolved = p.resolved;
     out.report = std::make_shared<Document>(cli::plan_report_json(p));
-    trajectories = cli::plan_trajectories(p);
+    trajectories = plan_trajectories(p);
     out.trajectories_csv = cli::trajectories_csv(p);
   }
-  for (const cli::PlannedTrajectory& t : trajectories) {
+  for (const PlannedTrajectory& t : trajectories) {
     py::array_t<double> a({static_cast<py::ssize_t>(t.samples.size()), py::ssize_t{5}});
     double* d = a.mutable_data();
     for (const std::array<double, 5>& q : t.samples) d = std::copy(q.begin(), q.end(), d);

@@ -103,34 +103,22 @@ std::string plan_report_json(const analysis::Plan& plan) {
   return report.dump(1) + "\n";
 }
 
-std::vector<PlannedTrajectory> plan_trajectories(const analysis::Plan& plan) {
+std::string trajectories_csv(const analysis::Plan& plan) {
   double t_end = 0.0;
   for (const analysis::PlannedRobot& r : plan.robots) {
     t_end = std::max(t_end, r.resolution.timing->arrival_time());
   }
   const TimeGrid grid(plan.resolved.servo_period, t_end);
-  std::vector<PlannedTrajectory> out;
-  for (const analysis::Robot& r : analysis::make_robots(plan.resolved)) {
+  std::string out = "robot,t,x,y,z,yaw\n";
+  const std::vector<analysis::Robot> robots = analysis::make_robots(plan.resolved);
+  char line[256];
+  for (const analysis::Robot& r : robots) {
     const paths::Trajectory tr = r.trajectory();
-    PlannedTrajectory robot{r.name, {}};
-    robot.samples.reserve(grid.size());
     for (std::size_t k = 0; k < grid.size(); ++k) {
       const double t = grid.time(k);
       const paths::Pose p = tr.pose(t);
-      robot.samples.push_back({t, p.position.x(), p.position.y(), p.position.z(), p.yaw});
-    }
-    out.push_back(std::move(robot));
-  }
-  return out;
-}
-
-std::string trajectories_csv(const analysis::Plan& plan) {
-  std::string out = "robot,t,x,y,z,yaw\n";
-  char line[256];
-  for (const PlannedTrajectory& r : plan_trajectories(plan)) {
-    for (const std::array<double, 5>& q : r.samples) {
-      const int n = std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g\n", q[0],
-                                  q[1], q[2], q[3], q[4]);
+      const int n = std::snprintf(line, sizeof line, ",%.10g,%.10g,%.10g,%.10g,%.10g\n", t,
+                                  p.position.x(), p.position.y(), p.position.z(), p.yaw);
       out += r.name;
       out.append(line, static_cast<std::size_t>(n));
     }

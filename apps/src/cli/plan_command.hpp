@@ -5,11 +5,9 @@
 #include <collmap/analysis/planning/plan.hpp>
 #include <collmap/core/scenario.hpp>
 
-#include <array>
 #include <functional>
 #include <ostream>
 #include <string>
-#include <vector>
 
 namespace CLI {
 class App;
@@ -22,15 +20,6 @@ namespace collmap::cli {
 /// check). `pairs` holds the full pair analyses of the resolved scenario when it has at most
 /// kPlanPairsLimit robots and is empty (with `pairs_omitted` saying why) otherwise.
 std::string plan_report_json(const analysis::Plan& plan);
-
-/// One robot's poses in a plan at every servo sample from 0 to the latest arrival of all robots.
-struct PlannedTrajectory {
-  std::string name;                             //!< the robot's name
-  std::vector<std::array<double, 5>> samples;   //!< rows t (s), x, y, z (m), yaw (rad)
-};
-
-/// The trajectories of a plan's resolved robots, in priority order (what trajectories.csv holds).
-std::vector<PlannedTrajectory> plan_trajectories(const analysis::Plan& plan);
 
 /// trajectories.csv of a plan: `robot,t,x,y,z,yaw` at every servo sample of every robot from 0 to
 /// the latest arrival (s, m, rad).
