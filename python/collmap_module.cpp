@@ -257,8 +257,9 @@ AnalysisOutput analyze(const Scenario& input_object) {
     py::gil_scoped_release release;
     const Scenario scenario = checked(input);
     // As `collmap analyze`: the OMPL space-time planner is the fallback.
+    const analysis::World world = analysis::make_world(scenario);
     const analysis::ScenarioAnalysis result =
-        analysis::analyze_scenario(scenario, {}, analysis::space_time_fallback());
+        analysis::analyze_scenario(scenario, world, {}, analysis::space_time_fallback());
     warnings = result.warnings;
     report = std::make_shared<Document>(cli::report_json(scenario, result));
   }
@@ -284,9 +285,11 @@ AnalysisOutput areas(const Scenario& input_object, double tolerance, const std::
     const analysis::AreaOptions options = cli::area_options(tolerance, footprint, window_text(window));
     const Scenario scenario = checked(input);
     cli::check_area_tolerance(scenario, tolerance);
-    const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario);
+    const analysis::World world = analysis::make_world(scenario);
+    const analysis::ScenarioAnalysis result = analysis::analyze_scenario(scenario, world, {});
     warnings = result.warnings;
-    const cli::ScenarioAreas found = cli::compute_scenario_areas(scenario, result, options);
+    const cli::ScenarioAreas found =
+        cli::compute_scenario_areas(scenario, world, result, options);
     report = std::make_shared<Document>(cli::report_json_with_areas(scenario, result, found));
   }
   return {std::move(report), std::move(warnings)};
@@ -382,12 +385,11 @@ StudyOutput study_velocity(const Scenario& input_object, const std::vector<doubl
     const Scenario scenario = checked(input);
     const std::vector<double> factors = cli::study_factors(factors_text(factors_in));
     const auto [high, low] = cli::study_pair(scenario, pair);
-    const std::vector<analysis::Robot> robots = analysis::make_robots(scenario);
-    out.warnings =
-        analysis::scenario_warnings(scenario, robots, analysis::make_obstacles(scenario));
-    const auto rows = cli::study_rows(scenario, robots, high, low, factors);
+    const analysis::World world = analysis::make_world(scenario);
+    out.warnings = analysis::scenario_warnings(scenario, world.robots, world.obstacles);
+    const auto rows = cli::study_rows(scenario, world, high, low, factors);
     out.study = std::make_shared<Document>(
-        cli::study_json(scenario, robots[high].name, robots[low].name, rows));
+        cli::study_json(scenario, world.robots[high].name, world.robots[low].name, rows));
     out.csv = cli::study_csv(rows);
   }
   return out;

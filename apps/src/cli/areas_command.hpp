@@ -37,10 +37,11 @@ analysis::AreaOptions area_options(double tolerance, const std::string& footprin
 /// more than analysis::kMaxRoundVertices vertices.
 void check_area_tolerance(const Scenario& scenario, double tolerance);
 
-/// Computes the areas of every pair of result (the analysis of scenario) with options, each
-/// with the scenario's static obstacles, which the low robot must also avoid.
-/// Throws InvalidInput for bad options (see analysis::compute_collision_area).
-ScenarioAreas compute_scenario_areas(const Scenario& scenario,
+/// Computes the areas of every pair of result (the analysis of scenario, whose robots and
+/// obstacles world holds) with options, each with the scenario's static obstacles, which the
+/// low robot must also avoid. Throws InvalidInput for bad options (see
+/// analysis::compute_collision_area).
+ScenarioAreas compute_scenario_areas(const Scenario& scenario, const analysis::World& world,
                                      const analysis::ScenarioAnalysis& result,
                                      const analysis::AreaOptions& options = {});
 

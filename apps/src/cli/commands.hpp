@@ -30,12 +30,12 @@ std::pair<std::size_t, std::size_t> study_pair(const Scenario& scenario, const s
 /// ("--factors: ...") for an empty text, an empty item or an item that is not such a number.
 std::vector<double> study_factors(const std::string& text);
 
-/// The velocity study of the pair (high, low) of scenario (its built robots) at the speed
-/// factors of its high robot, as `study velocity` runs it: the scenario's work budget checked
-/// first (InvalidInput naming file, line and key), then analysis::velocity_study with the
-/// scenario's obstacles.
+/// The velocity study of the pair (high, low) of scenario (world: its built robots and
+/// obstacles) at the speed factors of its high robot, as `study velocity` runs it: the
+/// scenario's work budget checked first (InvalidInput naming file, line and key), then
+/// analysis::velocity_study with the scenario's obstacles.
 std::vector<analysis::VelocityStudyRow> study_rows(const Scenario& scenario,
-                                                   const std::vector<analysis::Robot>& robots,
+                                                   const analysis::World& world,
                                                    std::size_t high, std::size_t low,
                                                    const std::vector<double>& factors);
 
