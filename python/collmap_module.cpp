@@ -57,10 +57,10 @@ Enum enum_from(const std::string& text, const std::array<Enum, N>& values, const
                      expected + ")");
 }
 
-constexpr std::array<ShapeSpec::Type, 7> kShapeTypes = {
+constexpr std::array<ShapeSpec::Type, 8> kShapeTypes = {
     ShapeSpec::Type::Disc,    ShapeSpec::Type::Box,     ShapeSpec::Type::Sphere,
     ShapeSpec::Type::Cylinder, ShapeSpec::Type::Capsule, ShapeSpec::Type::Polygon,
-    ShapeSpec::Type::Mesh};
+    ShapeSpec::Type::Mesh,    ShapeSpec::Type::Urdf};
 constexpr std::array<PathSpec::Type, 5> kPathTypes = {PathSpec::Type::Line,
                                                       PathSpec::Type::Polyline,
                                                       PathSpec::Type::Spline,
@@ -438,7 +438,7 @@ void bind_model(py::module_& m) {
                        const py::iterable& rpy_deg, const std::string& collision) {
              ShapeSpec s;
              s.type = enum_from(type, kShapeTypes, "shape type",
-                                "disc, box, sphere, cylinder, capsule, polygon or mesh");
+                                "disc, box, sphere, cylinder, capsule, polygon, mesh or urdf");
              s.radius = radius;
              s.height = height;
              s.size = triple(size, "Shape.size");
@@ -463,10 +463,13 @@ void bind_model(py::module_& m) {
           "type", [](const ShapeSpec& s) { return std::string(to_string(s.type)); },
           [](ShapeSpec& s, const std::string& t) {
             s.type = enum_from(t, kShapeTypes, "shape type",
-                               "disc, box, sphere, cylinder, capsule, polygon or mesh");
+                               "disc, box, sphere, cylinder, capsule, polygon, mesh or urdf");
           })
       .def_readwrite("radius", &ShapeSpec::radius)
       .def_readwrite("height", &ShapeSpec::height)
+      .def_readwrite("link", &ShapeSpec::link, "urdf: the link the body starts at (\"\": the root)")
+      .def_readwrite("package_paths", &ShapeSpec::package_paths,
+                     "urdf: folders searched first for package:// files")
       .def_property(
           "size", [](const ShapeSpec& s) { return tuple3(s.size); },
           [](ShapeSpec& s, const py::iterable& v) { s.size = triple(v, "Shape.size"); })

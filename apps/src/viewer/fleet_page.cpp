@@ -307,7 +307,11 @@ json collision_maps(const PlanOutputs& o, const json& data) {
 }  // namespace
 
 bool is_plan_report(const std::string& file) {
-  const json report = parse_json(file);
+  // A file that cannot be read or is not JSON is no plan report: read_report then says why,
+  // naming the line and column.
+  std::ifstream in(file, std::ios::binary);
+  if (!in) return false;
+  const json report = json::parse(in, nullptr, false);
   return report.is_object() && report.contains("plan") && report.at("plan").is_object();
 }
 
