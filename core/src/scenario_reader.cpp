@@ -680,6 +680,7 @@ ShapeSpec Reader::shape(const Value& v) const {
     case ShapeSpec::Type::Urdf: {
       const std::filesystem::path file(text(require(v, found, "file")));
       s.file = file.is_absolute() ? file.string() : (folder_ / file).string();
+      s.file_absolute = file.is_absolute();
       if (const Entry* e = find(found, "link")) s.link = text(e->value);
       if (const Entry* e = find(found, "package_paths")) {
         for (const Value& item :

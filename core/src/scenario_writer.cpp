@@ -85,14 +85,20 @@ std::string point(const Vec3& p) {
   return xyz(p);
 }
 
-/// The mesh file as written into a file in `folder`: relative to that folder, unless it was
-/// written as an absolute path or no folder is given (then as stored).
-std::string mesh_file(const ShapeSpec& s, const std::optional<std::filesystem::path>& folder) {
+/// A path as written into a file in `folder`: relative to that folder, unless it was written as
+/// an absolute path or no folder is given (then as stored).
+std::string relative_path(const std::string& path, bool absolute,
+                          const std::optional<std::filesystem::path>& folder) {
   namespace fs = std::filesystem;
-  if (!folder || s.file_absolute) return s.file;
-  const fs::path file = fs::absolute(fs::path(s.file)).lexically_normal();
+  if (!folder || absolute) return path;
+  const fs::path file = fs::absolute(fs::path(path)).lexically_normal();
   const fs::path rel = file.lexically_relative(fs::absolute(*folder).lexically_normal());
   return rel.empty() ? file.string() : rel.generic_string();
+}
+
+/// The mesh or URDF file of s as written into a file in `folder` (see relative_path).
+std::string mesh_file(const ShapeSpec& s, const std::optional<std::filesystem::path>& folder) {
+  return relative_path(s.file, s.file_absolute, folder);
 }
 
 std::string shape(const ShapeSpec& s, const std::optional<std::filesystem::path>& folder) {
@@ -124,12 +130,14 @@ std::string shape(const ShapeSpec& s, const std::optional<std::filesystem::path>
       if (s.convex_hull_model) out += ", collision: convex_hull";
       break;
     case ShapeSpec::Type::Urdf:
-      out += ", file: " + quoted(s.file);
+      out += ", file: " + quoted(mesh_file(s, folder));
       if (!s.link.empty()) out += ", link: " + quoted(s.link);
       if (!s.package_paths.empty()) {
         out += ", package_paths: [";
         for (std::size_t i = 0; i < s.package_paths.size(); ++i) {
-          out += (i > 0 ? ", " : "") + quoted(s.package_paths[i]);
+          const std::string& dir = s.package_paths[i];
+          // Relative to the folder as the file is, unless the file was written absolute.
+          out += (i > 0 ? ", " : "") + quoted(relative_path(dir, s.file_absolute, folder));
         }
         out += "]";
       }

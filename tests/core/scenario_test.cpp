@@ -1022,5 +1022,30 @@ TEST(ScenarioPaddingTest, RefusesBadPaddingsWithFileLineKeyAndValue) {
             "tests/x.yaml:8: obstacles[0].padding: must be a number from 0 to 10 m, got 11");
 }
 
+// A resolved scenario written into another folder keeps pointing at the same URDF file and
+// package folders: they are written relative to the new file's folder.
+TEST(ScenarioTest, UrdfPathsAreWrittenRelativeToTheFileTheyGoInto) {
+  namespace fs = std::filesystem;
+  const test_support::TempFolder dir("scenario_urdf_paths");
+  const std::string text = with_shape("{type: urdf, file: robots/r.urdf, package_paths: [pkgs]}");
+  const Scenario s = parse_scenario(text, dir.file("in/s.yaml"));
+  const std::string out_file = dir.file("out/deeper/resolved.yaml");
+  const std::string written = format_scenario_for(s, out_file);
+  EXPECT_NE(written.find("file: ../../in/robots/r.urdf,"), std::string::npos) << written;
+  EXPECT_NE(written.find("package_paths: [../../in/pkgs]"), std::string::npos) << written;
+  const Scenario back = parse_scenario(written, out_file);
+  const auto same = [](const std::string& a, const std::string& b) {
+    return fs::absolute(a).lexically_normal() == fs::absolute(b).lexically_normal();
+  };
+  EXPECT_TRUE(same(back.robots[0].shape.file, s.robots[0].shape.file))
+      << back.robots[0].shape.file << " vs " << s.robots[0].shape.file;
+  ASSERT_EQ(back.robots[0].shape.package_paths.size(), 1U);
+  EXPECT_TRUE(same(back.robots[0].shape.package_paths[0], s.robots[0].shape.package_paths[0]));
+  // Written absolute, kept absolute.
+  const Scenario abs = parse_scenario(with_shape("{type: urdf, file: /opt/r.urdf}"),
+                                      dir.file("in/s.yaml"));
+  EXPECT_NE(format_scenario_for(abs, out_file).find("file: /opt/r.urdf}"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace collmap
