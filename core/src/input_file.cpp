@@ -50,4 +50,18 @@ InputFile InputFile::inspect(const std::string& file) {
   return out;
 }
 
+InputFile InputFile::regular(const std::string& file, const SourceRef& where,
+                             const std::string& named) {
+  InputFile input = inspect(file);
+  switch (input.kind) {
+    case Kind::Missing: throw_invalid(where, named + " does not exist");
+    case Kind::LinkLoop: throw_invalid(where, named + " is a symbolic link loop");
+    case Kind::NotRegular:
+      throw_invalid(where, named + " is " + input.detail + ", not a regular file");
+    case Kind::Unreadable: throw_invalid(where, named + " cannot be read (" + input.detail + ")");
+    case Kind::Regular: break;
+  }
+  return input;
+}
+
 }  // namespace collmap

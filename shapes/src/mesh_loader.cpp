@@ -270,16 +270,7 @@ TriangleMesh load_mesh(const ShapeSpec& spec, const MeshLimits& limits) {
   namespace fs = std::filesystem;
   const fs::path path(spec.file);
   // Regular files only, checked before anything opens it (a FIFO would block the read).
-  const InputFile input = InputFile::inspect(spec.file);
-  switch (input.kind) {
-    case InputFile::Kind::Missing: throw_invalid(file_ref, named + " does not exist");
-    case InputFile::Kind::LinkLoop: throw_invalid(file_ref, named + " is a symbolic link loop");
-    case InputFile::Kind::NotRegular:
-      throw_invalid(file_ref, named + " is " + input.detail + ", not a regular file");
-    case InputFile::Kind::Unreadable:
-      throw_invalid(file_ref, named + " cannot be read (" + input.detail + ")");
-    case InputFile::Kind::Regular: break;
-  }
+  const InputFile input = InputFile::regular(spec.file, file_ref, named);
   const std::uintmax_t bytes = input.bytes;
   if (bytes == 0) throw_invalid(file_ref, named + " is empty");
   if (bytes > limits.max_file_bytes) {

@@ -146,16 +146,7 @@ std::optional<std::string> resolve_urdf_filename(const std::string& filename,
 Body load_urdf(const ShapeSpec& spec, const UrdfLimits& limits) {
   const SourceRef file_ref = spec.where.with_key("file");
   const std::string named = "URDF file '" + spec.file + "'";
-  const InputFile input = InputFile::inspect(spec.file);
-  switch (input.kind) {
-    case InputFile::Kind::Missing: throw_invalid(file_ref, named + " does not exist");
-    case InputFile::Kind::LinkLoop: throw_invalid(file_ref, named + " is a symbolic link loop");
-    case InputFile::Kind::NotRegular:
-      throw_invalid(file_ref, named + " is " + input.detail + ", not a regular file");
-    case InputFile::Kind::Unreadable:
-      throw_invalid(file_ref, named + " cannot be read (" + input.detail + ")");
-    case InputFile::Kind::Regular: break;
-  }
+  const InputFile input = InputFile::regular(spec.file, file_ref, named);
   if (input.bytes == 0) throw_invalid(file_ref, named + " is empty");
   if (input.bytes > limits.max_file_bytes) {
     throw_invalid(file_ref, named + " has " + std::to_string(input.bytes) +

@@ -1,6 +1,8 @@
 // SPDX-License-Identifier: MIT
 #pragma once
 
+#include <collmap/core/error.hpp>
+
 #include <cstdint>
 #include <string>
 
@@ -23,6 +25,12 @@ struct InputFile {
 
   /// Looks at `file` (following symbolic links). Never throws.
   static InputFile inspect(const std::string& file);
+
+  /// inspect(file), refusing anything but a regular file: throws InvalidInput at `where`,
+  /// "<named> does not exist" (is a symbolic link loop, is a FIFO, not a regular file, cannot
+  /// be read (reason)).
+  static InputFile regular(const std::string& file, const SourceRef& where,
+                           const std::string& named);
 };
 
 }  // namespace collmap
