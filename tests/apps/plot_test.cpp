@@ -370,8 +370,12 @@ TEST(PlotTest, MapFigureDrawsTheReportsRegionPolygonsWithinTheBox) {
     // Pixel numbers are written to 0.01 px; the rectangle is at least 1 px wide and high.
     EXPECT_NEAR(lo.x(), x, 0.02);
     EXPECT_NEAR(lo.y(), y, 0.02);
-    if (w > 1.0) EXPECT_NEAR(hi.x(), x + w, 0.03);
-    if (h > 1.0) EXPECT_NEAR(hi.y(), y + h, 0.03);
+    if (w > 1.0) {
+      EXPECT_NEAR(hi.x(), x + w, 0.03);
+    }
+    if (h > 1.0) {
+      EXPECT_NEAR(hi.y(), y + h, 0.03);
+    }
   }
 }
 
