@@ -32,7 +32,6 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr std::size_t kMaxServoSamples = 10'000'000;  // a servo profile's samples
-constexpr double kPi = 3.14159265358979323846;
 
 /// The document as a flat tree built from the parser's events: one item per node (maps hold
 /// their keys and values alternately, an alias refers to its anchored item). About 80 bytes per
