@@ -14,9 +14,9 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cmath>
 #include <filesystem>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -44,13 +44,21 @@ class InFolder {
   fs::path back_;
 };
 
-/// The `file:` values of a scenario text, in order.
+/// The `file:` values of a scenario text, in order (plain or double-quoted, ended by `,`, `"` or
+/// `}` as the generator writes them). A plain scan: std::regex trips GCC 12's
+/// -Wmaybe-uninitialized under the sanitizers.
 std::vector<std::string> mesh_files(const std::string& yaml) {
   std::vector<std::string> out;
-  const std::regex file(R"(\bfile: ("?)([^,"}]+)\1)");
-  for (auto it = std::sregex_iterator(yaml.begin(), yaml.end(), file); it != std::sregex_iterator();
-       ++it) {
-    out.push_back((*it)[2].str());
+  const std::string key = "file: ";
+  for (std::size_t at = yaml.find(key); at != std::string::npos; at = yaml.find(key, at + 1)) {
+    const bool word_start =
+        at == 0 || !(std::isalnum(static_cast<unsigned char>(yaml[at - 1])) || yaml[at - 1] == '_');
+    if (!word_start) continue;
+    std::size_t begin = at + key.size();
+    const bool quoted = begin < yaml.size() && yaml[begin] == '"';
+    if (quoted) ++begin;
+    const std::size_t end = yaml.find_first_of(quoted ? "\"" : ",\"}\n", begin);
+    out.push_back(yaml.substr(begin, end == std::string::npos ? std::string::npos : end - begin));
   }
   return out;
 }
