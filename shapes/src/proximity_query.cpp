@@ -179,13 +179,18 @@ struct ProximityQuery::State {
   // True when the two triangles of the last overlap FCL found between the meshes still intersect
   // at these placements, by FCL's own triangle test in the frame of a as its traversal does it.
   bool witness_holds(const Placement& a, const Placement& b) const {
-    if (witness[0] < 0) return false;
+    return triangles_intersect(witness, a, b);
+  }
+
+  bool triangles_intersect(const std::array<std::intptr_t, 2>& w, const Placement& a,
+                           const Placement& b) const {
+    if (w[0] < 0 || w[1] < 0) return false;
     const Placement tf1 = a * body_a.impl().geometry_in_body;
     const Placement tf2 = b * body_b.impl().geometry_in_body;
     const fcl::Matrix3d r = tf1.linear().transpose() * tf2.linear();
     const fcl::Vector3d t = tf1.linear().transpose() * (tf2.translation() - tf1.translation());
-    const fcl::Triangle& p = mesh_a->tri_indices[witness[0]];
-    const fcl::Triangle& q = mesh_b->tri_indices[witness[1]];
+    const fcl::Triangle& p = mesh_a->tri_indices[w[0]];
+    const fcl::Triangle& q = mesh_b->tri_indices[w[1]];
     const fcl::Vector3d* va = mesh_a->vertices;
     const fcl::Vector3d* vb = mesh_b->vertices;
     return fcl::detail::Intersect<double>::intersect_Triangle(va[p[0]], va[p[1]], va[p[2]],
@@ -195,11 +200,16 @@ struct ProximityQuery::State {
   // True when the two triangles of the last conflict found between the meshes are still closer
   // than `threshold` (m) at these placements: they prove the conflict without a traversal.
   bool witness_within(const Placement& a, const Placement& b, double threshold) const {
-    if (witness[0] < 0) return false;
+    return triangles_within(witness, a, b, threshold);
+  }
+
+  bool triangles_within(const std::array<std::intptr_t, 2>& w, const Placement& a,
+                        const Placement& b, double threshold) const {
+    if (w[0] < 0 || w[1] < 0) return false;
     const Placement tf1 = a * body_a.impl().geometry_in_body;
     const Placement tf2 = b * body_b.impl().geometry_in_body;
-    const fcl::Triangle& p = mesh_a->tri_indices[witness[0]];
-    const fcl::Triangle& q = mesh_b->tri_indices[witness[1]];
+    const fcl::Triangle& p = mesh_a->tri_indices[w[0]];
+    const fcl::Triangle& q = mesh_b->tri_indices[w[1]];
     const fcl::Vector3d ta[3] = {tf1 * mesh_a->vertices[p[0]], tf1 * mesh_a->vertices[p[1]],
                                  tf1 * mesh_a->vertices[p[2]]};
     const fcl::Vector3d tb[3] = {tf2 * mesh_b->vertices[q[0]], tf2 * mesh_b->vertices[q[1]],
@@ -245,6 +255,29 @@ struct ProximityQuery::State {
       witness = {distance_result.b1, distance_result.b2};
     }
     return true;
+  }
+
+  // Two surface meshes: their distance minus the required clearance when it is below cap, else
+  // cap (FCL's traversal starts from cap + required as its best distance and prunes every pair
+  // of nodes at least that far apart). 0 on a conflict, whose triangles become the witness.
+  double capped(const Placement& a, const Placement& b, double cap) {
+    place(a, b);
+    const double threshold = cap + required;
+    distance_result.clear();
+    distance_result.min_distance = threshold;
+    fcl::distance(object_a.get(), object_b.get(), distance_request, distance_result);
+    const double d = distance_result.min_distance;
+    if (!(d < threshold)) return cap;
+    const bool named = distance_result.b1 >= 0 && distance_result.b2 >= 0;
+    // Triangle distances are exact to rounding; a tiny one is confirmed by the overlap test.
+    if (required <= 0.0 && d < kShallowOverlap) {
+      if (collide()) return 0.0;
+      return std::max(d, kApartUnproven);
+    }
+    const double excess = d - required;
+    if (excess > 0.0) return excess;
+    if (named) witness = {distance_result.b1, distance_result.b2};
+    return 0.0;
   }
 
   void place(const Placement& a, const Placement& b) {
@@ -297,6 +330,8 @@ struct ProximityQuery::State {
     }
   };
   std::vector<Sub> subs;
+  // Composite pairs: the pair of parts whose query found the last conflict.
+  int last_sub = -1;
 
   // The least of f(sub, placement of a's part, of b's part) over the pairs of parts, each a
   // lower bound (or the value) of that pair's distance minus the required clearance; a pair
@@ -412,7 +447,8 @@ double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
     const double p = piece_clearance(a, b, kExactBelow);
     if (p >= kExactBelow) return p;
   }
-  return clearance(a, b);
+  // Exact below kExactBelow is all that is asked: a traversal capped there prunes the rest.
+  return has_witnesses() ? clearance_within(a, b, kExactBelow) : clearance(a, b);
 }
 
 namespace {
@@ -548,11 +584,13 @@ double ProximityQuery::piece_clearance(const Placement& a, const Placement& b, d
 bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   if (!state_->subs.empty()) {
     bool hit = false;
-    for (State::Sub& sub : state_->subs) {
+    for (std::size_t i = 0; i < state_->subs.size(); ++i) {
+      State::Sub& sub = state_->subs[i];
       // Spheres apart by more than rounding: the parts are apart.
       if (sub.spheres(a, b) > state_->required + 1e-9 * (1.0 + sub.radius_a + sub.radius_b)) continue;
       if (sub.query.overlaps(a * sub.pose_a, b * sub.pose_b)) {
         hit = true;
+        state_->last_sub = static_cast<int>(i);
         break;
       }
     }
@@ -578,6 +616,77 @@ bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   }
   s.place(a, b);
   return s.collide();
+}
+
+ProximityQuery::Witness ProximityQuery::last_witness() const {
+  const State& s = *state_;
+  if (!s.subs.empty()) {
+    if (s.last_sub < 0) return {};
+    Witness w = s.subs[static_cast<std::size_t>(s.last_sub)].query.last_witness();
+    w.part = s.last_sub;
+    return w;
+  }
+  if (s.mesh_a == nullptr || s.mesh_b == nullptr) return {};
+  return Witness{0, s.witness[0], s.witness[1]};
+}
+
+bool ProximityQuery::witness_conflicts(const Witness& w, const Placement& a, const Placement& b) {
+  if (!w.valid()) return false;
+  State& s = *state_;
+  if (!s.subs.empty()) {
+    if (w.part < 0 || static_cast<std::size_t>(w.part) >= s.subs.size()) return false;
+    State::Sub& sub = s.subs[static_cast<std::size_t>(w.part)];
+    const bool hit =
+        sub.query.witness_conflicts(Witness{0, w.a, w.b}, a * sub.pose_a, b * sub.pose_b);
+    triangle_tests_ = 0;
+    for (const State::Sub& one : s.subs) triangle_tests_ += one.query.triangle_tests();
+    return hit;
+  }
+  if (s.mesh_a == nullptr || s.mesh_b == nullptr) return false;
+  if (w.a >= static_cast<std::int64_t>(s.mesh_a->num_tris) ||
+      w.b >= static_cast<std::int64_t>(s.mesh_b->num_tris)) {
+    return false;
+  }
+  ++triangle_tests_;
+  const std::array<std::intptr_t, 2> pair{static_cast<std::intptr_t>(w.a),
+                                          static_cast<std::intptr_t>(w.b)};
+  return s.required > 0.0 ? s.triangles_within(pair, a, b, s.required)
+                          : s.triangles_intersect(pair, a, b);
+}
+
+bool ProximityQuery::has_witnesses() const {
+  const State& s = *state_;
+  if (!s.subs.empty()) {
+    for (const State::Sub& sub : s.subs) {
+      if (!sub.query.has_witnesses()) return false;
+    }
+    return true;
+  }
+  return s.mesh_a != nullptr && s.mesh_b != nullptr;
+}
+
+double ProximityQuery::clearance_within(const Placement& a, const Placement& b, double cap) {
+  State& s = *state_;
+  if (!s.subs.empty()) {
+    double best = std::numeric_limits<double>::infinity();
+    for (std::size_t i = 0; i < s.subs.size(); ++i) {
+      State::Sub& sub = s.subs[i];
+      // A pair whose spheres keep more than the least so far (or the cap) cannot lower it.
+      if (sub.spheres(a, b) - s.required >= std::min(best, cap)) continue;
+      const double d = sub.query.clearance_within(a * sub.pose_a, b * sub.pose_b, cap);
+      if (d < best) best = d;
+      if (best <= 0.0) {
+        s.last_sub = static_cast<int>(i);
+        best = 0.0;
+        break;
+      }
+    }
+    add_up_parts();
+    return std::min(best, cap);
+  }
+  if (s.mesh_a == nullptr || s.mesh_b == nullptr) return clearance(a, b);
+  ++distance_queries_;
+  return s.capped(a, b, cap);
 }
 
 }  // namespace collmap::shapes

@@ -453,6 +453,91 @@ TEST(ProximityQueryTest, MeshOverlapsByTheLastTrianglesAgreeWithFcl) {
   EXPECT_EQ(q.collision_queries(), overlapping + free);
 }
 
+/// A witness proves only conflicts that are there: along rays from a conflict, every placement
+/// it calls conflicting is one that a fresh full query (a traversal of both trees) calls so,
+/// with and without padding.
+TEST(ProximityQueryTest, WitnessesProveConflictsOnlyWhileTheirTrianglesConflict) {
+  ShapeSpec ms = mesh_spec(data_mesh("mir100_base_collision.stl"));
+  ShapeSpec js = mesh_spec(data_mesh("jackal_base.stl"));
+  js.rpy_deg = Vec3(90, 0, 90);
+  js.offset = Vec3(0, 0, -0.0655);
+  for (const double padding : {0.0, 0.03}) {
+    const Body mir = Body::from_spec(ms).padded(padding);
+    const Body jackal = Body::from_spec(js);
+    ProximityQuery q(mir, jackal);
+    ASSERT_TRUE(q.has_witnesses());
+    EXPECT_FALSE(q.last_witness().valid());
+    std::mt19937 rng(21);
+    std::uniform_real_distribution<double> u(-1.0, 1.0);
+    int proven = 0, unproven = 0;
+    for (int ray = 0; ray < 8; ++ray) {
+      const double heading = kPi * u(rng);
+      const double yaw_b = kPi * u(rng);
+      const Vec2 start(0.1 * u(rng), 0.1 * u(rng));
+      const Vec2 dir(std::cos(heading), std::sin(heading));
+      // The witness of the conflict at the ray's start, tried along the ray.
+      ASSERT_TRUE(q.overlaps(at(0, 0, 0), at(start.x(), start.y(), 0.0, yaw_b))) << ray;
+      const ProximityQuery::Witness w = q.last_witness();
+      ASSERT_TRUE(w.valid()) << ray;
+      for (int step = 0; step <= 100; ++step) {
+        const Vec2 p = start + 0.01 * step * dir;
+        const Placement pb = at(p.x(), p.y(), 0.0, yaw_b);
+        const bool says = q.witness_conflicts(w, at(0, 0, 0), pb);
+        // Every conflict it proves is one the full query sees.
+        if (says) {
+          ProximityQuery fresh(mir, jackal);
+          EXPECT_TRUE(fresh.overlaps(at(0, 0, 0), pb)) << "ray " << ray << " step " << step;
+        }
+        (says ? proven : unproven) += 1;
+      }
+    }
+    // Near the start the triangles still conflict; 1 m away they cannot.
+    EXPECT_GT(proven, 8) << padding;
+    EXPECT_GT(unproven, 400) << padding;
+    EXPECT_EQ(q.triangle_tests(), proven + unproven);
+    // A witness of another pair's shape, or an invalid one, proves nothing.
+    EXPECT_FALSE(q.witness_conflicts(ProximityQuery::Witness{}, at(0, 0, 0), at(0, 0, 0)));
+    EXPECT_FALSE(q.witness_conflicts(ProximityQuery::Witness{0, 1 << 30, 0}, at(0, 0, 0),
+                                     at(0, 0, 0)));
+  }
+}
+
+/// clearance_within(cap) is the mesh distance below the cap and at least the cap above it.
+TEST(ProximityQueryTest, CappedClearanceIsExactBelowTheCap) {
+  ShapeSpec js = mesh_spec(data_mesh("jackal_base.stl"));
+  js.rpy_deg = Vec3(90, 0, 90);
+  js.offset = Vec3(0, 0, -0.0655);
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  const Body jackal = Body::from_spec(js);
+  ProximityQuery capped(mir, jackal);
+  ProximityQuery exact(mir, jackal);
+  std::mt19937 rng(22);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  const double cap = 0.02;
+  int below = 0, above = 0, conflicts = 0;
+  for (int i = 0; i < 300; ++i) {
+    const Placement pa = at(0, 0, 0, kPi * u(rng));
+    const Placement pb = at(0.9 * u(rng), 0.9 * u(rng), 0.0, kPi * u(rng));
+    const double d = exact.clearance(pa, pb);
+    const double c = capped.clearance_within(pa, pb, cap);
+    if (d < cap) {
+      EXPECT_NEAR(c, d, 1e-12) << i;
+      ++(d > 0.0 ? below : conflicts);
+      if (d == 0.0) {
+        EXPECT_TRUE(capped.witness_conflicts(capped.last_witness(), pa, pb)) << i;
+      }
+    } else {
+      EXPECT_GE(c, cap) << i;
+      EXPECT_LE(c, d) << i;
+      ++above;
+    }
+  }
+  EXPECT_GT(below, 3);
+  EXPECT_GT(above, 50);
+  EXPECT_GT(conflicts, 50);
+  EXPECT_EQ(capped.distance_queries(), 300);
+}
+
 /// Primitives and a mesh against a primitive never take the triangle shortcut.
 TEST(ProximityQueryTest, OnlyMeshPairsReTestTriangles) {
   const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <map>
+#include <unordered_map>
 #include <optional>
 #include <utility>
 #include <cmath>
@@ -95,7 +96,9 @@ class SampleSolver {
         step_(options.interior_step),
         hulls_(query.has_hulls()),
         pieces_(query.has_pieces()),
+        triangles_(query.has_witnesses()),
         high_turns_on_spot_(high_turns_on_spot) {
+
     // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
     // freedom may not reach across them.
     breaks_.push_back(0.0);
@@ -123,6 +126,9 @@ class SampleSolver {
     }
     high_ = high;
     t_ = t;
+    // The triangles that conflicted at the last sample, by stretch of s: the first guesses here.
+    prev_hits_.swap(hits_);
+    hits_.clear();
     // Drop proofs that have aged out.
     witnesses_.erase(std::remove_if(witnesses_.begin(), witnesses_.end(),
                                     [&](const Witness& w) { return radius(w) <= 0.0; }),
@@ -214,6 +220,8 @@ class SampleSolver {
   // fewer), and boolean queries take over.
   static constexpr int kShortSteps = 256;
   static constexpr double kShortStep = 1.0 / 16.0;
+  // Rounds of witness refinement of one interval end before the full-query bisection takes over.
+  static constexpr int kWitnessRounds = 4;
 
   // FCL's distances of curved primitives come from GJK (run to 1e-12 by ProximityQuery): a
   // proof keeps a little in reserve.
@@ -302,8 +310,65 @@ class SampleSolver {
     return hulls_ ? kNear : 0.0;
   }
 
+  // True when the bodies conflict at s. Between surface meshes the triangles that conflicted
+  // near s (at this sample or the last) are tried first, a triangle test each; a full query
+  // decides when none of them still conflicts. Two surface meshes: last_ is then the witness
+  // of the conflict.
   bool overlaps(double s) {
-    return query_.overlaps(high_, low_placement(s));
+    const shapes::Placement low = low_placement(s);
+    if (triangles_) {
+      const long key = key_of(s);
+      for (const auto* hits : {&hits_, &prev_hits_}) {
+        for (long k = key - 1; k <= key + 1; ++k) {
+          const auto it = hits->find(k);
+          if (it == hits->end() || !query_.witness_conflicts(it->second, high_, low)) continue;
+          last_ = it->second;
+          if (hits != &hits_ || k != key) hits_[key] = last_;
+          return true;
+        }
+      }
+    }
+    if (!query_.overlaps(high_, low)) return false;
+    if (triangles_) record_hit(s, query_.last_witness());
+    return true;
+  }
+
+  // The stretch of s (one boolean step long) a witness is filed under.
+  long key_of(double s) const { return static_cast<long>(std::floor(s / step_)); }
+
+  void record_hit(double s, const shapes::ProximityQuery::Witness& w) {
+    last_ = w;
+    if (w.valid()) hits_[key_of(s)] = w;
+  }
+
+  // Witness refinement of an interval end: `in` conflicts, proven by the triangles `w`, and
+  // `out` is free (a query said so). Bisects on w alone, then confirms the free side with one
+  // full query; if that finds a conflict its triangles take over, for at most kWitnessRounds
+  // rounds. Returns the free point within the tolerance of a proven conflict, or nullopt (the
+  // caller then bisects with full queries between the points it was given).
+  std::optional<double> refine_on_witness(double in, double out) {
+    shapes::ProximityQuery::Witness w = last_;
+    const double given_out = out;
+    for (int round = 0; round < kWitnessRounds && w.valid(); ++round) {
+      double a = in, b = out;  // a conflicts (by w), b is taken as free
+      while (std::abs(b - a) > tol_) {
+        const double m = 0.5 * (a + b);
+        if (query_.witness_conflicts(w, high_, low_placement(m))) {
+          a = m;
+        } else {
+          b = m;
+        }
+      }
+      if (b == given_out) return b;
+      // Confirm b free with a full query (a capped distance leaves a proof there).
+      const double d = clearance(b, false);
+      const bool conflict = d == 0.0 || (d == kNear && query_.overlaps(high_, low_placement(b)));
+      if (!conflict) return b;
+      if (d == kNear) record_hit(b, query_.last_witness());
+      in = b;
+      w = last_;
+    }
+    return std::nullopt;
   }
 
   // March from `from` (free, or overlapping when the hulls touch; free_before as in solve())
@@ -338,6 +403,9 @@ class SampleSolver {
   // a is free, b overlaps: the start of the interval, reported on the free side (the region
   // errs towards collision by less than the tolerance).
   double boundary_from_free(double a, double b) {
+    if (triangles_ && last_.valid()) {
+      if (const std::optional<double> lo = refine_on_witness(b, a)) return *lo;
+    }
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
       const double d = clearance(m, false);
@@ -367,6 +435,14 @@ class SampleSolver {
       if (inside >= length_) return length_;
     }
     double a = inside, b = probe;  // a overlaps, b is free
+    if (triangles_ && last_.valid()) {
+      // last_ is the witness of the last conflict found, usually at `inside`; any witness will
+      // do, the refinement only trusts what it proves.
+      if (const std::optional<double> hi = refine_on_witness(a, b)) {
+        if (*hi == b) clearance(b, false);  // a proof of freedom that starts at the end
+        return *hi;
+      }
+    }
     while (b - a > tol_) {
       const double m = 0.5 * (a + b);
       const double d = clearance(m, false);
@@ -388,7 +464,10 @@ class SampleSolver {
   double length_, kappa_, aging_, tol_, step_;
   bool hulls_;
   bool pieces_;
+  bool triangles_;  // two surface meshes: conflicts come with the triangles that prove them
   bool high_turns_on_spot_;
+  shapes::ProximityQuery::Witness last_;  // of the last conflict found
+  std::unordered_map<long, shapes::ProximityQuery::Witness> hits_, prev_hits_;
   std::vector<double> breaks_;
   std::vector<double> piece_yaws_;  // tangent heading on a piecewise-linear path: per piece, rad
   std::vector<Witness> witnesses_;
@@ -448,7 +527,8 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
   const double high_speed = high.timing()->max_speed() *
                             point_speed_per_length(*high.path(), high.heading(), high_body);
   const bool corners = high.heading().along_tangent && !high.path()->linear_vertices().empty();
-  SampleSolver solver(query, low, kappa, high_speed, scaled_options(options, high_body, *low.body),
+  SampleSolver solver(query, low, kappa, high_speed,
+                      scaled_options(options, high_body, *low.body),
                       corners);
   std::vector<IntervalSet> samples(grid.size());
   for (std::size_t k = 0; k < grid.size(); ++k) {

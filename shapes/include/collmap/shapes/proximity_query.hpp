@@ -3,6 +3,7 @@
 
 #include <collmap/shapes/body.hpp>
 
+#include <cstdint>
 #include <memory>
 
 namespace collmap::shapes {
@@ -91,6 +92,34 @@ class ProximityQuery {
   /// keep meeting the same triangles); otherwise FCL decides, as for every other pair.
   bool overlaps(const Placement& a, const Placement& b);
 
+  /// A pair of triangles, one of each surface mesh (of one pair of parts of composite bodies),
+  /// that conflicted at some placements. While its triangles still conflict they prove that the
+  /// bodies do, with one triangle test instead of a traversal of the meshes' trees.
+  struct Witness {
+    int part = 0;              //!< the pair of parts (composite bodies), else 0
+    std::int64_t a = -1;       //!< triangle of body a's mesh
+    std::int64_t b = -1;       //!< triangle of body b's mesh
+    bool valid() const { return a >= 0 && b >= 0; }
+  };
+  /// The witness of the last conflict that overlaps() or clearance_within() found between two
+  /// surface meshes; invalid when there was none (or the pair is not mesh-mesh).
+  Witness last_witness() const;
+  /// True when w's triangles conflict at these placements: they intersect or, with a required
+  /// clearance, lie closer than it. A true answer proves the bodies conflict; a false one says
+  /// nothing. Counts one triangle test, no FCL query.
+  bool witness_conflicts(const Witness& w, const Placement& a, const Placement& b);
+  /// True when both bodies (every pair of parts of composite ones) are surface meshes: their
+  /// conflicts then come with witnesses, and clearance_within() traverses with a cap.
+  bool has_witnesses() const;
+  /// The clearance of the bodies when it is below `cap` (m, > 0), else a lower bound of at least
+  /// `cap`: one FCL distance traversal that prunes every pair of tree nodes at least `cap` beyond
+  /// the required clearance, so it costs little more than an overlap test when `cap` is small.
+  /// 0 when the bodies conflict (last_witness() then names the touching triangles). Other pairs:
+  /// clearance(). Counts one distance query.
+  double clearance_within(const Placement& a, const Placement& b, double cap);
+  /// Triangle tests made by witness_conflicts().
+  long triangle_tests() const { return triangle_tests_; }
+
   /// Distance queries made so far (exact and hull ones).
   long distance_queries() const { return distance_queries_; }
   /// Of those, the ones between convex hulls.
@@ -110,6 +139,7 @@ class ProximityQuery {
   long piece_queries_ = 0;
   long collision_queries_ = 0;
   long witness_overlaps_ = 0;
+  long triangle_tests_ = 0;
 };
 
 }  // namespace collmap::shapes
