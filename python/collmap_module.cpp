@@ -249,7 +249,12 @@ struct AnalysisOutput {
 
 // Each analysis copies its scenario while it holds the GIL (another Python thread may change the
 // Python object once the GIL is released), then computes without the GIL.
-AnalysisOutput analyze(const Scenario& input_object) {
+AnalysisOutput analyze(const Scenario& input_object, long long jobs) {
+  if (jobs < 1 || jobs > static_cast<long long>(analysis::kMaxRegionJobs)) {
+    throw InvalidInput("jobs: expected a number from 1 to " +
+                       std::to_string(analysis::kMaxRegionJobs) + " (as analyze --jobs), got " +
+                       std::to_string(jobs));
+  }
   const Scenario input = input_object;
   std::shared_ptr<Document> report;
   std::vector<std::string> warnings;
@@ -258,8 +263,10 @@ AnalysisOutput analyze(const Scenario& input_object) {
     const Scenario scenario = checked(input);
     // As `collmap analyze`: the OMPL space-time planner is the fallback.
     const analysis::World world = analysis::make_world(scenario);
+    analysis::AnalysisOptions options;
+    options.region.jobs = static_cast<unsigned>(jobs);
     const analysis::ScenarioAnalysis result =
-        analysis::analyze_scenario(scenario, world, {}, analysis::space_time_fallback());
+        analysis::analyze_scenario(scenario, world, options, analysis::space_time_fallback());
     warnings = result.warnings;
     report = std::make_shared<Document>(cli::report_json(scenario, result));
   }
@@ -708,11 +715,11 @@ void bind_analyses(py::module_& m) {
 
   m.def(
       "_analyze",
-      [](const Scenario& s) {
-        AnalysisOutput out = analyze(s);
+      [](const Scenario& s, long long jobs) {
+        AnalysisOutput out = analyze(s, jobs);
         return py::make_tuple(out.report, out.warnings);
       },
-      py::arg("scenario"));
+      py::arg("scenario"), py::arg("jobs"));
   m.def(
       "_areas",
       [](const Scenario& s, double tolerance, const std::string& footprint,

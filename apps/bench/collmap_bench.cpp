@@ -69,9 +69,10 @@ void analyze(benchmark::State& state, const std::string& name, double dt) {
   }
 }
 
-// The general (FCL) region builder on a mesh scenario, with every body padded by `padding` (m);
-// counters per servo sample.
-void region_mesh(benchmark::State& state, const std::string& name, double padding) {
+// The general (FCL) region builder on a mesh scenario, with every body padded by `padding` (m),
+// on `jobs` threads; counters per servo sample (queries: FCL traversals, boolean + distance).
+void region_mesh(benchmark::State& state, const std::string& name, double padding,
+                 unsigned jobs = 1) {
   Scenario s = load(name, 0.01);
   s.padding = padding;
   const auto robots = analysis::make_robots(s);
@@ -79,9 +80,11 @@ void region_mesh(benchmark::State& state, const std::string& name, double paddin
   const auto high = robots[0].trajectory();
   const analysis::PathBody low{robots[1].path.get(), robots[1].heading, &robots[1].body};
   analysis::RegionStats stats;
+  analysis::GeneralRegionOptions options;
+  options.jobs = jobs;
   for (auto _ : state) {
     stats = analysis::RegionStats{};
-    auto region = analysis::build_general_region(high, robots[0].body, low, grid, {}, &stats);
+    auto region = analysis::build_general_region(high, robots[0].body, low, grid, options, &stats);
     benchmark::DoNotOptimize(region);
   }
   std::vector<long> q = stats.distance_queries_per_sample;
@@ -91,6 +94,8 @@ void region_mesh(benchmark::State& state, const std::string& name, double paddin
   state.counters["queries_per_sample_p90"] = static_cast<double>(q[q.size() * 9 / 10]);
   state.counters["distance_queries_mean"] = static_cast<double>(stats.distance_queries) / n;
   state.counters["collision_queries_mean"] = static_cast<double>(stats.collision_queries) / n;
+  state.counters["fcl_queries_mean"] =
+      static_cast<double>(stats.distance_queries + stats.collision_queries) / n;
   state.counters["samples"] = n;
   state.counters["us_per_sample"] = benchmark::Counter(
       n * 1e-6, benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
@@ -142,6 +147,14 @@ BENCHMARK_CAPTURE(region_dense, turtlebot_under_rbkairos, std::string("turtlebot
     ->Name("region_dense/turtlebot_under_rbkairos")->Unit(benchmark::kMillisecond)->Iterations(1);
 BENCHMARK_CAPTURE(region_mesh, crazyflies_3d, std::string("crazyflies_3d"), 0.0)
     ->Name("region_mesh/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(3);
+// One pair's samples on two threads (wall time is what counts: UseRealTime).
+BENCHMARK_CAPTURE(region_mesh, mir100_vs_jackal_jobs2, std::string("mir100_vs_jackal"), 0.0, 2u)
+    ->Name("region_mesh/mir100_vs_jackal/jobs_2")->Unit(benchmark::kMillisecond)->Iterations(3)
+    ->UseRealTime();
+BENCHMARK_CAPTURE(region_mesh, turtlebot_under_rbkairos_jobs2,
+                  std::string("turtlebot_under_rbkairos"), 0.0, 2u)
+    ->Name("region_mesh/turtlebot_under_rbkairos/jobs_2")->Unit(benchmark::kMillisecond)
+    ->Iterations(3)->UseRealTime();
 BENCHMARK_CAPTURE(region_dense, crazyflies_3d, std::string("crazyflies_3d"))
     ->Name("region_dense/crazyflies_3d")->Unit(benchmark::kMillisecond)->Iterations(1);
 // The cost of a required clearance: every body padded by 5 cm (0.1 m per pair).

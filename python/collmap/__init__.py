@@ -348,12 +348,14 @@ class VelocityStudy(_Result):
         return f"collmap.VelocityStudy({self.high!r}, {self.low!r}, {len(self.factors)} factors)"
 
 
-def analyze(scenario: ScenarioLike) -> Analysis:
-    """Every pair of the scenario, as ``collmap analyze``: regions, boxes, TLVSTCs, delays, speed
-    reduction, translations, certificates and the chosen avoidance (with the OMPL space-time
-    planner as the fallback). A path is read with read_scenario. Raises InvalidInput, IoError."""
+def analyze(scenario: ScenarioLike, *, jobs: int = 1) -> Analysis:
+    """Every pair of the scenario, as ``collmap analyze --jobs N``: regions, boxes, TLVSTCs,
+    delays, speed reduction, translations, certificates and the chosen avoidance (with the OMPL
+    space-time planner as the fallback). jobs: threads that solve each mesh or polygon pair's
+    region, 1 to 256 (the same answers for any value). A path is read with read_scenario.
+    Raises InvalidInput, IoError."""
     s = _scenario(scenario)
-    document, warnings = _collmap._analyze(s)
+    document, warnings = _collmap._analyze(s, int(jobs))
     return Analysis(s, document, warnings)
 
 

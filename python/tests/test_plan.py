@@ -70,3 +70,4 @@ def test_the_gil_is_released_while_planning(warehouse):
     worker.join()
     assert done and done[0].robots
     assert turns > 1000
+

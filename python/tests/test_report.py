@@ -88,3 +88,10 @@ def test_areas_equals_the_command_report(data_dir, run_collmap, tmp_path):
     assert (abs(free["start_points"] - (free["outer"] + start)) < 1e-12).all()
     # A plain analysis has no areas.
     assert collmap.analyze(scenario_path).pairs[0].areas is None
+
+
+def test_analyze_with_two_jobs_gives_the_same_report(data_dir):
+    path = data_dir / "scenarios" / "mir100_vs_jackal.yaml"
+    assert collmap.analyze(path, jobs=2).to_dict() == collmap.analyze(path).to_dict()
+    with pytest.raises(collmap.InvalidInput, match="jobs: expected a number from 1 to 256"):
+        collmap.analyze(path, jobs=0)

@@ -7,6 +7,7 @@
 #include <collmap/analysis/pair/pair_analysis.hpp>
 #include <collmap/analysis/pair/robot.hpp>
 #include <collmap/analysis/regions/disc_region.hpp>
+#include <collmap/core/error.hpp>
 #include <collmap/core/velocity_profile.hpp>
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/bezier_path.hpp>
@@ -384,6 +385,74 @@ TEST(GeneralRegionTest, MeshRegionsMatchDenseSamplingJackalAndMir100) {
   check_mesh_pairs(jackal, mir, 0.6, 0.05, 3032, 4, tally);
   EXPECT_GT(tally.overlapping, 2000);
   EXPECT_GT(tally.intervals, 20);
+}
+
+// Blocks of samples are solved from scratch whatever the number of threads: the same region, to
+// the last bit, and the same counts, on 1, 2 and 3 threads (a grid that is not a whole number of
+// blocks, so that the last block is short).
+TEST(GeneralRegionTest, RegionsAreTheSameOnAnyNumberOfThreads) {
+  const shapes::Body mir = shapes::Body::from_spec(
+      mesh_spec("mir100_base_collision.stl", Vec3(0.037646, 0, 0)));
+  const shapes::Body jackal = shapes::Body::from_spec(
+      mesh_spec("jackal_base.stl", Vec3(0, 0, -0.0655), Vec3(90, 0, 90)));
+  std::mt19937 rng(3051);
+  int compared = 0;
+  for (int n = 0; n < 3; ++n) {
+    const MeshCase c = random_mesh_case(rng, 0.6, 0.05);
+    const paths::Trajectory high(c.high_path, c.high_profile, c.high_heading);
+    const TimeGrid grid(c.high_profile->arrival_time() / 150.0, c.high_profile->arrival_time());
+    ASSERT_NE(grid.size() % kRegionBlock, 0u);
+    ASSERT_GT(grid.size(), 2 * kRegionBlock);
+    const PathBody low{c.low_path.get(), c.low_heading, &jackal};
+    std::optional<CollisionRegion> first;
+    RegionStats first_stats;
+    for (unsigned jobs : {1u, 2u, 3u}) {
+      GeneralRegionOptions options;
+      options.jobs = jobs;
+      RegionStats stats;
+      const CollisionRegion region = build_general_region(high, mir, low, grid, options, &stats);
+      if (!first) {
+        first = region;
+        first_stats = stats;
+        continue;
+      }
+      ASSERT_EQ(region.size(), first->size());
+      for (std::size_t k = 0; k < grid.size(); ++k) {
+        const auto& a = region.at(k).intervals();
+        const auto& b = first->at(k).intervals();
+        ASSERT_EQ(a.size(), b.size()) << "case " << n << " sample " << k << " jobs " << jobs;
+        for (std::size_t i = 0; i < a.size(); ++i) {
+          EXPECT_EQ(a[i].lo, b[i].lo) << "case " << n << " sample " << k << " jobs " << jobs;
+          EXPECT_EQ(a[i].hi, b[i].hi) << "case " << n << " sample " << k << " jobs " << jobs;
+          ++compared;
+        }
+      }
+      EXPECT_EQ(stats.distance_queries, first_stats.distance_queries);
+      EXPECT_EQ(stats.collision_queries, first_stats.collision_queries);
+      EXPECT_EQ(stats.distance_queries_per_sample, first_stats.distance_queries_per_sample);
+    }
+  }
+  EXPECT_GT(compared, 100);
+}
+
+TEST(GeneralRegionTest, ThreadCountsOutsideTheBoundAreRefused) {
+  const shapes::Body box = shapes::Body::from_spec(box_spec(Vec3(0.2, 0.2, 0.2)));
+  const paths::LinePath path(Vec3(0, 0, 0), Vec3(1, 0, 0));
+  const auto profile = std::make_shared<VelocityProfile>(1.0, 0.5, 1.0);
+  const paths::Trajectory high(std::make_shared<paths::LinePath>(path), profile, paths::Heading{});
+  const PathBody low{&path, paths::Heading{}, &box};
+  const TimeGrid grid(0.1, 1.0);
+  for (unsigned jobs : {0u, kMaxRegionJobs + 1}) {
+    GeneralRegionOptions options;
+    options.jobs = jobs;
+    try {
+      build_general_region(high, box, low, grid, options);
+      ADD_FAILURE() << "jobs " << jobs << " accepted";
+    } catch (const InvalidInput& e) {
+      EXPECT_NE(std::string(e.what()).find("jobs is " + std::to_string(jobs)), std::string::npos)
+          << e.what();
+    }
+  }
 }
 
 TEST(GeneralRegionTest, MeshRegionsMatchDenseSamplingCrazyflies) {

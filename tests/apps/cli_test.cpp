@@ -476,6 +476,26 @@ TEST(CliTest, RefusesUnexpectedArguments) {
   EXPECT_FALSE(fs::exists(dir.file("out")));
 }
 
+// The samples of a mesh pair's region on two threads: the same report, byte for byte.
+TEST(CliTest, AnalyzeOnTwoThreadsWritesTheSameReport) {
+  const TempFolder dir("apps_analyze_jobs");
+  const std::string scenario = scenario_file("mir100_vs_jackal.yaml");
+  const CliRun one = run_collmap({"analyze", scenario, "--out", dir.file("one"), "--quiet"});
+  const CliRun two =
+      run_collmap({"analyze", scenario, "--out", dir.file("two"), "--jobs", "2", "--quiet"});
+  ASSERT_EQ(one.code, kExitDone) << one.err;
+  ASSERT_EQ(two.code, kExitDone) << two.err;
+  const std::string report = read_text_file(dir.file("one/report.json"));
+  EXPECT_GT(report.size(), 1000u);
+  EXPECT_EQ(read_text_file(dir.file("two/report.json")), report);
+  for (const char* bad : {"0", "257", "two"}) {
+    const CliRun r = run_collmap({"analyze", scenario, "--out", dir.file("bad"), "--jobs", bad});
+    EXPECT_EQ(r.code, kExitBadInput) << bad;
+    EXPECT_THAT(r.err, HasSubstr("--jobs")) << bad;
+    EXPECT_FALSE(fs::exists(dir.file("bad"))) << bad;
+  }
+}
+
 TEST(CliTest, RefusesAnOutputFolderThatIsAFile) {
   const TempFolder dir("apps_out_file");
   const std::string blocker = dir.write("blocker", "not a folder\n");

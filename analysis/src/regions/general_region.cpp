@@ -5,6 +5,10 @@
 #include <collmap/shapes/proximity_query.hpp>
 
 #include <algorithm>
+#include <atomic>
+#include <exception>
+#include <string>
+#include <thread>
 #include <map>
 #include <unordered_map>
 #include <optional>
@@ -502,6 +506,13 @@ void check_low(const PathBody& low) {
   if (!low.path || !low.body) throw InvalidInput("general region: the low path and body are required");
 }
 
+void check_jobs(unsigned jobs) {
+  if (jobs < 1 || jobs > kMaxRegionJobs) {
+    throw InvalidInput("general region: jobs is " + std::to_string(jobs) + "; it must be 1 to " +
+                       std::to_string(kMaxRegionJobs));
+  }
+}
+
 }  // namespace
 
 CollisionRegion build_general_region(const paths::Trajectory& high, const shapes::Body& high_body,
@@ -509,6 +520,7 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
                                      const GeneralRegionOptions& options, RegionStats* stats,
                                      const IntervalSet& obstacles) {
   check_low(low);
+  check_jobs(options.jobs);
   // Only the parts of the bodies that can reach each other's heights are queried: the same
   // overlaps, cheaper (a deck over a robot that passes under it drops out).
   const auto parts = parts_that_can_touch(high_body, path_heights(*high.path()), *low.body,
@@ -522,26 +534,65 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
     }
     return CollisionRegion(grid, low.path->length(), std::move(samples));
   }
-  shapes::ProximityQuery query(parts->first, parts->second);
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
   const double high_speed = high.timing()->max_speed() *
                             point_speed_per_length(*high.path(), high.heading(), high_body);
   const bool corners = high.heading().along_tangent && !high.path()->linear_vertices().empty();
-  SampleSolver solver(query, low, kappa, high_speed,
-                      scaled_options(options, high_body, *low.body),
-                      corners);
+  const GeneralRegionOptions scaled = scaled_options(options, high_body, *low.body);
   std::vector<IntervalSet> samples(grid.size());
-  for (std::size_t k = 0; k < grid.size(); ++k) {
-    const double t = grid.time(k);
-    const paths::Pose pose = high.pose(t);
-    const long before = query.distance_queries();
-    samples[k] = solver.solve(shapes::placement(pose.position, pose.yaw), t);
-    if (stats) stats->distance_queries_per_sample.push_back(query.distance_queries() - before);
-    if (!obstacles.empty()) samples[k].add(obstacles);
+  // Blocks of samples, each solved from scratch by one solver: the same answers on any number
+  // of threads.
+  const std::size_t blocks = (grid.size() + kRegionBlock - 1) / kRegionBlock;
+  struct BlockCount {
+    long distance = 0, collision = 0;
+    std::vector<long> per_sample;
+  };
+  std::vector<BlockCount> counts(blocks);
+  auto solve_block = [&](std::size_t b) {
+    shapes::ProximityQuery query(parts->first, parts->second);
+    SampleSolver solver(query, low, kappa, high_speed, scaled, corners);
+    BlockCount& c = counts[b];
+    const std::size_t end = std::min(grid.size(), (b + 1) * kRegionBlock);
+    for (std::size_t k = b * kRegionBlock; k < end; ++k) {
+      const double t = grid.time(k);
+      const paths::Pose pose = high.pose(t);
+      const long before = query.distance_queries();
+      samples[k] = solver.solve(shapes::placement(pose.position, pose.yaw), t);
+      c.per_sample.push_back(query.distance_queries() - before);
+      if (!obstacles.empty()) samples[k].add(obstacles);
+    }
+    c.distance = query.distance_queries();
+    c.collision = query.collision_queries();
+  };
+  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(options.jobs, blocks));
+  if (threads <= 1) {
+    for (std::size_t b = 0; b < blocks; ++b) solve_block(b);
+  } else {
+    std::atomic<std::size_t> next{0};
+    std::vector<std::exception_ptr> failures(threads);
+    auto work = [&](unsigned id) {
+      try {
+        for (std::size_t b = next++; b < blocks; b = next++) solve_block(b);
+      } catch (...) {
+        failures[id] = std::current_exception();
+        next = blocks;
+      }
+    };
+    std::vector<std::thread> pool;
+    for (unsigned id = 1; id < threads; ++id) pool.emplace_back(work, id);
+    work(0);
+    for (std::thread& th : pool) th.join();
+    for (const std::exception_ptr& e : failures) {
+      if (e) std::rethrow_exception(e);
+    }
   }
   if (stats) {
-    stats->distance_queries += query.distance_queries();
-    stats->collision_queries += query.collision_queries();
+    for (const BlockCount& c : counts) {
+      stats->distance_queries += c.distance;
+      stats->collision_queries += c.collision;
+      stats->distance_queries_per_sample.insert(stats->distance_queries_per_sample.end(),
+                                                c.per_sample.begin(), c.per_sample.end());
+    }
     stats->samples += grid.size();
   }
   return CollisionRegion(grid, low.path->length(), std::move(samples));

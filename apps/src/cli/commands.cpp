@@ -117,6 +117,11 @@ void Commands::add_to(CLI::App& app) {
   analyze->add_option("--out", analyze_out_, "Folder for report.json")->capture_default_str();
   analyze->add_flag("--json", json_, "Print the report as JSON instead of the summary");
   add_padding_option(*analyze, padding_);
+  analyze->add_option("--jobs", jobs_,
+                      "Threads that solve the samples of each mesh or polygon pair's region (the "
+                      "same report as with 1)")
+      ->check(CLI::Range(1u, analysis::kMaxRegionJobs))
+      ->capture_default_str();
   analyze->add_flag("--quiet", quiet_, "No progress on stderr");
   analyze->callback([this] { selected_ = [this] { return this->analyze(); }; });
 
@@ -171,6 +176,7 @@ int Commands::analyze() {
   // The OMPL space-time planner is the fallback when no collision-map method is accepted.
   ProgressBar bar(err_, "analyze", is_terminal(err_), quiet_);
   analysis::AnalysisOptions options;
+  options.region.jobs = jobs_;
   options.progress = [&bar](const analysis::Progress& p) { bar.update(p.stage, p.done, p.total); };
   const analysis::ScenarioAnalysis result =
       analysis::analyze_scenario(scenario, world, options, analysis::space_time_fallback());

@@ -68,6 +68,7 @@ class Commands {
   std::string study_out_ = "collmap-out";
   bool json_ = false;
   bool quiet_ = false;
+  unsigned jobs_ = 1;  // --jobs of analyze: threads per pair region
   std::string factors_ = "0.5,0.75,1,1.25,1.5";
   std::string pair_;
   PlotOptions plot_;

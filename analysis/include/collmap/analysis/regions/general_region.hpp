@@ -26,7 +26,18 @@ struct GeneralRegionOptions {
   /// checked this often — at most a twentieth of the thinnest extent of the two bodies. A free
   /// gap or an overlap narrower than the step there may be missed.
   double interior_step = 5e-3;
+  /// Threads that solve one region's samples (at least 1). The samples are solved in blocks of
+  /// kRegionBlock, each from scratch, whatever the number of threads: the region, its stats and
+  /// every answer drawn from it are the same for any value.
+  unsigned jobs = 1;
 };
+
+/// Servo samples solved together by one thread of the general builder, reusing each other's
+/// proofs and witnesses; a block starts from scratch.
+constexpr std::size_t kRegionBlock = 64;
+
+/// The largest GeneralRegionOptions::jobs accepted.
+constexpr unsigned kMaxRegionJobs = 256;
 
 /// A body moving along a path with a heading: where it is at each traveled length s.
 struct PathBody {
@@ -41,7 +52,8 @@ struct PathBody {
 /// no contact within d / kappa of s, kappa bounding how fast the low body's points move per unit
 /// s, turning included) and the proofs are reused at later samples, shrunk by how far the high
 /// body can have moved; ends are found by bisection. `obstacles` holds time-invariant intervals
-/// (from static obstacles) that are added to every sample.
+/// (from static obstacles) that are added to every sample. Throws InvalidInput for jobs outside
+/// [1, kMaxRegionJobs].
 CollisionRegion build_general_region(const paths::Trajectory& high, const shapes::Body& high_body,
                                      const PathBody& low, const TimeGrid& grid,
                                      const GeneralRegionOptions& options = {},
