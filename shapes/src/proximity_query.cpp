@@ -618,6 +618,44 @@ bool ProximityQuery::overlaps(const Placement& a, const Placement& b) {
   return s.collide();
 }
 
+std::vector<ProximityQuery::Witness> ProximityQuery::conflict_witnesses(const Placement& a,
+                                                                        const Placement& b,
+                                                                        std::size_t max) {
+  State& s = *state_;
+  std::vector<Witness> out;
+  if (!s.subs.empty()) {
+    for (std::size_t i = 0; i < s.subs.size() && out.size() < max; ++i) {
+      State::Sub& sub = s.subs[i];
+      if (sub.spheres(a, b) > s.required + 1e-9 * (1.0 + sub.radius_a + sub.radius_b)) continue;
+      for (Witness w : sub.query.conflict_witnesses(a * sub.pose_a, b * sub.pose_b,
+                                                    max - out.size())) {
+        w.part = static_cast<int>(i);
+        out.push_back(w);
+        s.last_sub = static_cast<int>(i);
+      }
+    }
+    add_up_parts();
+    return out;
+  }
+  if (s.mesh_a == nullptr || s.mesh_b == nullptr || s.required > 0.0 || max <= 1) {
+    if (max > 0 && overlaps(a, b)) out.push_back(last_witness());
+    return out;
+  }
+  ++collision_queries_;
+  s.place(a, b);
+  fcl::CollisionRequestd request = s.collision_request;
+  request.num_max_contacts = max;
+  s.collision_result.clear();
+  fcl::collide(s.object_a.get(), s.object_b.get(), request, s.collision_result);
+  for (std::size_t i = 0; i < s.collision_result.numContacts(); ++i) {
+    const fcl::Contactd& c = s.collision_result.getContact(i);
+    if (c.o1 == s.mesh_a && c.o2 == s.mesh_b) out.push_back(Witness{0, c.b1, c.b2});
+  }
+  if (!out.empty()) s.witness = {static_cast<std::intptr_t>(out.front().a),
+                                 static_cast<std::intptr_t>(out.front().b)};
+  return out;
+}
+
 ProximityQuery::Witness ProximityQuery::last_witness() const {
   const State& s = *state_;
   if (!s.subs.empty()) {

@@ -308,15 +308,19 @@ double boolean_step(const GeneralRegionOptions& options, const shapes::Body& a,
 // missed. So: every overlapping s lies in an interval, but for runs of overlapping samples that
 // span less than `step`; every free s inside an interval lies next to an end (tolerance +
 // sampling step) or in a free gap narrower than `step` between two overlapping samples of it.
+// With a window [from, to], only the s in it are sampled (a free run that reaches the window's
+// edge is not bounded by overlapping samples: pass windows that end in free stretches).
 void check_dense(shapes::ProximityQuery& oracle, const shapes::Placement& high, const PathBody& low,
                  const IntervalSet& region, const GeneralRegionOptions& options, double step,
-                 double h, const std::string& where, DenseTally& tally) {
-  const double length = low.path->length();
-  const long n = static_cast<long>(std::floor(length / h));
+                 double h, const std::string& where, DenseTally& tally, double from = 0.0,
+                 double to = -1.0) {
+  const double length = to >= 0.0 ? std::min(to, low.path->length()) : low.path->length();
+  from = std::max(0.0, from);
+  const long n = static_cast<long>(std::floor((length - from) / h));
   std::vector<double> s;
   std::vector<bool> hit;
   for (long j = 0; j <= n + 1; ++j) {
-    const double x = std::min(length, static_cast<double>(j) * h);
+    const double x = std::min(length, from + static_cast<double>(j) * h);
     if (j == n + 1 && x <= s.back()) break;
     s.push_back(x);
     hit.push_back(oracle.overlaps(high, placement_at(*low.path, low.heading, x)));
@@ -385,6 +389,60 @@ TEST(GeneralRegionTest, MeshRegionsMatchDenseSamplingJackalAndMir100) {
   check_mesh_pairs(jackal, mir, 0.6, 0.05, 3032, 4, tally);
   EXPECT_GT(tally.overlapping, 2000);
   EXPECT_GT(tally.intervals, 20);
+}
+
+// The shipped mesh scenarios against dense sampling: at every tenth sample that meets an
+// interval, overlap queries every 0.1 mm within 2 mm of each interval end (the ends lie within
+// the tolerance on the free side) and, at a few of those samples, every 1 mm along the whole low
+// path (no interval missed).
+TEST(GeneralRegionTest, ShippedMeshScenariosMatchDenseSampling) {
+  for (const char* name : {"mir100_vs_jackal", "turtlebot_under_rbkairos", "crazyflies_3d",
+                           "mir100_vs_jackal_padded", "burger_urdf_crossing"}) {
+    SCOPED_TRACE(name);
+    const Scenario sc =
+        read_scenario(std::string(COLLMAP_DATA_DIR) + "/scenarios/" + name + ".yaml");
+    const std::vector<Robot> robots = make_robots(sc);
+    const TimeGrid grid = scenario_grid(sc, robots);
+    const paths::Trajectory high = robots[0].trajectory();
+    const PathBody low{robots[1].path.get(), robots[1].heading, &robots[1].body};
+    GeneralRegionOptions options;
+    options.tolerance = sc.tolerance;
+    const CollisionRegion region = build_general_region(high, robots[0].body, low, grid, options);
+    shapes::ProximityQuery oracle(robots[0].body, robots[1].body);
+    const double step = boolean_step(options, robots[0].body, robots[1].body);
+    DenseTally tally;
+    int ends = 0, whole = 0, met = 0;
+    for (std::size_t k = 0; k < grid.size(); ++k) {
+      if (region.at(k).empty()) continue;
+      if (met++ % 10 != 0) continue;
+      const shapes::Placement at = pose_placement(high.pose(grid.time(k)));
+      const std::string where = std::string(name) + " sample " + std::to_string(k);
+      for (const Interval& iv : region.at(k).intervals()) {
+        for (const double e : {iv.lo, iv.hi}) {
+          check_dense(oracle, at, low, region.at(k), options, step, 1e-4, where, tally, e - 2e-3,
+                      e + 2e-3);
+          ++ends;
+        }
+      }
+      if (whole < 3 && met % 30 == 1) {
+        check_dense(oracle, at, low, region.at(k), options, step, 1e-3, where, tally);
+        ++whole;
+      }
+    }
+    if (met == 0) {
+      // The quadrotors never meet: dense sampling agrees at the start, middle and end.
+      for (const std::size_t k : {std::size_t{0}, grid.size() / 2, grid.size() - 1}) {
+        check_dense(oracle, pose_placement(high.pose(grid.time(k))), low, region.at(k), options,
+                    step, 1e-3, std::string(name) + " sample " + std::to_string(k), tally);
+      }
+      EXPECT_EQ(tally.overlapping, 0);
+      continue;
+    }
+    EXPECT_GT(ends, 4);
+    EXPECT_GT(whole, 0);
+    EXPECT_GT(tally.overlapping, 10);
+    EXPECT_EQ(tally.missed_runs, 0);
+  }
 }
 
 // Blocks of samples are solved from scratch whatever the number of threads: the same region, to

@@ -759,14 +759,17 @@ TEST(ProximityQueryTest, PieceClearanceBoundsTheMeshDistanceFromBelowAndTightly)
         ++hulls_touch_pieces_prove;
       }
       // clearance_bound: the hulls' distance when they are apart, else the pieces' when it is
-      // at least kExactBelow, else the exact distance.
+      // at least kExactBelow, else the exact distance when it is below kExactBelow (and a bound
+      // of at least kExactBelow when it is not).
       const double hull = q.hull_clearance(pa, pb);
       const double cb = q.clearance_bound(pa, pb);
       EXPECT_LE(cb, exact + 1e-12) << i;
       if (hull == 0.0 && bound >= ProximityQuery::kExactBelow) {
         EXPECT_EQ(cb, bound) << i;
-      } else if (hull == 0.0) {
+      } else if (hull == 0.0 && exact < ProximityQuery::kExactBelow) {
         EXPECT_EQ(cb, exact) << i;
+      } else if (hull == 0.0) {
+        EXPECT_GE(cb, ProximityQuery::kExactBelow) << i;
       }
       // Asked to prove more than it can, it says 0; asked for less, it gives the same bound.
       if (bound > 0.0) {

@@ -226,6 +226,8 @@ class SampleSolver {
   static constexpr double kShortStep = 1.0 / 16.0;
   // Rounds of witness refinement of one interval end before the full-query bisection takes over.
   static constexpr int kWitnessRounds = 4;
+  // Triangle pairs asked of one full query in a witness refinement.
+  static constexpr std::size_t kWitnesses = 64;
 
   // FCL's distances of curved primitives come from GJK (run to 1e-12 by ProximityQuery): a
   // proof keeps a little in reserve.
@@ -345,32 +347,36 @@ class SampleSolver {
     if (w.valid()) hits_[key_of(s)] = w;
   }
 
-  // Witness refinement of an interval end: `in` conflicts, proven by the triangles `w`, and
-  // `out` is free (a query said so). Bisects on w alone, then confirms the free side with one
-  // full query; if that finds a conflict its triangles take over, for at most kWitnessRounds
-  // rounds. Returns the free point within the tolerance of a proven conflict, or nullopt (the
-  // caller then bisects with full queries between the points it was given).
+  // Witness refinement of an interval end: `in` conflicts and `out` is free (a query said so).
+  // Bisects on the triangle pairs that conflict at `in` (all of them, up to kWitnesses: a wheel
+  // tread or a leg meets the other body in many) and confirms the free side with one full query;
+  // if that finds a conflict, its triangle pairs take over, for at most kWitnessRounds rounds.
+  // Returns the free point within the tolerance of a proven conflict, or nullopt (the caller
+  // then bisects with full queries between the points it was given). Only what a triangle test
+  // or a full query proves is trusted, so any witnesses will do.
   std::optional<double> refine_on_witness(double in, double out) {
-    shapes::ProximityQuery::Witness w = last_;
+    using TrianglePair = shapes::ProximityQuery::Witness;
+    std::vector<TrianglePair> set = query_.conflict_witnesses(high_, low_placement(in), kWitnesses);
     const double given_out = out;
-    for (int round = 0; round < kWitnessRounds && w.valid(); ++round) {
-      double a = in, b = out;  // a conflicts (by w), b is taken as free
+    auto any_conflicts = [&](double m) {
+      const shapes::Placement low = low_placement(m);
+      for (const TrianglePair& w : set) {
+        if (query_.witness_conflicts(w, high_, low)) return true;
+      }
+      return false;
+    };
+    for (int round = 0; round < kWitnessRounds && !set.empty(); ++round) {
+      double a = in, b = out;  // a conflicts, b is taken as free
       while (std::abs(b - a) > tol_) {
         const double m = 0.5 * (a + b);
-        if (query_.witness_conflicts(w, high_, low_placement(m))) {
-          a = m;
-        } else {
-          b = m;
-        }
+        (any_conflicts(m) ? a : b) = m;
       }
       if (b == given_out) return b;
-      // Confirm b free with a full query (a capped distance leaves a proof there).
-      const double d = clearance(b, false);
-      const bool conflict = d == 0.0 || (d == kNear && query_.overlaps(high_, low_placement(b)));
-      if (!conflict) return b;
-      if (d == kNear) record_hit(b, query_.last_witness());
+      // Confirm b free with a full query, which names what conflicts there if anything does.
+      set = query_.conflict_witnesses(high_, low_placement(b), kWitnesses);
+      if (set.empty()) return b;
+      record_hit(b, set.front());
       in = b;
-      w = last_;
     }
     return std::nullopt;
   }

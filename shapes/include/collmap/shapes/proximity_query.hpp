@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <memory>
+#include <vector>
 
 namespace collmap::shapes {
 
@@ -58,8 +59,9 @@ class ProximityQuery {
   static constexpr double kExactBelow = 0.01;
   /// A lower bound of clearance(a, b), m, cheap for meshes: the distance between their convex
   /// hulls when that is > 0; else, for two surface meshes, piece_clearance() when it is at least
-  /// kExactBelow; else the exact clearance. For primitives it is the exact clearance. Counts a
-  /// distance query for each of those it asks.
+  /// kExactBelow; else clearance_within(kExactBelow) (the exact clearance below kExactBelow, at
+  /// least kExactBelow otherwise). For primitives it is the exact clearance. Counts a distance
+  /// query for each of those it asks.
   double clearance_bound(const Placement& a, const Placement& b);
   /// True when a body is a mesh: hull_clearance() then differs from clearance().
   bool has_hulls() const;
@@ -108,6 +110,13 @@ class ProximityQuery {
   /// clearance, lie closer than it. A true answer proves the bodies conflict; a false one says
   /// nothing. Counts one triangle test, no FCL query.
   bool witness_conflicts(const Witness& w, const Placement& a, const Placement& b);
+  /// Every pair of triangles that conflicts at these placements, up to `max` of them, for two
+  /// surface meshes without a required clearance (one traversal that does not stop at the first
+  /// conflict); with a required clearance, or for other pairs, last_witness() after an overlap
+  /// test, if that finds a conflict. Empty when the bodies do not conflict. Counts one
+  /// collision query.
+  std::vector<Witness> conflict_witnesses(const Placement& a, const Placement& b,
+                                          std::size_t max);
   /// True when both bodies (every pair of parts of composite ones) are surface meshes: their
   /// conflicts then come with witnesses, and clearance_within() traverses with a cap.
   bool has_witnesses() const;
