@@ -441,13 +441,8 @@ double ProximityQuery::clearance_bound(const Placement& a, const Placement& b) {
   if (!state_->bound_a) return clearance(a, b);
   const double d = hull_clearance(a, b);  // proven by a separating direction
   if (d > 0.0) return d;
-  // The hulls touch: the pieces' bound when it is large enough that the exact distance would
-  // change nothing a certificate decides, else the exact distance.
-  if (has_pieces()) {
-    const double p = piece_clearance(a, b, kExactBelow);
-    if (p >= kExactBelow) return p;
-  }
-  // Exact below kExactBelow is all that is asked: a traversal capped there prunes the rest.
+  // The hulls touch: the exact distance is all a certificate needs below kExactBelow, so one
+  // traversal capped there (cheaper than the pieces' bound).
   return has_witnesses() ? clearance_within(a, b, kExactBelow) : clearance(a, b);
 }
 

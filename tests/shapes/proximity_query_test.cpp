@@ -750,25 +750,22 @@ TEST(ProximityQueryTest, PieceClearanceBoundsTheMeshDistanceFromBelowAndTightly)
       const double exact = q.clearance(pa, pb);
       const double bound = q.piece_clearance(pa, pb);
       ++expected_queries;
-      // (clearance_bound below asks the pieces when the hulls touch)
-      if (q.hull_clearance(pa, pb) == 0.0) ++expected_queries;
       EXPECT_GE(bound, 0.0);
       EXPECT_LE(bound, exact + 1e-12) << i;
       if (exact > 0.01) ratios.push_back(bound / exact);
       if (exact > 0.05 && q.hull_clearance(pa, pb) == 0.0 && bound > 0.5 * exact) {
         ++hulls_touch_pieces_prove;
       }
-      // clearance_bound: the hulls' distance when they are apart, else the pieces' when it is
-      // at least kExactBelow, else the exact distance when it is below kExactBelow (and a bound
-      // of at least kExactBelow when it is not).
+      // clearance_bound: the hulls' distance when they are apart, else the exact distance when
+      // it is below kExactBelow, and a bound of at least kExactBelow when it is not.
       const double hull = q.hull_clearance(pa, pb);
       const double cb = q.clearance_bound(pa, pb);
       EXPECT_LE(cb, exact + 1e-12) << i;
-      if (hull == 0.0 && bound >= ProximityQuery::kExactBelow) {
-        EXPECT_EQ(cb, bound) << i;
-      } else if (hull == 0.0 && exact < ProximityQuery::kExactBelow) {
+      if (hull > 0.0) {
+        EXPECT_EQ(cb, hull) << i;
+      } else if (exact < ProximityQuery::kExactBelow) {
         EXPECT_EQ(cb, exact) << i;
-      } else if (hull == 0.0) {
+      } else {
         EXPECT_GE(cb, ProximityQuery::kExactBelow) << i;
       }
       // Asked to prove more than it can, it says 0; asked for less, it gives the same bound.

@@ -14,6 +14,7 @@
 #include <optional>
 #include <utility>
 #include <cmath>
+#include <cstdlib>
 #include <limits>
 #include <vector>
 
@@ -358,10 +359,13 @@ class SampleSolver {
     using TrianglePair = shapes::ProximityQuery::Witness;
     std::vector<TrianglePair> set = query_.conflict_witnesses(high_, low_placement(in), kWitnesses);
     const double given_out = out;
+    // The pair that proved the last conflict is tried first.
     auto any_conflicts = [&](double m) {
       const shapes::Placement low = low_placement(m);
-      for (const TrianglePair& w : set) {
-        if (query_.witness_conflicts(w, high_, low)) return true;
+      for (std::size_t i = 0; i < set.size(); ++i) {
+        if (!query_.witness_conflicts(set[i], high_, low)) continue;
+        if (i > 0) std::swap(set[0], set[i]);
+        return true;
       }
       return false;
     };

@@ -58,10 +58,10 @@ class ProximityQuery {
   /// touch.
   static constexpr double kExactBelow = 0.01;
   /// A lower bound of clearance(a, b), m, cheap for meshes: the distance between their convex
-  /// hulls when that is > 0; else, for two surface meshes, piece_clearance() when it is at least
-  /// kExactBelow; else clearance_within(kExactBelow) (the exact clearance below kExactBelow, at
-  /// least kExactBelow otherwise). For primitives it is the exact clearance. Counts a distance
-  /// query for each of those it asks.
+  /// hulls when that is > 0; else, for two surface meshes, clearance_within(kExactBelow) (the
+  /// exact clearance below kExactBelow, at least kExactBelow otherwise), for other meshes the
+  /// exact clearance. For primitives it is the exact clearance. Counts a distance query for each
+  /// of those it asks.
   double clearance_bound(const Placement& a, const Placement& b);
   /// True when a body is a mesh: hull_clearance() then differs from clearance().
   bool has_hulls() const;

@@ -34,7 +34,7 @@ struct GeneralRegionOptions {
 
 /// Servo samples solved together by one thread of the general builder, reusing each other's
 /// proofs and witnesses; a block starts from scratch.
-constexpr std::size_t kRegionBlock = 64;
+constexpr std::size_t kRegionBlock = 32;
 
 /// The largest GeneralRegionOptions::jobs accepted.
 constexpr unsigned kMaxRegionJobs = 256;
