@@ -2,6 +2,7 @@
 #include <collmap/analysis/pair/work_budget.hpp>
 #include <collmap/analysis/planning/plan.hpp>
 
+#include "map/parallel_for_internal.hpp"
 
 #include <algorithm>
 #include <atomic>
@@ -82,33 +83,6 @@ std::vector<std::pair<std::size_t, std::size_t>> meeting_pairs(const std::vector
     sweep(boxes, ids, pairs);
   }
   return {pairs.begin(), pairs.end()};
-}
-
-// Runs f(i) for i in [0, n) on `jobs` threads.
-template <class F>
-void parallel_for(std::size_t n, unsigned jobs, const F& f) {
-  if (jobs <= 1 || n <= 1) {
-    for (std::size_t i = 0; i < n; ++i) f(i);
-    return;
-  }
-  std::atomic<std::size_t> next{0};
-  std::vector<std::thread> threads;
-  std::exception_ptr error;
-  std::mutex error_mutex;
-  for (unsigned t = 0; t < std::min<std::size_t>(jobs, n); ++t) {
-    threads.emplace_back([&] {
-      for (std::size_t i = next++; i < n; i = next++) {
-        try {
-          f(i);
-        } catch (...) {
-          std::lock_guard<std::mutex> lock(error_mutex);
-          if (!error) error = std::current_exception();
-        }
-      }
-    });
-  }
-  for (std::thread& t : threads) t.join();
-  if (error) std::rethrow_exception(error);
 }
 
 // The robot's final trajectory written into its scenario entry.
@@ -332,7 +306,7 @@ Plan plan_scenario(const Scenario& scenario, const PlanOptions& options_in) {
     options.progress(Progress{"final check", done, pairs.size()});
   };
   report(0);
-  parallel_for(pairs.size(), options.jobs, [&](std::size_t k) {
+  internal::parallel_for(pairs.size(), options.jobs, [&](std::size_t k) {
     const auto [hi, lo] = pairs[k];
     Surroundings one{{&final[hi]}, nullptr, std::nullopt};
     checks[k] = certify_among(final[lo], final[lo].trajectory(), one, scenario.servo_period, analysis);

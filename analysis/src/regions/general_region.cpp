@@ -4,18 +4,16 @@
 #include <collmap/core/error.hpp>
 #include <collmap/shapes/proximity_query.hpp>
 
+#include "map/parallel_for_internal.hpp"
+
 #include <algorithm>
-#include <atomic>
-#include <exception>
-#include <string>
-#include <thread>
-#include <map>
-#include <unordered_map>
-#include <optional>
-#include <utility>
 #include <cmath>
-#include <cstdlib>
 #include <limits>
+#include <map>
+#include <optional>
+#include <string>
+#include <unordered_map>
+#include <utility>
 #include <vector>
 
 namespace collmap::analysis {
@@ -103,7 +101,6 @@ class SampleSolver {
         pieces_(query.has_pieces()),
         triangles_(query.has_witnesses()),
         high_turns_on_spot_(high_turns_on_spot) {
-
     // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
     // freedom may not reach across them.
     breaks_.push_back(0.0);
@@ -450,8 +447,8 @@ class SampleSolver {
     }
     double a = inside, b = probe;  // a overlaps, b is free
     if (triangles_ && last_.valid()) {
-      // last_ is the witness of the last conflict found, usually at `inside`; any witness will
-      // do, the refinement only trusts what it proves.
+      // The conflicts found came with their triangles (last_ names the last one): the
+      // refinement asks for those at `inside` itself.
       if (const std::optional<double> hi = refine_on_witness(a, b)) {
         if (*hi == b) clearance(b, false);  // a proof of freedom that starts at the end
         return *hi;
@@ -574,28 +571,7 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
     c.distance = query.distance_queries();
     c.collision = query.collision_queries();
   };
-  const unsigned threads = static_cast<unsigned>(std::min<std::size_t>(options.jobs, blocks));
-  if (threads <= 1) {
-    for (std::size_t b = 0; b < blocks; ++b) solve_block(b);
-  } else {
-    std::atomic<std::size_t> next{0};
-    std::vector<std::exception_ptr> failures(threads);
-    auto work = [&](unsigned id) {
-      try {
-        for (std::size_t b = next++; b < blocks; b = next++) solve_block(b);
-      } catch (...) {
-        failures[id] = std::current_exception();
-        next = blocks;
-      }
-    };
-    std::vector<std::thread> pool;
-    for (unsigned id = 1; id < threads; ++id) pool.emplace_back(work, id);
-    work(0);
-    for (std::thread& th : pool) th.join();
-    for (const std::exception_ptr& e : failures) {
-      if (e) std::rethrow_exception(e);
-    }
-  }
+  internal::parallel_for(blocks, options.jobs, solve_block);
   if (stats) {
     for (const BlockCount& c : counts) {
       stats->distance_queries += c.distance;
