@@ -131,28 +131,41 @@ struct ProximityQuery::State {
     const Vec3 x = distance_result.nearest_points[1] - distance_result.nearest_points[0];
     const double first = separation_from(a, b, d, x);
     if (first >= d * (1.0 - 1e-12)) return first;
+    const Vec3 first_dir = separating_direction;
     // Unconfirmed: GJK again with the bodies swapped starts from another direction.
     fcl::DistanceResultd swapped;
     fcl::distance(&fb, &fa, distance_request, swapped);
     const double ds = swapped.min_distance;
     if (!(ds > 0.0)) return first;
-    return std::max(first, separation_from(a, b, std::min(d, ds),
-                                           swapped.nearest_points[0] - swapped.nearest_points[1]));
+    const double second = separation_from(a, b, std::min(d, ds),
+                                          swapped.nearest_points[0] - swapped.nearest_points[1]);
+    if (second >= first) return second;
+    separating_direction = first_dir;
+    separating_gap = first;
+    return first;
   }
 
-  double separation_from(const Placement& a, const Placement& b, double d, Vec3 x) const {
+  // The separation of the convex sets along x improved by Frank-Wolfe steps (see separation());
+  // separating_direction is left as the unit direction of the bound returned.
+  double separation_from(const Placement& a, const Placement& b, double d, Vec3 x) {
     const auto least = [&](const Vec3& dir) {
       return Vec3(farthest(body_b, b, -dir) - farthest(body_a, a, dir));
     };
     if (!(x.squaredNorm() > 0.0) || !x.allFinite()) x = b.translation() - a.translation();
     if (!(x.squaredNorm() > 0.0)) x = Vec3::UnitX();
     double bound = -std::numeric_limits<double>::infinity();
+    separating_direction = Vec3::Zero();
     constexpr int kSteps = 256;
     for (int k = 0; k < kSteps; ++k) {
       const double n = x.norm();
       if (!(n > 0.0)) break;
       const Vec3 p = least(x);
-      bound = std::max(bound, x.dot(p) / n);
+      const double along = x.dot(p) / n;
+      if (along > bound) {
+        bound = along;
+        separating_direction = x / n;
+        separating_gap = along;
+      }
       // Confirmed to rounding, or within 1e-9 relative of the least point's norm (the distance
       // lies between the two).
       if (bound >= d * (1.0 - 1e-12) || n - bound <= 1e-9 * n) break;
@@ -332,6 +345,9 @@ struct ProximityQuery::State {
   std::vector<Sub> subs;
   // Composite pairs: the pair of parts whose query found the last conflict.
   int last_sub = -1;
+  // The unit direction (world frame, from body a towards body b) of the last separation found.
+  Vec3 separating_direction = Vec3::Zero();
+  double separating_gap = 0.0;  // the separation along it, m
 
   // The least of f(sub, placement of a's part, of b's part) over the pairs of parts, each a
   // lower bound (or the value) of that pair's distance minus the required clearance; a pair
@@ -423,6 +439,26 @@ double ProximityQuery::hull_clearance(const Placement& a, const Placement& b) {
   // Hulls are convex: keep what a separating direction proves (FCL's GJK may be far off).
   const double excess = s.hull_distance(a, b) - s.required;
   return excess > kShallowOverlap ? excess : 0.0;
+}
+
+ProximityQuery::Separation ProximityQuery::hull_separation(const Placement& a,
+                                                           const Placement& b) {
+  State& s = *state_;
+  Separation out;
+  if (!s.subs.empty() || (!s.bound_a && !s.convex_pair)) {
+    out.clearance = hull_clearance(a, b);
+    return out;
+  }
+  s.separating_direction = Vec3::Zero();
+  out.clearance = hull_clearance(a, b);
+  // What the direction proves on its own (for primitives that nearly touch, the clearance may
+  // rest on an overlap test instead).
+  const double gap = std::min(out.clearance, s.separating_gap - s.required);
+  if (out.clearance > 0.0 && gap > 0.0 && s.separating_direction.squaredNorm() > 0.0) {
+    out.direction = s.separating_direction;
+    out.gap = gap;
+  }
+  return out;
 }
 
 double ProximityQuery::required_clearance() const { return state_->required; }

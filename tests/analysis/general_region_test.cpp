@@ -12,6 +12,7 @@
 #include <collmap/paths/arc_path.hpp>
 #include <collmap/paths/bezier_path.hpp>
 #include <collmap/paths/line_path.hpp>
+#include <collmap/paths/polyline_path.hpp>
 #include <collmap/paths/spline_path.hpp>
 #include <collmap/paths/translated_path.hpp>
 #include <collmap/shapes/proximity_query.hpp>
@@ -208,8 +209,9 @@ TEST(GeneralRegionTest, AxisAlignedBoxesMatchTheExtentsClosedForm) {
   EXPECT_GT(intervals, 500u);
 }
 
-// Boxes side by side, their faces parallel and a hair apart: the proofs stay as short as the gap
-// along the whole stretch they pass each other. The builder must still answer, with few queries.
+// Boxes side by side, their faces parallel and a hair apart: the proofs' clearance stays as
+// short as the gap along the whole stretch they pass each other. The builder must still answer,
+// with few queries.
 TEST(GeneralRegionTest, BoxesSlidingPastEachOtherAtAHairsBreadthAreSolvedWithFewQueries) {
   const paths::LinePath path(Vec3(0, 0, 0), Vec3(2, 0, 0));
   const shapes::Body low_body = shapes::Body::from_spec(box_spec(Vec3(0.04, 0.2, 0.5)));
@@ -225,6 +227,30 @@ TEST(GeneralRegionTest, BoxesSlidingPastEachOtherAtAHairsBreadthAreSolvedWithFew
     if (gap == 0.0) expected.add(0.95, 1.05);  // touching counts
     EXPECT_EQ(compare_sets(got, expected, kTolerance + 1e-9), "") << "gap " << gap;
     EXPECT_LT(stats.distance_queries + stats.collision_queries, 1000) << "gap " << gap;
+    // On a straight line the low box translates: a gap the proofs can keep in reserve proves
+    // the whole line along the separating direction (here across the motion) in a few queries.
+    if (gap >= 1e-8) {
+      EXPECT_LE(stats.distance_queries + stats.collision_queries, 4) << "gap " << gap;
+    }
+  }
+}
+
+// A separating direction proves a stretch only along its own segment: on an L-shaped path with
+// fixed heading the box passes the wall a hand's breadth aside on the first segment (a proof
+// across the motion lasts to the corner) and runs into it on the second. Closed form: the boxes
+// overlap while |x - 1.5| <= 0.05 and |y - 0.35| <= 0.2, so on the second segment, where
+// y = s - 1.5, for s in [1.65, 2.05].
+TEST(GeneralRegionTest, SeparatingDirectionsDoNotProveAcrossASegmentCorner) {
+  const paths::PolylinePath path({Vec3(0, 0, 0), Vec3(1.5, 0, 0), Vec3(1.5, 1.0, 0)});
+  const shapes::Body low_body = shapes::Body::from_spec(box_spec(Vec3(0.04, 0.2, 0.5)));
+  const shapes::Body wall = shapes::Body::from_spec(box_spec(Vec3(0.06, 0.2, 0.5)));
+  const PathBody low{&path, paths::Heading{}, &low_body};
+  for (const double x : {1.5, 1.51, 1.549}) {
+    const IntervalSet got =
+        static_overlap(wall, shapes::placement(Vec3(x, 0.35, 0.0), 0.0), low, {});
+    IntervalSet expected;
+    expected.add(1.65, 2.05);
+    EXPECT_EQ(compare_sets(got, expected, kTolerance + 1e-9), "") << "wall at x = " << x;
   }
 }
 

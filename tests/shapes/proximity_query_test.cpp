@@ -175,6 +175,72 @@ TEST(ProximityQueryTest, ConvexDistancesNeverExceedTheSeparatingAxisDistance) {
   EXPECT_GE(exact, checked - 10) << "proofs weaker than the exact distance";
 }
 
+// hull_separation(): b moved by any translation v keeps at least gap + direction.v beyond the
+// required clearance. Checked against FCL's exact distance of the moved bodies (a mesh lies
+// inside its hull) and, for boxes, against the separation of their corners along the direction.
+TEST(ProximityQueryTest, SeparatingDirectionsBoundTheDistanceOfTranslatedBodies) {
+  const Body mir = Body::from_spec(mesh_spec(data_mesh("mir100_base_collision.stl")));
+  const Body jackal = Body::from_spec(mesh_spec(data_mesh("jackal_base.stl")));
+  const Vec3 size_a(0.8, 0.3, 0.4), size_b(0.2, 0.6, 0.3);
+  const Body box_a = box(size_a), box_b = box(size_b);
+  const auto corners = [](const Vec3& size, const Placement& p) {
+    std::vector<Vec3> out;
+    for (int i = 0; i < 8; ++i) {
+      const Vec3 c(i & 1 ? 0.5 : -0.5, i & 2 ? 0.5 : -0.5, i & 4 ? 0.5 : -0.5);
+      out.push_back(p * Vec3(c.cwiseProduct(size)));
+    }
+    return out;
+  };
+  struct Case {
+    const Body* a;
+    const Body* b;
+    bool boxes;
+  };
+  std::mt19937 rng(1812);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int directed = 0, checked = 0, beyond_isotropic = 0;
+  for (const Case c : {Case{&mir, &jackal, false}, Case{&box_a, &box_b, true}}) {
+    for (const double padding : {0.0, 0.03}) {
+      ProximityQuery q(c.a->padded(padding), c.b->padded(padding));
+      for (int i = 0; i < 200; ++i) {
+        const Placement pa = at(0.1 * u(rng), 0.1 * u(rng), 0.0, kPi * u(rng));
+        const Placement pb = at(1.2 * u(rng), 1.2 * u(rng), 0.1 * u(rng), kPi * u(rng));
+        const ProximityQuery::Separation sep = q.hull_separation(pa, pb);
+        EXPECT_EQ(sep.clearance, q.hull_clearance(pa, pb)) << i;
+        if (sep.direction.isZero()) {
+          EXPECT_EQ(sep.gap, 0.0);
+          continue;
+        }
+        ++directed;
+        EXPECT_NEAR(sep.direction.norm(), 1.0, 1e-12) << i;
+        EXPECT_GT(sep.gap, 0.0) << i;
+        EXPECT_LE(sep.gap, sep.clearance) << i;
+        if (c.boxes) {
+          double least_b = 1e9, most_a = -1e9;
+          for (const Vec3& p : corners(size_b, pb)) least_b = std::min(least_b, sep.direction.dot(p));
+          for (const Vec3& p : corners(size_a, pa)) most_a = std::max(most_a, sep.direction.dot(p));
+          EXPECT_GE(least_b - most_a - 2.0 * padding, sep.gap - 1e-12) << i;
+        }
+        for (int k = 0; k < 8; ++k) {
+          const Vec3 v(0.5 * u(rng), 0.5 * u(rng), 0.05 * u(rng));
+          const double bound = sep.gap + sep.direction.dot(v);
+          if (!(bound > 1e-9)) continue;
+          Placement moved = pb;
+          moved.translation() += v;
+          const double exact = q.clearance(pa, moved);
+          EXPECT_GE(exact, bound - 1e-9) << "case " << i << " move " << k;
+          ++checked;
+          if (sep.clearance - v.norm() <= 0.0) ++beyond_isotropic;
+        }
+      }
+    }
+  }
+  EXPECT_GT(directed, 300);
+  EXPECT_GT(checked, 1000);
+  // Moves that the clearance alone (clearance - |v|) cannot prove apart.
+  EXPECT_GT(beyond_isotropic, 300);
+}
+
 TEST(ProximityQueryTest, SpheresThatTouchOverlap) {
   ProximityQuery q(round(ShapeSpec::Type::Sphere, 0.25), round(ShapeSpec::Type::Sphere, 0.25));
   EXPECT_TRUE(q.overlaps(at(0, 0, 0), at(0.5, 0, 0)));

@@ -104,8 +104,8 @@ class SampleSolver {
     // Under tangent heading the pose jumps at the corners of a piecewise-linear path: proofs of
     // freedom may not reach across them.
     breaks_.push_back(0.0);
+    const std::vector<Vec3> v = low.path->linear_vertices();
     if (low.heading.along_tangent) {
-      const std::vector<Vec3> v = low.path->linear_vertices();
       double s = 0.0;
       for (std::size_t i = 1; i + 1 < v.size(); ++i) {
         s += (v[i] - v[i - 1]).norm();
@@ -117,6 +117,20 @@ class SampleSolver {
       }
     }
     breaks_.push_back(length_);
+    // On a piecewise-linear path the low body translates along each segment (its yaw is fixed,
+    // or the segment's under tangent heading): a separating direction then proves a stretch as
+    // long as the gap lasts along the segment.
+    if (v.size() >= 2) {
+      double s = 0.0;
+      segment_starts_.push_back(0.0);
+      for (std::size_t i = 1; i < v.size(); ++i) {
+        const Vec3 d = v[i] - v[i - 1];
+        const double n = d.norm();
+        segment_dirs_.push_back(n > 0.0 ? Vec3(d / n) : Vec3(Vec3::Zero()));
+        s += n;
+        if (i + 1 < v.size()) segment_starts_.push_back(s);
+      }
+    }
   }
 
   IntervalSet solve(const shapes::Placement& high, double t) {
@@ -176,7 +190,9 @@ class SampleSolver {
         if (pos >= length_) break;
         continue;
       }
-      const double r = std::max(0.0, proven(d)) / kappa_;
+      // How far the proofs now reach from pos (a separating direction may reach farther than
+      // the clearance).
+      const double r = covered_end(pos) - pos;
       short_steps = r < kShortStep * step_ ? short_steps + 1 : 0;
       if (short_steps > kShortSteps) {
         // Bodies that slide past each other keep the proofs short for good (a contact ahead is
@@ -213,8 +229,12 @@ class SampleSolver {
   }
 
  private:
+  // A proof made at s = x and time t: clearance d, and when the low body translates there, the
+  // gap g kept along a separating direction whose dot product with the segment's direction is c.
   struct Witness {
     double x, d, t;
+    bool directed = false;
+    double g = 0.0, c = 0.0;
   };
   static constexpr double kNear = -1.0;
   // After this many consecutive steps shorter than kShortStep * interior_step, the bodies are
@@ -261,13 +281,38 @@ class SampleSolver {
 
   // The stretch a proof covers at this sample, [x - r, x + r) clipped to its piece: a proof
   // holds inside its piece; past the piece's end the next piece starts at its corner, which is
-  // solved on its own (its own proofs cover it or not).
+  // solved on its own (its own proofs cover it or not). A directed proof also covers the stretch
+  // of its segment where the gap lasts: moving the low body by delta along the segment changes
+  // the gap by delta * c, and the high body's motion since the proof takes at most
+  // aging * |t - t_w| of it.
   void add_cover(const Witness& w) {
     const double r = radius(w);
     if (r <= 0.0) return;
     const auto [p0, p1] = piece(w.x);
-    double lo = std::max(w.x - r, p0);
-    double hi = p1 >= length_ ? w.x + r : std::min(w.x + r, p1);
+    add_stretch(std::max(w.x - r, p0), p1 >= length_ ? w.x + r : std::min(w.x + r, p1));
+    if (!w.directed) return;
+    const double g = proven(w.g) - aging_ * std::abs(t_ - w.t);
+    if (!(g > 0.0)) return;
+    const std::size_t i = segment_index(w.x);
+    const double s0 = segment_starts_[i];
+    const double s1 = i + 1 < segment_starts_.size() ? segment_starts_[i + 1] : length_;
+    // Beyond the path's end nothing needs proving: cap the reach there.
+    const double far = 2.0 * length_ + 1.0;
+    const double ahead = w.c < 0.0 ? std::min(far, g / -w.c) : far;
+    const double behind = w.c > 0.0 ? std::min(far, g / w.c) : far;
+    add_stretch(std::max(w.x - behind, s0),
+                s1 >= length_ ? w.x + ahead : std::min(w.x + ahead, s1));
+  }
+
+  // The segment of a piecewise-linear low path that holds s (a corner starts its segment).
+  std::size_t segment_index(double s) const {
+    auto it = std::upper_bound(segment_starts_.begin(), segment_starts_.end(), s);
+    if (it == segment_starts_.begin()) ++it;
+    return static_cast<std::size_t>(it - segment_starts_.begin()) - 1;
+  }
+
+  // Adds [lo, hi) to the stretches proven free.
+  void add_stretch(double lo, double hi) {
     if (!(hi > lo)) return;
     // Merge with every stretch it overlaps or touches (half-open stretches).
     auto it = cover_.upper_bound(lo);
@@ -292,13 +337,36 @@ class SampleSolver {
     return it->first <= s && s < it->second ? it->second : s;
   }
 
+  // Least e <= s with [e, s] proven free (s itself when s is not covered).
+  double covered_start(double s) const {
+    auto it = cover_.upper_bound(s);
+    if (it == cover_.begin()) return s;
+    --it;
+    return it->first <= s && s < it->second ? it->first : s;
+  }
+
   // Clearance, recorded as a proof when > 0: exact for primitives (0 when they overlap); for
   // meshes the hulls' distance, else the pieces' when it proves a step, else kNear (the meshes
   // may or may not touch: boolean queries decide there).
   // Bisections ask without pieces: within a step of an overlap no proof reaches a step.
   double clearance(double s, bool pieces = true) {
     const shapes::Placement low = low_placement(s);
-    double d = hulls_ ? query_.hull_clearance(high_, low) : query_.clearance(high_, low);
+    Witness w{s, 0.0, t_};
+    double d = 0.0;
+    if (hulls_ || !segment_dirs_.empty()) {
+      const shapes::ProximityQuery::Separation sep = query_.hull_separation(high_, low);
+      d = sep.clearance;
+      if (!segment_dirs_.empty() && sep.gap > 0.0) {
+        const Vec3& u = segment_dirs_[segment_index(s)];
+        if (u.squaredNorm() > 0.0) {
+          w.directed = true;
+          w.g = sep.gap;
+          w.c = sep.direction.dot(u);
+        }
+      }
+    } else {
+      d = query_.clearance(high_, low);
+    }
     if (!(d > 0.0) && pieces && pieces_) {
       // The hulls touch: the distance between the meshes' pieces, when it proves at least one
       // step of a march (a robot between the legs of a frame is far from each of them).
@@ -307,7 +375,8 @@ class SampleSolver {
       if (p >= useful) d = p;
     }
     if (d > 0.0) {
-      witnesses_.push_back(Witness{s, d, t_});
+      w.d = d;
+      witnesses_.push_back(w);
       add_cover(witnesses_.back());
       return d;
     }
@@ -421,9 +490,10 @@ class SampleSolver {
       const double m = 0.5 * (a + b);
       const double d = clearance(m, false);
       if (d > 0.0) {
-        // A proof holds inside its piece only (a corner under tangent heading turns the body
-        // on the spot).
-        a = std::min({b, m + std::max(0.0, proven(d)) / kappa_, piece(m).second});
+        // As far as the proofs reach (a proof holds inside its piece only: a corner under
+        // tangent heading turns the body on the spot).
+        a = std::min({b, std::max(m + std::max(0.0, proven(d)) / kappa_, covered_end(m)),
+                      piece(m).second});
         a = std::max(a, m);
       } else if (d == kNear && !overlaps(m)) {
         a = m;
@@ -458,7 +528,8 @@ class SampleSolver {
       const double m = 0.5 * (a + b);
       const double d = clearance(m, false);
       if (d > 0.0) {
-        b = std::max({a, m - std::max(0.0, proven(d)) / kappa_, piece(m).first});
+        b = std::max({a, std::min(m - std::max(0.0, proven(d)) / kappa_, covered_start(m)),
+                      piece(m).first});
         b = std::min(b, m);
       } else if (d == kNear && !overlaps(m)) {
         b = m;
@@ -481,6 +552,9 @@ class SampleSolver {
   std::unordered_map<long, shapes::ProximityQuery::Witness> hits_, prev_hits_;
   std::vector<double> breaks_;
   std::vector<double> piece_yaws_;  // tangent heading on a piecewise-linear path: per piece, rad
+  // A piecewise-linear low path: where each segment starts (m) and its unit direction.
+  std::vector<double> segment_starts_;
+  std::vector<Vec3> segment_dirs_;
   std::vector<Witness> witnesses_;
   std::map<double, double> cover_;  // stretches proven free at this sample: start -> end
   shapes::Placement high_ = shapes::Placement::Identity();

@@ -68,6 +68,17 @@ class ProximityQuery {
   /// The distance between the bodies' convex hulls (meshes) or the bodies (primitives), m: a
   /// lower bound of clearance(); 0 when the hulls touch. Counts one distance query.
   double hull_clearance(const Placement& a, const Placement& b);
+  /// hull_clearance() with the direction that proves it, for callers that move a body by a
+  /// translation: along `direction` the hulls (convex primitives: the bodies) keep `gap` beyond
+  /// the required clearance, so b moved by a translation v still keeps gap + direction.dot(v)
+  /// (and a moved by v keeps gap - direction.dot(v)). Between composite bodies and non-convex
+  /// bodies without hulls there is no such direction: direction is zero and gap 0.
+  struct Separation {
+    double clearance = 0.0;         //!< hull_clearance()
+    Vec3 direction = Vec3::Zero();  //!< unit, world frame, from a towards b; zero when none
+    double gap = 0.0;               //!< m, > 0 with a direction, at most clearance
+  };
+  Separation hull_separation(const Placement& a, const Placement& b);
   /// True when both bodies are surface meshes: piece_clearance() then bounds more tightly than
   /// hull_clearance().
   bool has_pieces() const;
