@@ -63,6 +63,28 @@ TEST(CertificateTest, DipBetweenTwoSamplesIsFound) {
   EXPECT_NEAR(c.at_time, 0.0537, 1e-6);
 }
 
+TEST(CertificateTest, LargeClearancesSkipSamplesAndTheMinimumIsStillPinned) {
+  // Two V-shaped valleys of slope 0.5 (the Lipschitz constant) on [0, 20], sampled every 0.01 s:
+  // 1 at t = 7.3 and the least, 0.02, at t = 12.3457. Where the clearance is large the samples
+  // skip up to 16 servo periods, so far fewer than the 2001 samples are evaluated.
+  const auto f = [](double t) {
+    return std::min(1.0 + 0.5 * std::abs(t - 7.3), 0.02 + 0.5 * std::abs(t - 12.3457));
+  };
+  const Certificate c = certify_clearance(f, 0.5, 0.0, 20.0, 0.01, 1e-6);
+  EXPECT_TRUE(c.certified);
+  EXPECT_GE(c.min_clearance, 0.02);
+  EXPECT_LE(c.min_clearance, 0.02 + 1e-6);
+  EXPECT_NEAR(c.at_time, 12.3457, 4e-6);
+  EXPECT_LT(c.evaluations, 600);
+  // The same valley pushed below zero between two samples is not certified.
+  const Certificate below = certify_clearance(
+      [&](double t) { return std::min(f(t), -0.003 + 0.5 * std::abs(t - 3.14159)); }, 0.5, 0.0,
+      20.0, 0.01, 1e-6);
+  EXPECT_FALSE(below.certified);
+  EXPECT_LE(below.min_clearance, -0.003 + 1e-6);
+  EXPECT_NEAR(below.at_time, 3.14159, 4e-6);
+}
+
 // look_first: where a neighbouring trajectory touched is evaluated before the samples.
 TEST(CertificateTest, LookingFirstWhereANeighbourTouchedFailsAtOnce) {
   // As FCL gives it: 0 while the bodies touch (the dip below 0 is cut), floor 0.

@@ -54,9 +54,20 @@ Certificate certify_clearance(const std::function<double(double)>& clearance, do
   std::vector<Span> stack;
   const double span = std::max(0.0, t1 - t0);
   const long n = std::max(1L, static_cast<long>(std::ceil(span / step - 1e-9)));
+  // Samples on the grid of `step`, skipping grid points where the last clearance c keeps the
+  // bodies apart for longer: the next sample comes after c / lipschitz, at most kWideSteps
+  // steps. Spans the bound does not prove are split below like any other.
+  constexpr long kWideSteps = 16;
   double prev_t = t0;
   double prev_c = evaluate(t0);
-  for (long i = 1; i <= n; ++i) {
+  for (long i = 0; i < n;) {
+    long k = 1;
+    if (prev_c > 0.0) {
+      const double steps = lipschitz > 0.0 ? prev_c / (lipschitz * step) : double(kWideSteps);
+      // NaN and huge values clamp to kWideSteps, before the conversion.
+      k = static_cast<long>(std::clamp(std::isnan(steps) ? 1.0 : steps, 1.0, double(kWideSteps)));
+    }
+    i = std::min(n, i + k);
     const double t = i == n ? t1 : t0 + static_cast<double>(i) * step;
     const double c = evaluate(t);
     stack.push_back({prev_t, t, prev_c, c});

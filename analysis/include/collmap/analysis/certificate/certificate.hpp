@@ -25,7 +25,8 @@ struct Certificate {
 
 /// Branch and bound over [t0, t1] on a clearance function c(t) (m) that changes at most
 /// `lipschitz` m per s: the bound on [a, b] is (c(a) + c(b)) / 2 - lipschitz (b - a) / 2.
-/// Starts from samples every `step` s, subdivides until every interval is proven above the
+/// Starts from samples on the grid of `step` s (after a clearance c the next one is the grid point
+/// c / lipschitz later, at most 16 steps), subdivides until every interval is proven above the
 /// smallest value found minus `tolerance`. certified means min_clearance > tolerance.
 /// At most max_evaluations evaluations are made (twice that when a second pass is needed to
 /// prove a clearly separated pair); when they run out the result is not certified. The search
