@@ -243,7 +243,7 @@ class SampleSolver {
   static constexpr int kShortSteps = 256;
   static constexpr double kShortStep = 1.0 / 16.0;
   // Rounds of witness refinement of one interval end before the full-query bisection takes over.
-  static constexpr int kWitnessRounds = 4;
+  static constexpr int kWitnessRounds = 6;
   // Triangle pairs asked of one full query in a witness refinement.
   static constexpr std::size_t kWitnesses = 64;
 
@@ -414,16 +414,36 @@ class SampleSolver {
     if (w.valid()) hits_[key_of(s)] = w;
   }
 
-  // Witness refinement of an interval end: `in` conflicts and `out` is free (a query said so).
-  // Bisects on the triangle pairs that conflict at `in` (all of them, up to kWitnesses: a wheel
-  // tread or a leg meets the other body in many) and confirms the free side with one full query;
-  // if that finds a conflict, its triangle pairs take over, for at most kWitnessRounds rounds.
+  // Witness refinement of an interval end: `in` conflicts (last_ is its witness) and `out` is
+  // free (a query said so). Bisects on the triangle pairs known to conflict near `in` and
+  // confirms the free side with one full query; if that finds a conflict, every triangle pair
+  // that conflicts there (up to kWitnesses: a wheel tread or a leg meets the other body in many)
+  // takes over, for at most kWitnessRounds rounds.
   // Returns the free point within the tolerance of a proven conflict, or nullopt (the caller
   // then bisects with full queries between the points it was given). Only what a triangle test
   // or a full query proves is trusted, so any witnesses will do.
   std::optional<double> refine_on_witness(double in, double out) {
     using TrianglePair = shapes::ProximityQuery::Witness;
-    std::vector<TrianglePair> set = query_.conflict_witnesses(high_, low_placement(in), kWitnesses);
+    // The first round bisects on the triangle pairs already known to conflict near `in` (the
+    // last conflict's, and those filed near it at this sample and the last): most ends are
+    // where one of them stops conflicting, and the confirming query names the rest if not.
+    std::vector<TrianglePair> set;
+    const auto known = [&](const TrianglePair& w) {
+      if (!w.valid()) return;
+      for (const TrianglePair& x : set) {
+        if (x.part == w.part && x.a == w.a && x.b == w.b) return;
+      }
+      set.push_back(w);
+    };
+    known(last_);
+    const long key = key_of(in);
+    for (const auto* hits : {&hits_, &prev_hits_}) {
+      for (long k = key - 1; k <= key + 1; ++k) {
+        const auto it = hits->find(k);
+        if (it != hits->end()) known(it->second);
+      }
+    }
+    if (set.empty()) set = query_.conflict_witnesses(high_, low_placement(in), kWitnesses);
     const double given_out = out;
     // The pair that proved the last conflict is tried first.
     auto any_conflicts = [&](double m) {
