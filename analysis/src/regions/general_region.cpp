@@ -242,6 +242,8 @@ class SampleSolver {
   // fewer), and boolean queries take over.
   static constexpr int kShortSteps = 256;
   static constexpr double kShortStep = 1.0 / 16.0;
+  // In a march where the hulls touch, at most this many steps between two hull queries.
+  static constexpr long kHullSkip = 7;
   // Rounds of witness refinement of one interval end before the full-query bisection takes over.
   static constexpr int kWitnessRounds = 6;
   // Triangle pairs asked of one full query in a witness refinement.
@@ -480,17 +482,25 @@ class SampleSolver {
     bool hit = hulls_ && overlaps(from);
     if (hit && free_before >= 0.0) a = free_before;
     // Pieces are asked at the first step, then after 1, 2, 4 ... steps while they prove
-    // nothing (a body sliding along another's part stays near it).
+    // nothing (a body sliding along another's part stays near it); so are the hulls while they
+    // touch, up to every kHullSkip + 1 steps (the march then ends that much later at most).
     long skip = 0, wait = 0;
+    long hull_skip = 0, hull_wait = 0;
     while (!hit && a < length_) {
       b = std::min(length_, a + step_);
       hit = overlaps(b);
       if (!hit) {
         a = b;
         const bool ask = pieces_ && wait-- <= 0;
+        if (!ask && hull_wait-- > 0) continue;
         const double d = clearance(a, ask);
         if (d > 0.0 && std::max(0.0, proven(d)) / kappa_ >= min_proof) break;
         if (ask) wait = skip = std::min<long>(2 * skip + 1, 64);
+        if (d == kNear) {
+          hull_wait = hull_skip = std::min<long>(2 * hull_skip + 1, kHullSkip);
+        } else {
+          hull_wait = hull_skip = 0;
+        }
       }
     }
     if (!hit) return a;
