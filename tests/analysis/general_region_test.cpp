@@ -254,6 +254,28 @@ TEST(GeneralRegionTest, SeparatingDirectionsDoNotProveAcrossASegmentCorner) {
   }
 }
 
+// On a curve a separating direction proves less than along the tangent: a box starts under a
+// long wall, its tangent parallel to the wall's face (along the tangent the gap would last
+// forever), and the arc (radius 5 m, fixed heading) lifts it into the wall. Closed form: the
+// boxes overlap while |x - 1| <= 1.05 and |y - 0.25| <= 0.1, with x = 5 sin(s / 5) and
+// y = 5 (1 - cos(s / 5)): from y = 0.15 to y = 0.35.
+TEST(GeneralRegionTest, SeparatingDirectionsOnACurveKeepItsBend) {
+  constexpr double kR = 5.0;
+  const paths::ArcPath arc(Vec3(0, kR, 0), kR, -kPi / 2.0, -kPi / 2.0 + 0.6);
+  const shapes::Body low_body = shapes::Body::from_spec(box_spec(Vec3(0.1, 0.1, 0.5)));
+  const shapes::Body wall = shapes::Body::from_spec(box_spec(Vec3(2.0, 0.1, 0.5)));
+  const PathBody low{&arc, paths::Heading{}, &low_body};
+  const double from = kR * std::acos(1.0 - 0.15 / kR), to = kR * std::acos(1.0 - 0.35 / kR);
+  ASSERT_LT(kR * std::sin(to / kR), 2.05);  // the box leaves the wall through its top
+  RegionStats stats;
+  const IntervalSet got =
+      static_overlap(wall, shapes::placement(Vec3(1.0, 0.25, 0.0), 0.0), low, {}, &stats);
+  IntervalSet expected;
+  expected.add(from, to);
+  EXPECT_EQ(compare_sets(got, expected, kTolerance + 1e-9), "");
+  EXPECT_LT(stats.distance_queries + stats.collision_queries, 2000);
+}
+
 // ---------------------------------------------------------------------------------------------
 // Meshes: regions against dense sampling with direct overlap queries
 

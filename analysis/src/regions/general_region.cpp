@@ -84,16 +84,36 @@ double point_speed_per_length(const paths::Path& path, const paths::Heading& hea
 
 namespace {
 
+// A bound on how fast the path's unit tangent turns per unit length (its curvature, 1/m),
+// sampled like point_speed_per_length's turn rate and with the same safety factor; 0 for
+// piecewise-linear paths, whose segments the builder handles one by one.
+double tangent_turn_rate(const paths::Path& path) {
+  if (!path.linear_vertices().empty()) return 0.0;
+  constexpr int kSamples = 4096;
+  const double length = path.length();
+  if (!(length > 0.0)) return 0.0;
+  double worst = 0.0;
+  Vec3 prev = path.tangent_at(0.0);
+  for (int i = 1; i <= kSamples; ++i) {
+    const Vec3 t = path.tangent_at(length * i / kSamples);
+    worst = std::max(worst, (t - prev).norm() / (length / kSamples));
+    prev = t;
+  }
+  return 1.5 * worst;
+}
+
 // Solves one sample: the intervals of s where the low body overlaps the high body at `high`.
 class SampleSolver {
  public:
+  // curvature: tangent_turn_rate() of the low path.
   SampleSolver(shapes::ProximityQuery& query, const PathBody& low, double kappa,
-               double aging_speed, const GeneralRegionOptions& options,
+               double curvature, double aging_speed, const GeneralRegionOptions& options,
                bool high_turns_on_spot = false)
       : query_(query),
         low_(low),
         length_(low.path->length()),
         kappa_(kappa),
+        curvature_(curvature),
         aging_(aging_speed),
         tol_(options.tolerance),
         step_(options.interior_step),
@@ -295,13 +315,27 @@ class SampleSolver {
     if (!w.directed) return;
     const double g = proven(w.g) - aging_ * std::abs(t_ - w.t);
     if (!(g > 0.0)) return;
+    // Beyond the path's end nothing needs proving: cap the reach there.
+    const double far_reach = 2.0 * length_ + 1.0;
+    if (segment_dirs_.empty()) {
+      // A curve: moving by delta along it, the low body's origin leaves the tangent line by at
+      // most curvature * delta^2 / 2, and under tangent heading its points turn about it by at
+      // most (kappa - 1) * |delta| (point_speed_per_length), so the gap stays above
+      // g + delta * c - (kappa - 1) * |delta| - curvature * delta^2 / 2: reach the root.
+      const double turn = kappa_ - 1.0;
+      const auto reach = [&](double b) {  // least delta > 0 with curvature/2 d^2 + b d = g
+        const double root = b + std::sqrt(b * b + 2.0 * curvature_ * g);
+        return root > 0.0 ? std::min(far_reach, 2.0 * g / root) : far_reach;
+      };
+      add_stretch(std::max(w.x - reach(w.c + turn), p0),
+                  p1 >= length_ ? w.x + reach(turn - w.c) : std::min(w.x + reach(turn - w.c), p1));
+      return;
+    }
     const std::size_t i = segment_index(w.x);
     const double s0 = segment_starts_[i];
     const double s1 = i + 1 < segment_starts_.size() ? segment_starts_[i + 1] : length_;
-    // Beyond the path's end nothing needs proving: cap the reach there.
-    const double far = 2.0 * length_ + 1.0;
-    const double ahead = w.c < 0.0 ? std::min(far, g / -w.c) : far;
-    const double behind = w.c > 0.0 ? std::min(far, g / w.c) : far;
+    const double ahead = w.c < 0.0 ? std::min(far_reach, g / -w.c) : far_reach;
+    const double behind = w.c > 0.0 ? std::min(far_reach, g / w.c) : far_reach;
     add_stretch(std::max(w.x - behind, s0),
                 s1 >= length_ ? w.x + ahead : std::min(w.x + ahead, s1));
   }
@@ -355,19 +389,19 @@ class SampleSolver {
     const shapes::Placement low = low_placement(s);
     Witness w{s, 0.0, t_};
     double d = 0.0;
-    if (hulls_ || !segment_dirs_.empty()) {
+    {
+      // hull_clearance(), which is clearance() for bodies without hulls.
       const shapes::ProximityQuery::Separation sep = query_.hull_separation(high_, low);
       d = sep.clearance;
-      if (!segment_dirs_.empty() && sep.gap > 0.0) {
-        const Vec3& u = segment_dirs_[segment_index(s)];
-        if (u.squaredNorm() > 0.0) {
+      if (sep.gap > 0.0) {
+        const Vec3 u = segment_dirs_.empty() ? Vec3(low_.path->tangent_at(s).normalized())
+                                             : segment_dirs_[segment_index(s)];
+        if (u.squaredNorm() > 0.0 && u.allFinite()) {
           w.directed = true;
           w.g = sep.gap;
           w.c = sep.direction.dot(u);
         }
       }
-    } else {
-      d = query_.clearance(high_, low);
     }
     if (!(d > 0.0) && pieces && pieces_) {
       // The hulls touch: the distance between the meshes' pieces, when it proves at least one
@@ -573,7 +607,7 @@ class SampleSolver {
 
   shapes::ProximityQuery& query_;
   const PathBody& low_;
-  double length_, kappa_, aging_, tol_, step_;
+  double length_, kappa_, curvature_, aging_, tol_, step_;
   bool hulls_;
   bool pieces_;
   bool triangles_;  // two surface meshes: conflicts come with the triangles that prove them
@@ -646,6 +680,7 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
     return CollisionRegion(grid, low.path->length(), std::move(samples));
   }
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
+  const double curvature = tangent_turn_rate(*low.path);
   const double high_speed = high.timing()->max_speed() *
                             point_speed_per_length(*high.path(), high.heading(), high_body);
   const bool corners = high.heading().along_tangent && !high.path()->linear_vertices().empty();
@@ -661,7 +696,7 @@ CollisionRegion build_general_region(const paths::Trajectory& high, const shapes
   std::vector<BlockCount> counts(blocks);
   auto solve_block = [&](std::size_t b) {
     shapes::ProximityQuery query(parts->first, parts->second);
-    SampleSolver solver(query, low, kappa, high_speed, scaled, corners);
+    SampleSolver solver(query, low, kappa, curvature, high_speed, scaled, corners);
     BlockCount& c = counts[b];
     const std::size_t end = std::min(grid.size(), (b + 1) * kRegionBlock);
     for (std::size_t k = b * kRegionBlock; k < end; ++k) {
@@ -703,7 +738,8 @@ IntervalSet static_overlap(const shapes::Body& body, const shapes::Placement& pl
   }
   shapes::ProximityQuery query(parts->first, parts->second);
   const double kappa = point_speed_per_length(*low.path, low.heading, *low.body);
-  SampleSolver solver(query, low, kappa, 0.0, scaled_options(options, body, *low.body));
+  SampleSolver solver(query, low, kappa, tangent_turn_rate(*low.path), 0.0,
+                      scaled_options(options, body, *low.body));
   IntervalSet out = solver.solve(placement, 0.0);
   if (stats) {
     stats->distance_queries += query.distance_queries();
