@@ -59,6 +59,26 @@ std::optional<std::pair<shapes::Body, shapes::Body>> parts_that_can_touch(
   return std::pair{std::move(*pa), std::move(*pb)};
 }
 
+namespace {
+
+// The largest change(previous tangent, tangent) per unit length between 4096 evenly spaced
+// samples of the path's tangent.
+template <class Change>
+double sampled_tangent_rate(const paths::Path& path, const Change& change) {
+  constexpr int kSamples = 4096;
+  const double length = path.length();
+  double worst = 0.0;
+  Vec3 prev = path.tangent_at(0.0);
+  for (int i = 1; i <= kSamples; ++i) {
+    const Vec3 t = path.tangent_at(length * i / kSamples);
+    worst = std::max(worst, change(prev, t) / (length / kSamples));
+    prev = t;
+  }
+  return worst;
+}
+
+}  // namespace
+
 double point_speed_per_length(const paths::Path& path, const paths::Heading& heading,
                               const shapes::Body& body) {
   if (!heading.along_tangent) return 1.0;
@@ -66,19 +86,12 @@ double point_speed_per_length(const paths::Path& path, const paths::Heading& hea
   // of piecewise-linear paths are handled as breakpoints by the builder, not here.
   const std::vector<Vec3> vertices = path.linear_vertices();
   if (!vertices.empty()) return 1.0;
-  constexpr int kSamples = 4096;
-  const double length = path.length();
-  double worst = 0.0;
-  Vec3 prev = path.tangent_at(0.0);
-  for (int i = 1; i <= kSamples; ++i) {
-    const double s = length * i / kSamples;
-    const Vec3 t = path.tangent_at(s);
+  const double worst = sampled_tangent_rate(path, [](const Vec3& prev, const Vec3& t) {
     const double a0 = std::atan2(prev.y(), prev.x()), a1 = std::atan2(t.y(), t.x());
     double da = std::abs(a1 - a0);
     if (da > M_PI) da = 2.0 * M_PI - da;
-    worst = std::max(worst, da / (length / kSamples));
-    prev = t;
-  }
+    return da;
+  });
   return 1.0 + body.radius_about_z() * 1.5 * worst;
 }
 
@@ -88,18 +101,9 @@ namespace {
 // sampled like point_speed_per_length's turn rate and with the same safety factor; 0 for
 // piecewise-linear paths, whose segments the builder handles one by one.
 double tangent_turn_rate(const paths::Path& path) {
-  if (!path.linear_vertices().empty()) return 0.0;
-  constexpr int kSamples = 4096;
-  const double length = path.length();
-  if (!(length > 0.0)) return 0.0;
-  double worst = 0.0;
-  Vec3 prev = path.tangent_at(0.0);
-  for (int i = 1; i <= kSamples; ++i) {
-    const Vec3 t = path.tangent_at(length * i / kSamples);
-    worst = std::max(worst, (t - prev).norm() / (length / kSamples));
-    prev = t;
-  }
-  return 1.5 * worst;
+  if (!path.linear_vertices().empty() || !(path.length() > 0.0)) return 0.0;
+  return 1.5 * sampled_tangent_rate(
+                   path, [](const Vec3& prev, const Vec3& t) { return (t - prev).norm(); });
 }
 
 // Solves one sample: the intervals of s where the low body overlaps the high body at `high`.
@@ -311,7 +315,7 @@ class SampleSolver {
     const double r = radius(w);
     if (r <= 0.0) return;
     const auto [p0, p1] = piece(w.x);
-    add_stretch(std::max(w.x - r, p0), p1 >= length_ ? w.x + r : std::min(w.x + r, p1));
+    add_around(w.x, r, r, p0, p1);
     if (!w.directed) return;
     const double g = proven(w.g) - aging_ * std::abs(t_ - w.t);
     if (!(g > 0.0)) return;
@@ -327,8 +331,7 @@ class SampleSolver {
         const double root = b + std::sqrt(b * b + 2.0 * curvature_ * g);
         return root > 0.0 ? std::min(far_reach, 2.0 * g / root) : far_reach;
       };
-      add_stretch(std::max(w.x - reach(w.c + turn), p0),
-                  p1 >= length_ ? w.x + reach(turn - w.c) : std::min(w.x + reach(turn - w.c), p1));
+      add_around(w.x, reach(w.c + turn), reach(turn - w.c), p0, p1);
       return;
     }
     const std::size_t i = segment_index(w.x);
@@ -336,8 +339,13 @@ class SampleSolver {
     const double s1 = i + 1 < segment_starts_.size() ? segment_starts_[i + 1] : length_;
     const double ahead = w.c < 0.0 ? std::min(far_reach, g / -w.c) : far_reach;
     const double behind = w.c > 0.0 ? std::min(far_reach, g / w.c) : far_reach;
-    add_stretch(std::max(w.x - behind, s0),
-                s1 >= length_ ? w.x + ahead : std::min(w.x + ahead, s1));
+    add_around(w.x, behind, ahead, s0, s1);
+  }
+
+  // Adds [x - behind, x + ahead) clipped to [lo, hi], and past hi when hi is the path's end
+  // (the scan then ends there).
+  void add_around(double x, double behind, double ahead, double lo, double hi) {
+    add_stretch(std::max(x - behind, lo), hi >= length_ ? x + ahead : std::min(x + ahead, hi));
   }
 
   // The segment of a piecewise-linear low path that holds s (a corner starts its segment).
